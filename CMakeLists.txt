@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(BalanceStudio VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Authoring of optimal-jerk motion scripts for the G-Balance training robot")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(BS_BUILD_TESTS "Build the test suite" ON)
+option(BS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+# Every dependency comes from Debian 12's packages; nothing is downloaded.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(NLopt 2.7 REQUIRED CONFIG NAMES NLopt nlopt_cxx)
+find_package(LAPACK REQUIRED)
+find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
+find_library(LAPACKE_LIBRARY lapacke REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
+qt_standard_project_setup()
+
+# Warnings for the project's own targets only.
+add_library(bs_warnings INTERFACE)
+target_compile_options(bs_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                             -Wno-sign-conversion)
+
+add_subdirectory(planner)
+add_subdirectory(model)
+add_subdirectory(app)
+
+if(BS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

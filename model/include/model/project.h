@@ -1,0 +1,65 @@
+// The project document: what a therapist edits and what a project file holds.
+// Units here are the file's and the screen's: mm, s and degrees (the planner's are mm, s, rad).
+#pragma once
+
+#include "planner/kinematics.h"
+#include "planner/types.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace bs {
+
+using Row = std::array<double, planner::kCylinders>;
+
+//! The platform a project is planned for: a preset name plus the full, resolved geometry/limits.
+struct PlatformSpec
+{
+    QString preset;             //!< preset it started from ("" for a full custom geometry)
+    planner::Geometry geometry; //!< hinge points and home height [mm]
+    planner::Limits limits;     //!< stroke [mm], VC [mm/s], AC [mm/s^2], LC [mm/s]
+};
+
+enum class ViaPointSpace {
+    Workspace, //!< rows are x, y, z [mm], roll, pitch, yaw [deg]; inverse kinematics gives lengths
+    Joint,     //!< rows are the six cylinder lengths L1..L6 [mm]
+};
+
+struct Project
+{
+    QString name;
+    PlatformSpec platform;
+    ViaPointSpace space = ViaPointSpace::Workspace;
+    std::vector<Row> viaPoints;
+    planner::Boundary boundary;   //!< [mm/s], [mm/s^2]
+    planner::TimePolicy policy;   //!< total time [s], weights
+    planner::VirtualKnots virtualKnots = planner::VirtualKnots::Midpoint;
+};
+
+//! A named platform preset, read from the Qt resources (":/presets/<name>.json").
+QStringList presetNames();
+std::optional<PlatformSpec> loadPreset(const QString &name, QString *error = nullptr);
+
+//! Parses a project from JSON text. `source` names the file in messages. On failure returns
+//! nullopt and sets `error` to one line: "<source>: <field>: <what is wrong>, got <value>".
+std::optional<Project> parseProject(const QByteArray &json, const QString &source,
+                                    QString *error);
+//! Reads and parses a project file; a missing or unreadable file is an error naming the path.
+std::optional<Project> loadProject(const QString &path, QString *error);
+
+//! Serialises a project (format "balance-studio-project", version 1).
+QByteArray serializeProject(const Project &project);
+//! Writes atomically (QSaveFile): on failure nothing is left behind and `error` says why.
+bool saveProject(const Project &project, const QString &path, QString *error);
+
+//! Converts the document into the planner's input: inverse kinematics for workspace rows and the
+//! stroke check for every via point ("via point 3, cylinder 2: length 812.4 mm is outside the
+//! stroke 500-800 mm"). `source` prefixes messages.
+std::optional<planner::PlanInput> toPlanInput(const Project &project, const QString &source,
+                                              QString *error);
+
+} // namespace bs

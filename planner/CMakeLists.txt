@@ -1,0 +1,19 @@
+# planner: Stewart kinematics, joint-space splines, the jerk objective, limits, time policies,
+# the SQP optimiser and the independent verification. C++20, Eigen, NLopt, LAPACK; no Qt.
+add_library(planner STATIC
+  src/kinematics.cpp
+  src/spline.cpp
+  src/spline_problem.cpp
+  src/spline_problem.h
+  src/optimizer.cpp
+  src/optimizer.h
+  src/plan.cpp
+  src/types.cpp
+  src/verify.cpp
+)
+add_library(bs::planner ALIAS planner)
+target_include_directories(planner PUBLIC include PRIVATE src ${LAPACKE_INCLUDE_DIR})
+target_link_libraries(planner
+  PUBLIC Eigen3::Eigen
+  PRIVATE NLopt::nlopt_cxx ${LAPACKE_LIBRARY} LAPACK::LAPACK bs_warnings)
+set_target_properties(planner PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,64 @@
+// The optimal-jerk planner, section 4 of the paper: time policies, SQP, verification.
+#pragma once
+
+#include "planner/spline.h"
+#include "planner/types.h"
+
+#include <atomic>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace bs::planner {
+
+//! Reported during optimisation, at most once per objective evaluation.
+struct Progress
+{
+    int evaluation = 0;          //!< objective evaluations so far, all stages
+    double objective = 0.0;      //!< current objective (jerk [mm^2/s^5] or weighted sum)
+    double worstViolation = 0.0; //!< largest relative limit excess of the iterate (0 when within)
+    const char *stage = "";      //!< "slsqp", "windowed", "min-time search", ...
+    //! Builds the current iterate; costs one spline solve, so call it only to draw it.
+    std::function<JointSpline()> iterate;
+};
+using ProgressCallback = std::function<void(const Progress &)>;
+
+struct PlanResult
+{
+    PlanStatus status = PlanStatus::InputError;
+    std::string message; //!< why, when not Ok: names via point, cylinder, time, value, limit
+    PolicyKind policy = PolicyKind::Fixed;
+    JointSpline spline;                //!< the plan (also when infeasible, for display)
+    std::vector<double> realIntervals; //!< intervals between consecutive via points [s]
+    double totalTime = 0.0;            //!< [s]
+    double tMin = 0.0;                 //!< eq. (23) [s]
+    int tMinCylinder = 0;              //!< the cylinder that sets T_min (0-based)
+    double jerk = 0.0;                 //!< eq. (15) [mm^2/s^5]
+    double baselineJerk = 0.0;         //!< the Equal plan of the same total time [mm^2/s^5]
+    bool baselineFeasible = false;
+    JointSpline baseline;              //!< the Equal plan of the same total time
+    CylinderValues maxVelocity{};      //!< largest |v| per cylinder over the plan [mm/s]
+    CylinderValues maxAcceleration{};  //!< largest |a| per cylinder over the plan [mm/s^2]
+    std::vector<Violation> violations; //!< empty when Ok
+    //! When a fixed-T plan is infeasible: the smallest total time for which one was found [s].
+    double minFeasibleTime = std::numeric_limits<double>::quiet_NaN();
+    int evaluations = 0;   //!< objective evaluations, all stages
+    double solveMs = 0.0;  //!< wall time of plan() [ms]
+    std::string algorithm; //!< what produced the plan, e.g. "SLSQP", "SLSQP (windowed)"
+    bool windowed = false;
+};
+
+//! T_min of eq. (23): max_j sum_i |L[j][i+1]-L[j][i]| / VC_j [s]; `cylinder` gets the argmax.
+double minimumTotalTime(const std::vector<CylinderValues> &viaPoints, const Limits &limits,
+                        int *cylinder = nullptr);
+
+//! Empty when the input can be planned, else one line naming the field, via point (1-based),
+//! cylinder (1-based) and value.
+std::string validateInput(const PlanInput &input);
+
+//! Plans the motion. Never throws; errors and infeasibility come back in the status.
+PlanResult plan(const PlanInput &input, const ProgressCallback &progress = {},
+                const std::atomic<bool> *cancel = nullptr);
+
+} // namespace bs::planner

@@ -1,0 +1,415 @@
+#include "optimizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace bs::planner::detail {
+
+namespace {
+
+//! Constraints with g below this at the start (|value| under half its limit) are left out of the
+//! SQP subproblem; every constraint is re-checked afterwards and the run repeated with the ones
+//! that came close, so leaving them out never lets a violation through (screening, not dropping).
+constexpr double kScreenBelow = -0.75;
+constexpr double kConstraintTol = 1e-8;
+constexpr int kScreenRounds = 4;
+
+class Runner
+{
+public:
+    Runner(SplineSystem &system, const Subproblem &problem, const Hooks &hooks)
+        : m_sys(system)
+        , m_p(problem)
+        , m_hooks(hooks)
+        , m_nv(problem.columns.size())
+    {
+        m_scale.resize(m_nv);
+        for (std::size_t v = 0; v < m_nv; ++v)
+            m_scale[v] = std::max(std::abs(problem.x0[v]), 1e-6);
+        for (const auto &col : problem.columns)
+            for (const auto &[p, c] : col)
+                m_touched.push_back(p);
+        std::sort(m_touched.begin(), m_touched.end());
+        m_touched.erase(std::unique(m_touched.begin(), m_touched.end()), m_touched.end());
+        m_all = limitConstraints(problem.first, problem.last, system.pieceCount());
+    }
+
+    std::vector<double> toScaled(const std::vector<double> &x) const
+    {
+        std::vector<double> y(m_nv);
+        for (std::size_t v = 0; v < m_nv; ++v)
+            y[v] = x[v] / m_scale[v];
+        return y;
+    }
+    std::vector<double> fromScaled(const std::vector<double> &y) const
+    {
+        std::vector<double> x(m_nv);
+        for (std::size_t v = 0; v < m_nv; ++v)
+            x[v] = y[v] * m_scale[v];
+        return x;
+    }
+
+    //! Sets the intervals from x and re-solves the region; false if the system is singular.
+    bool apply(const double *x)
+    {
+        auto &h = m_sys.h();
+        for (std::size_t p : m_touched)
+            h[p] = 0.0;
+        for (std::size_t v = 0; v < m_nv; ++v)
+            for (const auto &[p, c] : m_p.columns[v])
+                h[p] += c * x[v];
+        return m_sys.solve(m_p.first, m_p.last);
+    }
+
+    double objectiveValue() const
+    {
+        double f = 0.0, d[5];
+        for (std::size_t i = m_p.first; i < m_p.last; ++i) {
+            f += m_p.timeWeight * m_sys.h()[i];
+            for (int j = 0; j < kCylinders; ++j)
+                f += m_p.jerkWeight * jerkTerm(m_sys.piece(j, i), d);
+        }
+        return f;
+    }
+
+    //! Largest g over the given constraints at the current solve.
+    double worstOf(const std::vector<LimitConstraint> &list) const
+    {
+        double worst = -1.0, d[5];
+        for (const auto &c : list)
+            worst = std::max(worst, limitValue(m_sys, c, m_p.limits, kLimitMargin, d));
+        return worst;
+    }
+
+    void setScreened(const std::vector<double> &x)
+    {
+        m_screened.clear();
+        if (!apply(x.data()))
+            return;
+        double d[5];
+        for (const auto &c : m_all)
+            if (limitValue(m_sys, c, m_p.limits, kLimitMargin, d) > kScreenBelow)
+                m_screened.push_back(c);
+        m_cacheValid = false;
+    }
+
+    //! Adds the constraints that are near or past their limit at x; true if any was added.
+    bool extendScreened(const std::vector<double> &x)
+    {
+        if (!apply(x.data()))
+            return false;
+        bool added = false, violated = false;
+        double d[5];
+        for (const auto &c : m_all) {
+            const double g = limitValue(m_sys, c, m_p.limits, kLimitMargin, d);
+            if (g <= kScreenBelow)
+                continue;
+            const bool known = std::any_of(m_screened.begin(), m_screened.end(), [&](auto &s) {
+                return s.kind == c.kind && s.cylinder == c.cylinder && s.index == c.index;
+            });
+            if (!known) {
+                m_screened.push_back(c);
+                added = true;
+                violated = violated || g > kConstraintTol;
+            }
+        }
+        m_cacheValid = false;
+        return added && violated;
+    }
+
+    std::size_t screenedCount() const { return m_screened.size(); }
+    std::size_t upperCount() const { return m_p.upperBounds.size(); }
+
+    void evaluate(const double *y, bool withGradient)
+    {
+        if (m_cacheValid && (m_cacheHasGradient || !withGradient) &&
+            std::memcmp(y, m_cacheY.data(), m_nv * sizeof(double)) == 0)
+            return;
+        m_cacheY.assign(y, y + m_nv);
+        m_cacheValid = true;
+        m_cacheHasGradient = withGradient;
+        std::vector<double> x(m_nv);
+        for (std::size_t v = 0; v < m_nv; ++v)
+            x[v] = y[v] * m_scale[v];
+        const std::size_t ns = m_screened.size();
+        m_g.assign(ns + m_p.upperBounds.size(), 0.0);
+        m_eq.assign(m_p.equalities.size(), 0.0);
+        m_df.assign(m_nv, 0.0);
+        m_dg.assign(m_g.size() * m_nv, 0.0);
+        m_deq.assign(m_eq.size() * m_nv, 0.0);
+        ++m_evaluations;
+        const bool ok = apply(x.data());
+        if (!ok) {
+            // A singular system (never seen for positive intervals): steer the solver away.
+            m_f = 1e10;
+            std::fill(m_g.begin(), m_g.end(), 1.0);
+            return;
+        }
+        if (withGradient)
+            m_sys.sensitivities(m_p.first, m_p.last, m_p.columns, m_sens);
+        const std::size_t a = m_p.first;
+        auto dh = [&](std::size_t v, std::size_t piece) {
+            double s = 0.0;
+            for (const auto &[p, c] : m_p.columns[v])
+                if (p == piece)
+                    s += c;
+            return s;
+        };
+        // Directional derivative of a piece-local function with partials d along variable v.
+        auto along = [&](std::size_t v, int j, std::size_t piece, const double d[5]) {
+            const auto &dq = m_sens.dq[v][j];
+            const auto &dm = m_sens.dm[v][j];
+            const std::size_t k = piece - a;
+            return d[0] * dq[k] + d[1] * dq[k + 1] + d[2] * dm[k] + d[3] * dm[k + 1] +
+                   d[4] * dh(v, piece);
+        };
+        // Objective: timeWeight * sum h + jerkWeight * J (eq. (15), (20)).
+        double f = 0.0, d[5];
+        for (std::size_t i = m_p.first; i < m_p.last; ++i) {
+            f += m_p.timeWeight * m_sys.h()[i];
+            for (int j = 0; j < kCylinders; ++j) {
+                f += m_p.jerkWeight * jerkTerm(m_sys.piece(j, i), d);
+                if (withGradient) {
+                    for (std::size_t v = 0; v < m_nv; ++v)
+                        m_df[v] += m_p.jerkWeight * along(v, j, i, d);
+                }
+            }
+        }
+        if (withGradient && m_p.timeWeight != 0.0) {
+            for (std::size_t v = 0; v < m_nv; ++v)
+                for (const auto &[p, c] : m_p.columns[v])
+                    m_df[v] += m_p.timeWeight * c;
+        }
+        if (m_f0 <= 0.0)
+            m_f0 = f > 0.0 ? f : 1.0;
+        m_f = f;
+        // Limit constraints (eq. (16)-(19)), normalised.
+        double worst = 0.0;
+        for (std::size_t c = 0; c < ns; ++c) {
+            const auto &lc = m_screened[c];
+            const double g = limitValue(m_sys, lc, m_p.limits, kLimitMargin, d);
+            m_g[c] = g;
+            worst = std::max(worst, std::sqrt(std::max(g + 1.0, 0.0)) - 1.0);
+            if (!withGradient)
+                continue;
+            for (std::size_t v = 0; v < m_nv; ++v) {
+                double value;
+                if (lc.kind == LimitConstraint::Acceleration)
+                    value = d[2] * m_sens.dm[v][lc.cylinder][lc.index - a];
+                else
+                    value = along(v, lc.cylinder, lc.index, d);
+                m_dg[c * m_nv + v] = value * m_scale[v];
+            }
+        }
+        auto linear = [&](const LinearConstraint &lc, double &value, double *grad) {
+            double s = 0.0;
+            for (const auto &[v, coef] : lc.terms) {
+                s += coef * x[v];
+                if (grad)
+                    grad[v] = coef * m_scale[v] / lc.bound;
+            }
+            value = s / lc.bound - 1.0;
+        };
+        for (std::size_t u = 0; u < m_p.upperBounds.size(); ++u) {
+            linear(m_p.upperBounds[u], m_g[ns + u],
+                   withGradient ? &m_dg[(ns + u) * m_nv] : nullptr);
+            worst = std::max(worst, m_g[ns + u]);
+        }
+        double eqWorst = 0.0;
+        for (std::size_t e = 0; e < m_eq.size(); ++e) {
+            linear(m_p.equalities[e], m_eq[e], withGradient ? &m_deq[e * m_nv] : nullptr);
+            eqWorst = std::max(eqWorst, std::abs(m_eq[e]));
+        }
+        worst = std::max(worst, eqWorst);
+        if (worst <= 1e-7 && (!m_haveBest || f < m_bestObjective)) {
+            m_haveBest = true;
+            m_bestObjective = f;
+            m_best = x;
+        }
+        m_worst = worst;
+        if (m_hooks.onEvaluation)
+            m_hooks.onEvaluation(f, worst);
+    }
+
+    static double objective(unsigned n, const double *y, double *grad, void *data)
+    {
+        auto *self = static_cast<Runner *>(data);
+        if (self->m_hooks.cancel && self->m_hooks.cancel->load(std::memory_order_relaxed)) {
+            self->m_cancelled = true;
+            self->m_opt->force_stop();
+        }
+        self->evaluate(y, grad != nullptr);
+        if (grad) {
+            for (unsigned v = 0; v < n; ++v)
+                grad[v] = self->m_df[v] * self->m_scale[v] / self->m_f0;
+        }
+        return self->m_f / self->m_f0;
+    }
+
+    static void inequalities(unsigned m, double *result, unsigned n, const double *y, double *grad,
+                             void *data)
+    {
+        auto *self = static_cast<Runner *>(data);
+        self->evaluate(y, grad != nullptr);
+        std::copy(self->m_g.begin(), self->m_g.begin() + m, result);
+        if (grad)
+            std::copy(self->m_dg.begin(), self->m_dg.begin() + std::size_t{m} * n, grad);
+    }
+
+    static void equalitiesFn(unsigned m, double *result, unsigned n, const double *y, double *grad,
+                             void *data)
+    {
+        auto *self = static_cast<Runner *>(data);
+        self->evaluate(y, grad != nullptr);
+        std::copy(self->m_eq.begin(), self->m_eq.begin() + m, result);
+        if (grad)
+            std::copy(self->m_deq.begin(), self->m_deq.begin() + std::size_t{m} * n, grad);
+    }
+
+    nlopt::opt *m_opt = nullptr;
+    bool m_cancelled = false;
+    int m_evaluations = 0;
+    bool m_haveBest = false;
+    double m_bestObjective = std::numeric_limits<double>::infinity();
+    std::vector<double> m_best;
+    double m_f0 = 0.0;
+
+private:
+    SplineSystem &m_sys;
+    const Subproblem &m_p;
+    const Hooks &m_hooks;
+    std::size_t m_nv;
+    std::vector<double> m_scale;
+    std::vector<std::size_t> m_touched;
+    std::vector<LimitConstraint> m_all, m_screened;
+    SplineSystem::Sensitivity m_sens;
+    bool m_cacheValid = false, m_cacheHasGradient = false;
+    std::vector<double> m_cacheY;
+    double m_f = 0.0, m_worst = 0.0;
+    std::vector<double> m_df, m_g, m_dg, m_eq, m_deq;
+};
+
+} // namespace
+
+std::vector<LimitConstraint> limitConstraints(std::size_t first, std::size_t last, std::size_t n)
+{
+    std::vector<LimitConstraint> list;
+    for (int j = 0; j < kCylinders; ++j) {
+        for (std::size_t k = std::max<std::size_t>(first + 1, 1); k < last && k < n; ++k)
+            list.push_back({LimitConstraint::Acceleration, j, k});
+        for (std::size_t i = first; i < last; ++i)
+            list.push_back({LimitConstraint::Velocity, j, i});
+    }
+    return list;
+}
+
+double limitValue(const SplineSystem &system, const LimitConstraint &c, const Limits &limits,
+                  double margin, double d[5])
+{
+    if (c.kind == LimitConstraint::Acceleration) {
+        const double ac = limits.acceleration[c.cylinder] * (1.0 - margin);
+        const double m = system.m(c.cylinder, c.index);
+        d[0] = d[1] = d[3] = d[4] = 0.0;
+        d[2] = 2.0 * m / (ac * ac);
+        return m * m / (ac * ac) - 1.0; // eq. (19)
+    }
+    // eq. (18): the largest |v| on the piece is at an end or at the interior extremum.
+    const double vc = limits.velocity[c.cylinder] * (1.0 - margin);
+    const PieceState p = system.piece(c.cylinder, c.index);
+    double ds[5], de[5], dx[5];
+    const double vs = velocityAtStart(p, ds);
+    const double ve = velocityAtEnd(p, de);
+    double best = vs;
+    const double *bd = ds;
+    if (std::abs(ve) > std::abs(best)) {
+        best = ve;
+        bd = de;
+    }
+    if (p.m0 * p.m1 < 0.0) {
+        const double vx = velocityExtremum(p, dx);
+        if (std::abs(vx) > std::abs(best)) {
+            best = vx;
+            bd = dx;
+        }
+    }
+    for (int t = 0; t < 5; ++t)
+        d[t] = 2.0 * best / (vc * vc) * bd[t];
+    return best * best / (vc * vc) - 1.0;
+}
+
+Outcome optimize(SplineSystem &system, const Subproblem &problem, const Hooks &hooks,
+                 nlopt::algorithm algorithm, int maxEvaluations, double tolerance)
+{
+    Outcome out;
+    Runner runner(system, problem, hooks);
+    const std::size_t nv = problem.columns.size();
+    std::vector<double> start = problem.x0;
+    runner.setScreened(start);
+    for (int round = 0; round < kScreenRounds; ++round) {
+        const bool auglag = algorithm == nlopt::AUGLAG_EQ;
+        nlopt::opt opt(algorithm, static_cast<unsigned>(nv));
+        nlopt::opt local(nlopt::LD_MMA, static_cast<unsigned>(nv));
+        runner.m_opt = &opt;
+        std::vector<double> lo(nv), hi(nv);
+        for (std::size_t v = 0; v < nv; ++v) {
+            const double s = std::max(std::abs(problem.x0[v]), 1e-6);
+            lo[v] = problem.lower[v] / s;
+            hi[v] = problem.upper[v] / s;
+        }
+        opt.set_lower_bounds(lo);
+        opt.set_upper_bounds(hi);
+        opt.set_min_objective(&Runner::objective, &runner);
+        const unsigned ni = static_cast<unsigned>(runner.screenedCount() + runner.upperCount());
+        if (ni > 0)
+            opt.add_inequality_mconstraint(&Runner::inequalities, &runner,
+                                           std::vector<double>(ni, kConstraintTol));
+        if (!problem.equalities.empty())
+            opt.add_equality_mconstraint(
+                &Runner::equalitiesFn, &runner,
+                std::vector<double>(problem.equalities.size(), kConstraintTol));
+        opt.set_xtol_rel(tolerance);
+        opt.set_ftol_rel(tolerance);
+        opt.set_maxeval(maxEvaluations);
+        if (auglag) {
+            local.set_xtol_rel(tolerance);
+            local.set_ftol_rel(tolerance);
+            local.set_maxeval(maxEvaluations);
+            opt.set_local_optimizer(local);
+        }
+        std::vector<double> y = runner.toScaled(start);
+        for (std::size_t v = 0; v < nv; ++v)
+            y[v] = std::clamp(y[v], lo[v], hi[v]);
+        double fy = 0.0;
+        try {
+            out.code = opt.optimize(y, fy);
+        } catch (const nlopt::forced_stop &) {
+            out.code = nlopt::FORCED_STOP;
+        } catch (const nlopt::roundoff_limited &) {
+            out.code = nlopt::ROUNDOFF_LIMITED;
+            out.failure = "roundoff limited";
+        } catch (const std::exception &e) {
+            out.code = nlopt::FAILURE;
+            out.failure = e.what();
+        }
+        out.x = runner.fromScaled(y);
+        if (runner.m_cancelled) {
+            out.cancelled = true;
+            break;
+        }
+        // Anything left out of the subproblem that came close? Then run again with it.
+        const std::vector<double> &from = runner.m_haveBest ? runner.m_best : out.x;
+        if (!runner.extendScreened(out.x))
+            break;
+        start = from;
+    }
+    out.evaluations = runner.m_evaluations;
+    out.haveBest = runner.m_haveBest;
+    out.best = runner.m_best;
+    out.bestObjective = runner.m_bestObjective;
+    runner.apply(out.x.data());
+    return out;
+}
+
+} // namespace bs::planner::detail

@@ -1,0 +1,86 @@
+// One NLopt run of the optimal-jerk problem (section 4) on a region of the spline.
+// Internal to the planner.
+#pragma once
+
+#include "spline_problem.h"
+
+#include <nlopt.hpp>
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace bs::planner::detail {
+
+//! The optimiser aims this far inside every limit (relative), so that the solver's own constraint
+//! tolerance (1e-8 on the normalised constraints) never carries a plan past a limit.
+inline constexpr double kLimitMargin = 1e-6;
+
+//! A linear constraint sum_v coef_v x_v (<= or ==) bound on the decision variables.
+struct LinearConstraint
+{
+    std::vector<std::pair<std::size_t, double>> terms;
+    double bound = 0.0;
+};
+
+//! The decision variables map linearly onto knot intervals: every piece touched by a variable has
+//! h_p = sum_v coef_{v,p} x_v; all other pieces keep their interval.
+struct Subproblem
+{
+    std::size_t first = 0, last = 0; //!< knot region [first, last] re-solved per evaluation
+    std::vector<Direction> columns;  //!< per variable: the pieces it sets and with which weight
+    std::vector<double> x0, lower, upper;
+    double timeWeight = 0.0; //!< objective = timeWeight * sum h + jerkWeight * J
+    double jerkWeight = 1.0;
+    std::vector<LinearConstraint> equalities;  //!< normalised by their bound
+    std::vector<LinearConstraint> upperBounds; //!< sum <= bound, normalised by their bound
+    Limits limits;
+};
+
+//! What a limit constraint refers to: the acceleration at a knot, or the largest |velocity| on a
+//! piece (its ends and its interior extremum, eq. (17)-(18)).
+struct LimitConstraint
+{
+    enum Kind
+    {
+        Acceleration,
+        Velocity
+    } kind;
+    int cylinder;
+    std::size_t index; //!< knot (Acceleration) or piece (Velocity)
+};
+
+struct Outcome
+{
+    std::vector<double> x;    //!< where the solver stopped
+    std::vector<double> best; //!< the best iterate that met every screened constraint
+    bool haveBest = false;
+    double bestObjective = 0.0;
+    int evaluations = 0;
+    bool cancelled = false;
+    nlopt::result code = nlopt::FAILURE;
+    std::string failure; //!< what went wrong, when the solver stopped abnormally
+};
+
+struct Hooks
+{
+    const std::atomic<bool> *cancel = nullptr;
+    //! After every objective evaluation: objective (unscaled) and worst relative violation.
+    std::function<void(double, double)> onEvaluation;
+};
+
+//! Normalised limit constraint value g = (value / limit)^2 - 1 (<= 0 when within) and its
+//! partial derivatives with respect to the piece's (q0, q1, m0, m1, h) or the knot's M.
+double limitValue(const SplineSystem &system, const LimitConstraint &c, const Limits &limits,
+                  double margin, double d[5]);
+
+//! All limit constraints of knots/pieces inside [first, last].
+std::vector<LimitConstraint> limitConstraints(std::size_t first, std::size_t last, std::size_t n);
+
+//! Runs `algorithm` on the subproblem starting at x0. `system` holds the whole spline; the region's
+//! intervals and accelerations are overwritten by the last evaluation (callers re-solve).
+Outcome optimize(SplineSystem &system, const Subproblem &problem, const Hooks &hooks,
+                 nlopt::algorithm algorithm, int maxEvaluations, double tolerance);
+
+} // namespace bs::planner::detail
