@@ -16,7 +16,14 @@ option(BS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 
 # Every dependency comes from Debian 12's packages; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(NLopt 2.7 REQUIRED CONFIG NAMES NLopt nlopt_cxx)
+# libnlopt-dev and libnlopt-cxx-dev both install an "NLopt" config; nlopt.hpp is a header-only
+# wrapper over the C API that either library provides.
+find_package(NLopt 2.7 REQUIRED CONFIG)
+if(TARGET NLopt::nlopt_cxx)
+  set(BS_NLOPT NLopt::nlopt_cxx)
+else()
+  set(BS_NLOPT NLopt::nlopt)
+endif()
 find_package(LAPACK REQUIRED)
 find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)

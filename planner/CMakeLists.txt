@@ -15,5 +15,5 @@ add_library(bs::planner ALIAS planner)
 target_include_directories(planner PUBLIC include PRIVATE src ${LAPACKE_INCLUDE_DIR})
 target_link_libraries(planner
   PUBLIC Eigen3::Eigen
-  PRIVATE NLopt::nlopt_cxx ${LAPACKE_LIBRARY} LAPACK::LAPACK bs_warnings)
+  PRIVATE ${BS_NLOPT} ${LAPACKE_LIBRARY} LAPACK::LAPACK bs_warnings)
 set_target_properties(planner PROPERTIES POSITION_INDEPENDENT_CODE ON)

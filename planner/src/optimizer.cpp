@@ -63,26 +63,6 @@ public:
         return m_sys.solve(m_p.first, m_p.last);
     }
 
-    double objectiveValue() const
-    {
-        double f = 0.0, d[5];
-        for (std::size_t i = m_p.first; i < m_p.last; ++i) {
-            f += m_p.timeWeight * m_sys.h()[i];
-            for (int j = 0; j < kCylinders; ++j)
-                f += m_p.jerkWeight * jerkTerm(m_sys.piece(j, i), d);
-        }
-        return f;
-    }
-
-    //! Largest g over the given constraints at the current solve.
-    double worstOf(const std::vector<LimitConstraint> &list) const
-    {
-        double worst = -1.0, d[5];
-        for (const auto &c : list)
-            worst = std::max(worst, limitValue(m_sys, c, m_p.limits, kLimitMargin, d));
-        return worst;
-    }
-
     void setScreened(const std::vector<double> &x)
     {
         m_screened.clear();
@@ -140,68 +120,28 @@ public:
         m_dg.assign(m_g.size() * m_nv, 0.0);
         m_deq.assign(m_eq.size() * m_nv, 0.0);
         ++m_evaluations;
-        const bool ok = apply(x.data());
+        const bool ok =
+            detail::evaluate(m_sys, m_p, m_screened, x.data(), withGradient, m_eval, m_sens);
         if (!ok) {
             // A singular system (never seen for positive intervals): steer the solver away.
             m_f = 1e10;
             std::fill(m_g.begin(), m_g.end(), 1.0);
             return;
         }
-        if (withGradient)
-            m_sys.sensitivities(m_p.first, m_p.last, m_p.columns, m_sens);
-        const std::size_t a = m_p.first;
-        auto dh = [&](std::size_t v, std::size_t piece) {
-            double s = 0.0;
-            for (const auto &[p, c] : m_p.columns[v])
-                if (p == piece)
-                    s += c;
-            return s;
-        };
-        // Directional derivative of a piece-local function with partials d along variable v.
-        auto along = [&](std::size_t v, int j, std::size_t piece, const double d[5]) {
-            const auto &dq = m_sens.dq[v][j];
-            const auto &dm = m_sens.dm[v][j];
-            const std::size_t k = piece - a;
-            return d[0] * dq[k] + d[1] * dq[k + 1] + d[2] * dm[k] + d[3] * dm[k + 1] +
-                   d[4] * dh(v, piece);
-        };
-        // Objective: timeWeight * sum h + jerkWeight * J (eq. (15), (20)).
-        double f = 0.0, d[5];
-        for (std::size_t i = m_p.first; i < m_p.last; ++i) {
-            f += m_p.timeWeight * m_sys.h()[i];
-            for (int j = 0; j < kCylinders; ++j) {
-                f += m_p.jerkWeight * jerkTerm(m_sys.piece(j, i), d);
-                if (withGradient) {
-                    for (std::size_t v = 0; v < m_nv; ++v)
-                        m_df[v] += m_p.jerkWeight * along(v, j, i, d);
-                }
-            }
-        }
-        if (withGradient && m_p.timeWeight != 0.0) {
-            for (std::size_t v = 0; v < m_nv; ++v)
-                for (const auto &[p, c] : m_p.columns[v])
-                    m_df[v] += m_p.timeWeight * c;
-        }
+        const double f = m_eval.objective;
         if (m_f0 <= 0.0)
             m_f0 = f > 0.0 ? f : 1.0;
         m_f = f;
-        // Limit constraints (eq. (16)-(19)), normalised.
+        if (withGradient)
+            m_df = m_eval.gradient;
         double worst = 0.0;
         for (std::size_t c = 0; c < ns; ++c) {
-            const auto &lc = m_screened[c];
-            const double g = limitValue(m_sys, lc, m_p.limits, kLimitMargin, d);
+            const double g = m_eval.values[c];
             m_g[c] = g;
             worst = std::max(worst, std::sqrt(std::max(g + 1.0, 0.0)) - 1.0);
-            if (!withGradient)
-                continue;
-            for (std::size_t v = 0; v < m_nv; ++v) {
-                double value;
-                if (lc.kind == LimitConstraint::Acceleration)
-                    value = d[2] * m_sens.dm[v][lc.cylinder][lc.index - a];
-                else
-                    value = along(v, lc.cylinder, lc.index, d);
-                m_dg[c * m_nv + v] = value * m_scale[v];
-            }
+            if (withGradient)
+                for (std::size_t v = 0; v < m_nv; ++v)
+                    m_dg[c * m_nv + v] = m_eval.jacobian[c * m_nv + v] * m_scale[v];
         }
         auto linear = [&](const LinearConstraint &lc, double &value, double *grad) {
             double s = 0.0;
@@ -285,6 +225,7 @@ private:
     std::vector<std::size_t> m_touched;
     std::vector<LimitConstraint> m_all, m_screened;
     SplineSystem::Sensitivity m_sens;
+    Evaluation m_eval;
     bool m_cacheValid = false, m_cacheHasGradient = false;
     std::vector<double> m_cacheY;
     double m_f = 0.0, m_worst = 0.0;
@@ -292,6 +233,72 @@ private:
 };
 
 } // namespace
+
+bool evaluate(SplineSystem &system, const Subproblem &p,
+              const std::vector<LimitConstraint> &constraints, const double *x, bool withGradient,
+              Evaluation &out, SplineSystem::Sensitivity &sens)
+{
+    const std::size_t nv = p.columns.size();
+    auto &h = system.h();
+    for (const auto &col : p.columns)
+        for (const auto &[piece, c] : col)
+            h[piece] = 0.0;
+    for (std::size_t v = 0; v < nv; ++v)
+        for (const auto &[piece, c] : p.columns[v])
+            h[piece] += c * x[v];
+    out.ok = system.solve(p.first, p.last);
+    out.gradient.assign(nv, 0.0);
+    out.values.assign(constraints.size(), 1.0);
+    out.jacobian.assign(constraints.size() * nv, 0.0);
+    if (!out.ok)
+        return false;
+    if (withGradient)
+        system.sensitivities(p.first, p.last, p.columns, sens);
+    const std::size_t a = p.first;
+    auto dh = [&](std::size_t v, std::size_t piece) {
+        double s = 0.0;
+        for (const auto &[q, c] : p.columns[v])
+            if (q == piece)
+                s += c;
+        return s;
+    };
+    // Chain rule for a piece-local function with partials d over (q0, q1, m0, m1, h).
+    auto along = [&](std::size_t v, int j, std::size_t piece, const double d[5]) {
+        const auto &dq = sens.dq[v][j];
+        const auto &dm = sens.dm[v][j];
+        const std::size_t k = piece - a;
+        return d[0] * dq[k] + d[1] * dq[k + 1] + d[2] * dm[k] + d[3] * dm[k + 1] +
+               d[4] * dh(v, piece);
+    };
+    // Objective: timeWeight * sum h + jerkWeight * J (eq. (15), (20)).
+    double f = 0.0, d[5];
+    for (std::size_t i = p.first; i < p.last; ++i) {
+        f += p.timeWeight * h[i];
+        for (int j = 0; j < kCylinders; ++j) {
+            f += p.jerkWeight * jerkTerm(system.piece(j, i), d);
+            if (withGradient)
+                for (std::size_t v = 0; v < nv; ++v)
+                    out.gradient[v] += p.jerkWeight * along(v, j, i, d);
+        }
+    }
+    if (withGradient && p.timeWeight != 0.0)
+        for (std::size_t v = 0; v < nv; ++v)
+            for (const auto &[piece, c] : p.columns[v])
+                out.gradient[v] += p.timeWeight * c;
+    out.objective = f;
+    // Limit constraints, eq. (16)-(19), normalised.
+    for (std::size_t c = 0; c < constraints.size(); ++c) {
+        const auto &lc = constraints[c];
+        out.values[c] = limitValue(system, lc, p.limits, kLimitMargin, d);
+        if (!withGradient)
+            continue;
+        for (std::size_t v = 0; v < nv; ++v)
+            out.jacobian[c * nv + v] = lc.kind == LimitConstraint::Acceleration
+                                           ? d[2] * sens.dm[v][lc.cylinder][lc.index - a]
+                                           : along(v, lc.cylinder, lc.index, d);
+    }
+    return true;
+}
 
 std::vector<LimitConstraint> limitConstraints(std::size_t first, std::size_t last, std::size_t n)
 {
@@ -348,9 +355,9 @@ Outcome optimize(SplineSystem &system, const Subproblem &problem, const Hooks &h
     std::vector<double> start = problem.x0;
     runner.setScreened(start);
     for (int round = 0; round < kScreenRounds; ++round) {
-        const bool auglag = algorithm == nlopt::AUGLAG_EQ;
+        const bool auglag = algorithm == nlopt::LD_AUGLAG || algorithm == nlopt::AUGLAG_EQ;
         nlopt::opt opt(algorithm, static_cast<unsigned>(nv));
-        nlopt::opt local(nlopt::LD_MMA, static_cast<unsigned>(nv));
+        nlopt::opt local(nlopt::LD_LBFGS, static_cast<unsigned>(nv));
         runner.m_opt = &opt;
         std::vector<double> lo(nv), hi(nv);
         for (std::size_t v = 0; v < nv; ++v) {

@@ -78,6 +78,20 @@ double limitValue(const SplineSystem &system, const LimitConstraint &c, const Li
 //! All limit constraints of knots/pieces inside [first, last].
 std::vector<LimitConstraint> limitConstraints(std::size_t first, std::size_t last, std::size_t n);
 
+//! Objective and limit constraints at x (unscaled decision variables) with their gradients with
+//! respect to x: the exact function the optimiser sees (its scaling aside).
+struct Evaluation
+{
+    bool ok = false;              //!< false when the spline system is singular
+    double objective = 0.0;       //!< timeWeight * sum h + jerkWeight * J over the region
+    std::vector<double> gradient; //!< d objective / d x
+    std::vector<double> values;   //!< g per constraint (normalised, <= 0 within the limit)
+    std::vector<double> jacobian; //!< d g / d x, row-major: constraint-major
+};
+bool evaluate(SplineSystem &system, const Subproblem &problem,
+              const std::vector<LimitConstraint> &constraints, const double *x, bool withGradient,
+              Evaluation &out, SplineSystem::Sensitivity &scratch);
+
 //! Runs `algorithm` on the subproblem starting at x0. `system` holds the whole spline; the region's
 //! intervals and accelerations are overwritten by the last evaluation (callers re-solve).
 Outcome optimize(SplineSystem &system, const Subproblem &problem, const Hooks &hooks,

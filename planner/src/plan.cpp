@@ -443,15 +443,15 @@ public:
             int evaluations;
         };
         // The restart begins where the motion needs time: each real interval in proportion to
-        // the time its busiest cylinder needs at full speed. MMA's dual subproblem costs far
-        // more per step than SLSQP's, so it is the last resort, on small problems only.
-        const bool equality = kind == PolicyKind::Fixed;
+        // the time its busiest cylinder needs at full speed. The last resort is NLopt's
+        // augmented Lagrangian with L-BFGS steps, which treats the limits as penalties and so
+        // moves differently from SQP from an infeasible start (MMA/CCSA were tried too: their
+        // dual subproblem grows with the number of limits and took seconds here).
         const int budget = m_in.solver.maxEvaluations;
         const Attempt attempts[] = {
             {nlopt::LD_SLSQP, "SLSQP", budget},
             {nlopt::LD_SLSQP, "SLSQP (restarted)", budget},
-            {equality ? nlopt::AUGLAG_EQ : nlopt::LD_MMA, equality ? "AUGLAG+MMA" : "MMA",
-             x0.size() <= 40 ? std::max(budget / 30, 50) : 0},
+            {nlopt::LD_AUGLAG, "AUGLAG+LBFGS", std::max(budget / 6, 100)},
         };
         std::vector<double> start = x0;
         for (const auto &attempt : attempts) {
@@ -603,8 +603,10 @@ public:
                     sp.equalities.push_back(eq);
                 const auto out = detail::optimize(m_sys, sp, hooks("windowed"), nlopt::LD_SLSQP,
                                                   opt.maxEvaluations, opt.tolerance);
-                if (out.cancelled || isCancelled())
+                if (out.cancelled || isCancelled()) {
+                    m_cancelled = true;
                     return std::nullopt;
+                }
                 for (const auto *s : {&out.x, out.haveBest ? &out.best : nullptr}) {
                     if (!s)
                         continue;
@@ -651,8 +653,10 @@ public:
                 m_sys.solveAll();
                 const auto out = detail::optimize(m_sys, sp, hooks("windowed"), nlopt::LD_SLSQP,
                                                   opt.maxEvaluations, opt.tolerance);
-                if (out.cancelled || isCancelled())
+                if (out.cancelled || isCancelled()) {
+                    m_cancelled = true;
                     return std::nullopt;
+                }
                 for (const auto *s : {out.haveBest ? &out.best : nullptr, &out.x}) {
                     if (!s)
                         continue;

@@ -1,0 +1,322 @@
+#include "paper_data.h"
+#include "planner/plan.h"
+#include "planner/verify.h"
+#include "random_script.h"
+
+#include <QTest>
+
+#include <atomic>
+#include <cmath>
+
+using namespace bs::planner;
+
+class TestPlan : public QObject
+{
+    Q_OBJECT
+private slots:
+    void paperComparison_data();
+    void paperComparison();
+    void weightedTradesTimeForJerk();
+    void minSpeedCapsEveryInterval();
+    void equalPolicyIsTheBaseline();
+    void fixedBelowTMinIsAnInputError();
+    void infeasibleFixedReportsSmallestFeasibleTime();
+    void inputErrors_data();
+    void inputErrors();
+    void cancelStopsPromptly();
+    void progressIsReported();
+    void deterministic();
+    void windowedWithinOnePercentOfFull_data();
+    void windowedWithinOnePercentOfFull();
+    void thousandViaPoints();
+};
+
+void TestPlan::paperComparison_data()
+{
+    QTest::addColumn<int>("knots");
+    QTest::addRow("midpoint") << static_cast<int>(VirtualKnots::Midpoint);
+    QTest::addRow("optimized") << static_cast<int>(VirtualKnots::Optimized);
+}
+
+void TestPlan::paperComparison()
+{
+    QFETCH(int, knots);
+    PlanInput in = paper::table3Input();
+    in.virtualKnots = static_cast<VirtualKnots>(knots);
+    const PlanResult r = plan(in);
+    QCOMPARE(r.status, PlanStatus::Ok);
+    QCOMPARE_LE(std::abs(r.totalTime - paper::kTotalTime), 1e-6);
+    // The baseline is the paper's ordinary spline: within 1 % of its 7.52e5.
+    QCOMPARE_LE(std::abs(r.baselineJerk - paper::kReportedJerkOrdinary) /
+                    paper::kReportedJerkOrdinary,
+                0.01);
+    QVERIFY(r.baselineFeasible);
+    QCOMPARE_LT(r.jerk, r.baselineJerk);
+    // Both are at or below the paper's optimum of 4.89e5 plus a few percent: the paper's own
+    // figure comes from an unstated solver and limits (Table 4 is blank). README lists ours.
+    QCOMPARE_LT(r.jerk, 1.05 * paper::kReportedJerkOptimal);
+    QCOMPARE(r.realIntervals.size(), std::size_t{5});
+    QCOMPARE(r.spline.knots().size(), std::size_t{8});
+    QVERIFY(r.violations.empty());
+    QVERIFY(verify(r.spline, in.viaPoints, in.limits, in.boundary).ok);
+    qInfo("%s virtual knots: jerk %.4g (baseline %.4g, ratio %.3f), %d evaluations, %s",
+          toString(in.virtualKnots), r.jerk, r.baselineJerk, r.jerk / r.baselineJerk, r.evaluations,
+          r.algorithm.c_str());
+}
+
+void TestPlan::weightedTradesTimeForJerk()
+{
+    PlanInput in = paper::table3Input();
+    in.policy.kind = PolicyKind::Weighted;
+    in.policy.timeWeight = 1.0;
+    in.policy.jerkWeight = 1e-5;
+    const PlanResult smooth = plan(in);
+    QCOMPARE(smooth.status, PlanStatus::Ok);
+    in.policy.jerkWeight = 1e-7; // time is dearer: faster, jerkier
+    const PlanResult fast = plan(in);
+    QCOMPARE(fast.status, PlanStatus::Ok);
+    QCOMPARE_LT(fast.totalTime, smooth.totalTime);
+    QCOMPARE_GT(fast.jerk, smooth.jerk);
+    QCOMPARE_GE(fast.totalTime, fast.tMin);
+}
+
+void TestPlan::minSpeedCapsEveryInterval()
+{
+    PlanInput in = paper::table3Input();
+    in.policy.kind = PolicyKind::MinSpeed;
+    in.limits.minSpeed = uniform(25.0);
+    const PlanResult r = plan(in);
+    QCOMPARE(r.status, PlanStatus::Ok);
+    for (std::size_t k = 0; k < r.realIntervals.size(); ++k) {
+        double fastest = 0.0;
+        for (int j = 0; j < kCylinders; ++j)
+            fastest = std::max(fastest, std::abs(in.viaPoints[k + 1][j] - in.viaPoints[k][j]) /
+                                            r.realIntervals[k]);
+        // eq. (21) as implemented: the fastest cylinder's mean speed in the interval >= LC.
+        QCOMPARE_GE(fastest, 25.0 * (1.0 - 1e-6));
+    }
+}
+
+void TestPlan::equalPolicyIsTheBaseline()
+{
+    PlanInput in = paper::table3Input();
+    in.policy.kind = PolicyKind::Equal;
+    const PlanResult r = plan(in);
+    QCOMPARE(r.status, PlanStatus::Ok);
+    QCOMPARE(r.jerk, r.baselineJerk);
+    for (double h : r.realIntervals)
+        QCOMPARE_LE(std::abs(h - 1.6), 1e-12);
+}
+
+void TestPlan::fixedBelowTMinIsAnInputError()
+{
+    PlanInput in = paper::table3Input();
+    int cylinder = -1;
+    const double tMin = minimumTotalTime(in.viaPoints, in.limits, &cylinder);
+    // eq. (23) by hand: cylinder 6 travels 585-657 ... = 72+16+74+14+175? -> take the max.
+    double best = 0.0;
+    for (int j = 0; j < kCylinders; ++j) {
+        double travel = 0.0;
+        for (std::size_t i = 0; i + 1 < in.viaPoints.size(); ++i)
+            travel += std::abs(in.viaPoints[i + 1][j] - in.viaPoints[i][j]);
+        best = std::max(best, travel / 100.0);
+    }
+    QCOMPARE(tMin, best);
+    in.policy.totalTime = 0.9 * tMin;
+    const PlanResult r = plan(in);
+    QCOMPARE(r.status, PlanStatus::InputError);
+    QVERIFY2(r.message.find("T_min") != std::string::npos, r.message.c_str());
+    QVERIFY2(r.message.find("cylinder " + std::to_string(cylinder + 1)) != std::string::npos,
+             r.message.c_str());
+}
+
+void TestPlan::infeasibleFixedReportsSmallestFeasibleTime()
+{
+    PlanInput in = paper::table3Input();
+    in.limits.acceleration = uniform(20.0);
+    const PlanResult r = plan(in);
+    QCOMPARE(r.status, PlanStatus::Infeasible);
+    QVERIFY(!r.violations.empty());
+    QCOMPARE(r.violations.front().quantity, Quantity::Acceleration);
+    QVERIFY2(r.message.find("acceleration") != std::string::npos, r.message.c_str());
+    QVERIFY(std::isfinite(r.minFeasibleTime));
+    QCOMPARE_GT(r.minFeasibleTime, in.policy.totalTime);
+    // ... and at that time the planner does find a plan.
+    in.policy.totalTime = r.minFeasibleTime;
+    const PlanResult again = plan(in);
+    QCOMPARE(again.status, PlanStatus::Ok);
+    QVERIFY(verify(again.spline, in.viaPoints, in.limits, in.boundary).ok);
+}
+
+void TestPlan::inputErrors_data()
+{
+    QTest::addColumn<int>("which");
+    QTest::addColumn<QString>("expected");
+    QTest::addRow("one via point") << 0 << "at least two via points";
+    QTest::addRow("outside stroke") << 1 << "via point 3, cylinder 2: length 820.0 mm";
+    QTest::addRow("stroke min >= max") << 2 << "stroke";
+    QTest::addRow("zero velocity limit") << 3 << "velocity limit of cylinder 4";
+    QTest::addRow("negative acceleration limit") << 4 << "acceleration limit of cylinder 1";
+    QTest::addRow("T <= 0") << 5 << "total time must be a positive";
+    QTest::addRow("both weights zero") << 6 << "both zero";
+    QTest::addRow("dwell under min_speed") << 7 << "via points 2 and 3 are the same";
+    QTest::addRow("NaN length") << 8 << "via point 2";
+    QTest::addRow("start velocity beyond limit") << 9 << "start velocity of cylinder 1";
+    QTest::addRow("infinite T") << 10 << "total time";
+}
+
+void TestPlan::inputErrors()
+{
+    QFETCH(int, which);
+    QFETCH(QString, expected);
+    PlanInput in = paper::table3Input();
+    switch (which) {
+    case 0:
+        in.viaPoints.resize(1);
+        break;
+    case 1:
+        in.viaPoints[2][1] = 820.0;
+        break;
+    case 2:
+        in.limits.strokeMin = 800.0;
+        break;
+    case 3:
+        in.limits.velocity[3] = 0.0;
+        break;
+    case 4:
+        in.limits.acceleration[0] = -1.0;
+        break;
+    case 5:
+        in.policy.totalTime = 0.0;
+        break;
+    case 6:
+        in.policy.kind = PolicyKind::Weighted;
+        in.policy.timeWeight = 0.0;
+        in.policy.jerkWeight = 0.0;
+        break;
+    case 7:
+        in.policy.kind = PolicyKind::MinSpeed;
+        in.viaPoints[2] = in.viaPoints[1];
+        break;
+    case 8:
+        in.viaPoints[1][4] = std::nan("");
+        break;
+    case 9:
+        in.boundary.startVelocity[0] = 150.0;
+        break;
+    case 10:
+        in.policy.totalTime = INFINITY;
+        break;
+    }
+    const PlanResult r = plan(in);
+    QCOMPARE(r.status, PlanStatus::InputError);
+    QVERIFY2(r.message.find(expected.toStdString()) != std::string::npos, r.message.c_str());
+    QVERIFY(r.spline.empty());
+}
+
+void TestPlan::cancelStopsPromptly()
+{
+    PlanInput in;
+    in.viaPoints = testing_support::randomScript(300, 3);
+    in.policy.totalTime = 0.6 * 299;
+    std::atomic<bool> cancel{false};
+    int calls = 0, callsAfterCancel = 0;
+    const PlanResult r = plan(
+        in,
+        [&](const Progress &) {
+            if (cancel)
+                ++callsAfterCancel;
+            if (++calls == 20)
+                cancel = true;
+        },
+        &cancel);
+    QCOMPARE(r.status, PlanStatus::Cancelled);
+    // The flag is read at every evaluation: at most one more evaluation per running stage.
+    QCOMPARE_LE(callsAfterCancel, 2);
+}
+
+void TestPlan::progressIsReported()
+{
+    PlanInput in = paper::table3Input();
+    int calls = 0;
+    bool iterateOk = true;
+    const PlanResult r = plan(in, [&](const Progress &p) {
+        ++calls;
+        iterateOk = iterateOk && p.evaluation == calls && std::isfinite(p.objective) &&
+                    p.worstViolation >= 0.0;
+        if (calls == 3)
+            iterateOk = iterateOk && p.iterate().pieceCount() == 7;
+    });
+    QCOMPARE(r.status, PlanStatus::Ok);
+    QCOMPARE(calls, r.evaluations);
+    QVERIFY(calls > 3);
+    QVERIFY(iterateOk);
+}
+
+void TestPlan::deterministic()
+{
+    PlanInput in;
+    in.viaPoints = testing_support::randomScript(40, 11);
+    in.policy.totalTime = 0.6 * 39;
+    const PlanResult a = plan(in), b = plan(in);
+    QCOMPARE(a.status, b.status);
+    QCOMPARE(a.jerk, b.jerk);
+    QCOMPARE(a.realIntervals, b.realIntervals);
+    QCOMPARE(a.evaluations, b.evaluations);
+}
+
+void TestPlan::windowedWithinOnePercentOfFull_data()
+{
+    QTest::addColumn<int>("policy");
+    QTest::addColumn<int>("knots");
+    QTest::addRow("fixed midpoint") << int(PolicyKind::Fixed) << int(VirtualKnots::Midpoint);
+    QTest::addRow("fixed optimized") << int(PolicyKind::Fixed) << int(VirtualKnots::Optimized);
+    QTest::addRow("weighted midpoint") << int(PolicyKind::Weighted) << int(VirtualKnots::Midpoint);
+    QTest::addRow("min_speed midpoint") << int(PolicyKind::MinSpeed) << int(VirtualKnots::Midpoint);
+}
+
+void TestPlan::windowedWithinOnePercentOfFull()
+{
+    QFETCH(int, policy);
+    QFETCH(int, knots);
+    PlanInput in;
+    in.viaPoints = testing_support::randomScript(100, 2026);
+    in.policy.kind = static_cast<PolicyKind>(policy);
+    in.policy.totalTime = 0.6 * 99;
+    in.virtualKnots = static_cast<VirtualKnots>(knots);
+    in.solver.windowThreshold = 1000; // the full problem
+    const PlanResult full = plan(in);
+    in.solver.windowThreshold = 10; // forced into windows
+    const PlanResult windowed = plan(in);
+    QCOMPARE(full.status, PlanStatus::Ok);
+    QCOMPARE(windowed.status, PlanStatus::Ok);
+    QVERIFY(!full.windowed);
+    QVERIFY(windowed.windowed);
+    const double fullObjective =
+        policy == int(PolicyKind::Weighted)
+            ? in.policy.timeWeight * full.totalTime + in.policy.jerkWeight * full.jerk
+            : full.jerk;
+    const double windowedObjective =
+        policy == int(PolicyKind::Weighted)
+            ? in.policy.timeWeight * windowed.totalTime + in.policy.jerkWeight * windowed.jerk
+            : windowed.jerk;
+    qInfo("full %.6g (%d evaluations), windowed %.6g (%d evaluations): %+.3f %%", fullObjective,
+          full.evaluations, windowedObjective, windowed.evaluations,
+          100.0 * (windowedObjective / fullObjective - 1.0));
+    QCOMPARE_LE(windowedObjective, 1.01 * fullObjective);
+}
+
+void TestPlan::thousandViaPoints()
+{
+    PlanInput in;
+    in.viaPoints = testing_support::randomScript(1000, 1000);
+    in.policy.totalTime = 0.6 * 999;
+    const PlanResult r = plan(in);
+    QCOMPARE(r.status, PlanStatus::Ok);
+    QVERIFY(r.windowed);
+    QCOMPARE_LT(r.jerk, r.baselineJerk);
+    QVERIFY(verify(r.spline, in.viaPoints, in.limits, in.boundary).ok);
+}
+
+QTEST_APPLESS_MAIN(TestPlan)
+#include "tst_plan.moc"
