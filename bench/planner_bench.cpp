@@ -28,7 +28,7 @@ void plan(benchmark::State &state)
     PlanResult r;
     for (auto _ : state) {
         r = bs::planner::plan(in);
-        benchmark::DoNotOptimize(r.jerk);
+        benchmark::DoNotOptimize(r.spline.knots().data());
     }
     if (r.status != PlanStatus::Ok)
         state.SkipWithError(r.message.c_str());

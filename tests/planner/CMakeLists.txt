@@ -2,10 +2,10 @@
 set(planner_test_libs bs::planner Eigen3::Eigen ${BS_NLOPT})
 bs_add_test(tst_kinematics SOURCES tst_kinematics.cpp paper_data.h LIBS ${planner_test_libs})
 bs_add_test(tst_spline SOURCES tst_spline.cpp paper_data.h LIBS ${planner_test_libs})
-bs_add_test(tst_gradient SOURCES tst_gradient.cpp random_script.h LIBS ${planner_test_libs})
+bs_add_test(tst_gradient SOURCES tst_gradient.cpp gradient_check.h random_script.h LIBS ${planner_test_libs})
 bs_add_test(tst_plan SOURCES tst_plan.cpp paper_data.h random_script.h LIBS ${planner_test_libs})
 # Property tests: seeded and sized from the command line (--cases N --seed S).
-bs_add_test(tst_properties SOURCES tst_properties.cpp random_script.h LIBS ${planner_test_libs}
+bs_add_test(tst_properties SOURCES tst_properties.cpp gradient_check.h random_script.h LIBS ${planner_test_libs}
             ARGS --cases 300 --seed 20261213)
 foreach(t tst_gradient tst_plan tst_properties)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

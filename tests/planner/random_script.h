@@ -22,14 +22,27 @@ randomScript(int viaPoints, unsigned seed, double stepMm = 20.0, double stepDeg 
     bs::planner::Pose p;
     std::vector<bs::planner::CylinderValues> out;
     auto step = [&](double &v, double s, double lim) { v = std::clamp(v + s * u(rng), -lim, lim); };
+    auto inStroke = [&](const bs::planner::Pose &q) {
+        const auto l = bs::planner::legLengths(g, q);
+        return std::all_of(l.begin(), l.end(), [](double x) { return x > 505.0 && x < 795.0; });
+    };
     for (int i = 0; i < viaPoints; ++i) {
         out.push_back(bs::planner::legLengths(g, p));
-        step(p.x, stepMm, 50.0);
-        step(p.y, stepMm, 50.0);
-        step(p.z, 0.75 * stepMm, 40.0);
-        step(p.roll, stepDeg * rad, 10.0 * rad);
-        step(p.pitch, stepDeg * rad, 10.0 * rad);
-        step(p.yaw, stepDeg * rad, 10.0 * rad);
+        // A step that would leave the stroke (with 5 mm to spare) is drawn again, smaller.
+        for (int attempt = 0; attempt < 50; ++attempt) {
+            const double shrink = 1.0 / (1.0 + attempt / 10.0);
+            bs::planner::Pose next = p;
+            step(next.x, shrink * stepMm, 50.0);
+            step(next.y, shrink * stepMm, 50.0);
+            step(next.z, shrink * 0.75 * stepMm, 40.0);
+            step(next.roll, shrink * stepDeg * rad, 10.0 * rad);
+            step(next.pitch, shrink * stepDeg * rad, 10.0 * rad);
+            step(next.yaw, shrink * stepDeg * rad, 10.0 * rad);
+            if (inStroke(next)) {
+                p = next;
+                break;
+            }
+        }
     }
     return out;
 }

@@ -1,17 +1,10 @@
-// The analytic gradients of the jerk (eq. (15)) and of the limit constraints (eq. (17)-(19))
-// against central finite differences, through the very evaluation the optimiser uses.
-#include "optimizer.h"
-#include "planner/spline.h"
+// The analytic gradients against central finite differences (see gradient_check.h).
+#include "gradient_check.h"
 #include "random_script.h"
-#include "spline_problem.h"
 
 #include <QTest>
 
-#include <cmath>
-#include <random>
-
-using namespace bs::planner;
-using namespace bs::planner::detail;
+using testing_support::GradientCase;
 
 class TestGradient : public QObject
 {
@@ -26,7 +19,7 @@ void TestGradient::matchesFiniteDifferences_data()
     QTest::addColumn<int>("viaPoints");
     QTest::addColumn<bool>("optimizedKnots");
     QTest::addColumn<bool>("movingEnds");
-    QTest::addColumn<bool>("region"); // a window in the middle instead of the whole spline
+    QTest::addColumn<bool>("region");
     QTest::addColumn<double>("timeWeight");
     for (int m : {2, 3, 6, 30}) {
         QTest::addRow("%d via midpoint", m) << m << false << false << false << 0.0;
@@ -40,122 +33,20 @@ void TestGradient::matchesFiniteDifferences_data()
 void TestGradient::matchesFiniteDifferences()
 {
     QFETCH(int, viaPoints);
+    GradientCase gc;
     QFETCH(bool, optimizedKnots);
     QFETCH(bool, movingEnds);
     QFETCH(bool, region);
     QFETCH(double, timeWeight);
+    gc.optimizedKnots = optimizedKnots;
+    gc.movingEnds = movingEnds;
+    gc.region = region;
+    gc.timeWeight = timeWeight;
     const auto via =
         testing_support::randomScript(viaPoints, 99u + static_cast<unsigned>(viaPoints));
-    Boundary bc;
-    if (movingEnds) {
-        for (int j = 0; j < kCylinders; ++j) {
-            bc.startVelocity[j] = 5.0 * (j - 2);
-            bc.endVelocity[j] = -3.0 * (j - 3);
-            bc.startAcceleration[j] = 20.0 * (j % 3 - 1);
-            bc.endAcceleration[j] = 15.0 * (j % 2);
-        }
-    }
-    SplineSystem system(via, bc);
-    const std::size_t n = system.pieceCount();
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> dur(0.4, 1.6);
-    std::vector<double> real(viaPoints - 1);
-    for (double &r : real)
-        r = dur(rng);
-
-    Subproblem sp;
-    sp.limits.velocity = uniform(60.0); // low limits: many constraints near or past the limit
-    sp.limits.acceleration = uniform(150.0);
-    sp.timeWeight = timeWeight;
-    sp.jerkWeight = 1.0;
-    std::vector<double> x;
-    if (optimizedKnots) {
-        const auto h = midpointKnotIntervals(real);
-        for (std::size_t p = 0; p < n; ++p) {
-            sp.columns.push_back({{p, 1.0}});
-            x.push_back(h[p] * (0.8 + 0.1 * static_cast<double>((p * 7) % 5)));
-        }
-    } else {
-        for (std::size_t k = 0; k < real.size(); ++k) {
-            Direction d;
-            if (real.size() == 1)
-                d = {{0, 1.0 / 3}, {1, 1.0 / 3}, {2, 1.0 / 3}};
-            else if (k == 0)
-                d = {{0, 0.5}, {1, 0.5}};
-            else if (k + 1 == real.size())
-                d = {{n - 2, 0.5}, {n - 1, 0.5}};
-            else
-                d = {{k + 1, 1.0}};
-            sp.columns.push_back(d);
-            x.push_back(real[k]);
-        }
-    }
-    // Every interval gets a value first: pieces no variable touches keep theirs.
-    system.h() = midpointKnotIntervals(real);
-    QVERIFY(system.solveAll());
-    sp.first = 0;
-    sp.last = n;
-    if (region) {
-        // A window: variables 8..15 of the base map, region with a margin of 4 knots.
-        std::vector<Direction> cols(sp.columns.begin() + 8, sp.columns.begin() + 16);
-        std::vector<double> xs(x.begin() + 8, x.begin() + 16);
-        sp.columns = cols;
-        x = xs;
-        std::size_t lo = n, hi = 0;
-        for (const auto &c : sp.columns)
-            for (const auto &[p, w] : c) {
-                lo = std::min(lo, p);
-                hi = std::max(hi, p);
-            }
-        sp.first = lo - 4;
-        sp.last = hi + 1 + 4;
-    }
-    const auto constraints = limitConstraints(sp.first, sp.last, n);
-    Evaluation at, plus, minus;
-    SplineSystem::Sensitivity sens;
-    QVERIFY(evaluate(system, sp, constraints, x.data(), true, at, sens));
-    const std::size_t nv = x.size();
     int checked = 0;
-    for (std::size_t v = 0; v < nv; ++v) {
-        const double step = 1e-6 * x[v];
-        std::vector<double> xp = x, xm = x;
-        xp[v] += step;
-        xm[v] -= step;
-        QVERIFY(evaluate(system, sp, constraints, xp.data(), false, plus, sens));
-        QVERIFY(evaluate(system, sp, constraints, xm.data(), false, minus, sens));
-        const double fd = (plus.objective - minus.objective) / (2.0 * step);
-        // Central differences with a relative step of 1e-6: truncation ~1e-12 relative,
-        // cancellation ~1e-16/1e-6 = 1e-10 relative to the objective; 1e-6 is a wide margin.
-        const double scale = std::abs(at.objective) / x[v] + std::abs(at.gradient[v]);
-        QVERIFY2(std::abs(fd - at.gradient[v]) <= 1e-6 * scale,
-                 qPrintable(QString("d objective / d x%1: analytic %2, finite differences %3")
-                                .arg(v)
-                                .arg(at.gradient[v], 0, 'g', 12)
-                                .arg(fd, 0, 'g', 12)));
-        for (std::size_t c = 0; c < constraints.size(); ++c) {
-            // The velocity constraint is a max over branches (ends, extremum): skip the rare
-            // point where the step crosses a switch of branch.
-            const double g0 = at.values[c];
-            const double fdg = (plus.values[c] - minus.values[c]) / (2.0 * step);
-            const double linear = plus.values[c] - g0 - (g0 - minus.values[c]);
-            if (std::abs(linear) > 1e-6 * (1.0 + std::abs(g0)))
-                continue;
-            const double ag = at.jacobian[c * nv + v];
-            QVERIFY2(std::abs(fdg - ag) <= 1e-5 * (std::abs(ag) + (1.0 + std::abs(g0)) / x[v]),
-                     qPrintable(QString("constraint %1 (%2, cylinder %3, index %4) / x%5: "
-                                        "analytic %6, finite differences %7")
-                                    .arg(c)
-                                    .arg(constraints[c].kind == LimitConstraint::Velocity
-                                             ? "velocity"
-                                             : "acceleration")
-                                    .arg(constraints[c].cylinder + 1)
-                                    .arg(constraints[c].index)
-                                    .arg(v)
-                                    .arg(ag, 0, 'g', 12)
-                                    .arg(fdg, 0, 'g', 12)));
-            ++checked;
-        }
-    }
+    const QString error = testing_support::checkGradients(via, gc, &checked);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
     QVERIFY(checked > 0);
 }
 

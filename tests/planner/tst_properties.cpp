@@ -1,5 +1,6 @@
 // Seeded property tests on random via-point sets. Size and seed come from the command line:
 //   tst_properties --cases 500 --seed 7 [Qt Test options]
+#include "gradient_check.h"
 #include "planner/plan.h"
 #include "planner/verify.h"
 #include "random_script.h"
@@ -22,6 +23,7 @@ class TestProperties : public QObject
     Q_OBJECT
 private slots:
     void feasiblePlansKeepEveryLimitWhenSampledDensely();
+    void gradientsMatchFiniteDifferences();
 };
 
 //! Samples the plan densely, independently of verify(): positions, velocities and accelerations
@@ -112,6 +114,31 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
     qInfo("%d cases, %d feasible, %d compared with a feasible baseline", g_cases, feasible,
           comparedToBaseline);
     QVERIFY(feasible > g_cases / 2);
+}
+
+void TestProperties::gradientsMatchFiniteDifferences()
+{
+    std::mt19937 rng(g_seed + 1);
+    std::uniform_int_distribution<int> count(2, 40);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int cases = std::max(g_cases / 5, 1);
+    for (int c = 0; c < cases; ++c) {
+        const int m = count(rng);
+        testing_support::GradientCase gc;
+        gc.optimizedKnots = unit(rng) < 0.5;
+        gc.movingEnds = unit(rng) < 0.5;
+        gc.region = m >= 22 && unit(rng) < 0.5;
+        gc.timeWeight = unit(rng) < 0.3 ? 3.0 * unit(rng) : 0.0;
+        gc.seed = static_cast<unsigned>(rng());
+        const auto via =
+            testing_support::randomScript(m, static_cast<unsigned>(rng()), 5.0 + 25.0 * unit(rng));
+        const QString error = testing_support::checkGradients(via, gc);
+        QVERIFY2(error.isEmpty(), qPrintable(QString("case %1 (seed %2), %3 via points: %4")
+                                                 .arg(c)
+                                                 .arg(g_seed)
+                                                 .arg(m)
+                                                 .arg(error)));
+    }
 }
 
 int main(int argc, char **argv)
