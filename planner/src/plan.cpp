@@ -268,7 +268,18 @@ public:
         Candidate c;
         c.h = h;
         c.algorithm = std::move(algorithm);
-        if (auto spline = buildSpline(m_in.viaPoints, h, m_in.boundary)) {
+        c.verification.worstExcess = std::numeric_limits<double>::infinity();
+        if (kind == PolicyKind::Fixed || kind == PolicyKind::Equal) {
+            // The total time is part of the policy (eq. (22)): a solver's answer within its
+            // tolerance (1e-8) is scaled onto T exactly, anything further off is no candidate.
+            const double total = std::accumulate(h.begin(), h.end(), 0.0);
+            const double ratio = m_in.policy.totalTime / total;
+            if (!(std::abs(ratio - 1.0) <= 1e-6))
+                return c;
+            for (double &x : c.h)
+                x *= ratio;
+        }
+        if (auto spline = buildSpline(m_in.viaPoints, c.h, m_in.boundary)) {
             c.spline = std::move(*spline);
             c.verification = verify(c.spline, m_in.viaPoints, m_in.limits, m_in.boundary);
             c.objective = weightOfTime(kind) * c.spline.totalTime() +
@@ -279,13 +290,16 @@ public:
 
     static bool better(const Candidate &a, const std::optional<Candidate> &b)
     {
-        if (!b)
+        if (a.spline.empty())
+            return false;
+        if (!b || b->spline.empty())
             return true;
         if (a.verification.ok != b->verification.ok)
             return a.verification.ok;
         if (a.verification.ok)
             return a.objective < b->objective;
-        return a.verification.violations.size() < b->verification.violations.size();
+        // Neither keeps the limits: prefer the one that breaks them least.
+        return a.verification.worstExcess < b->verification.worstExcess;
     }
 
     //! Equal real intervals summing to T: the paper's ordinary cubic spline.

@@ -83,12 +83,17 @@ Verification verify(const JointSpline &spline, const std::vector<CylinderValues>
             auto vel = [&](double s) { return (3.0 * a * s + 2.0 * b) * s + c; };
             auto acc = [&](double s) { return 6.0 * a * s + 2.0 * b; };
             // Position extremes: roots of the velocity 3a s^2 + 2b s + c.
+            // A knot is the end of one piece and the start of the next: it is reported once,
+            // as the start, except at the very end of the motion.
+            const bool lastPiece = i + 1 == n;
+            auto reportHere = [&](double s) { return s < h || lastPiece; };
             criticalPoints(3.0 * a, 2.0 * b, c, h, crit);
             for (double s : crit) {
                 const double p = pos(s);
                 pmin = std::min(pmin, p);
                 pmax = std::max(pmax, p);
-                if (p < limits.strokeMin - posTol || p > limits.strokeMax + posTol) {
+                if (reportHere(s) &&
+                    (p < limits.strokeMin - posTol || p > limits.strokeMax + posTol)) {
                     const double lim = p < limits.strokeMin ? limits.strokeMin : limits.strokeMax;
                     report(j, knots[i] + s, Quantity::Position, p, lim,
                            std::abs(p - lim) / (limits.strokeMax - limits.strokeMin));
@@ -99,14 +104,14 @@ Verification verify(const JointSpline &spline, const std::vector<CylinderValues>
             for (double s : crit) {
                 const double vel_s = vel(s);
                 vmax = std::max(vmax, std::abs(vel_s));
-                if (const double e = excess(vel_s, vc); e > 0.0)
+                if (const double e = excess(vel_s, vc); e > 0.0 && reportHere(s))
                     report(j, knots[i] + s, Quantity::Velocity, vel_s, vc, e);
             }
             // Acceleration is linear on a piece: its ends bound it (eq. (19)).
             for (double s : {0.0, h}) {
                 const double acc_s = acc(s);
                 amax = std::max(amax, std::abs(acc_s));
-                if (const double e = excess(acc_s, ac); e > 0.0)
+                if (const double e = excess(acc_s, ac); e > 0.0 && reportHere(s))
                     report(j, knots[i] + s, Quantity::Acceleration, acc_s, ac, e);
             }
             // C0, C1, C2 at the join with the next piece.
@@ -157,6 +162,7 @@ Verification verify(const JointSpline &spline, const std::vector<CylinderValues>
                      [](const Found &x, const Found &y) { return x.relative > y.relative; });
     for (const auto &f : found)
         v.violations.push_back(f.violation);
+    v.worstExcess = found.empty() ? 0.0 : found.front().relative;
     v.ok = v.violations.empty();
     return v;
 }

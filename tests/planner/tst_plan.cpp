@@ -45,7 +45,7 @@ void TestPlan::paperComparison()
     in.virtualKnots = static_cast<VirtualKnots>(knots);
     const PlanResult r = plan(in);
     QCOMPARE(r.status, PlanStatus::Ok);
-    QCOMPARE_LE(std::abs(r.totalTime - paper::kTotalTime), 1e-6);
+    QCOMPARE_LE(std::abs(r.totalTime - paper::kTotalTime), 1e-12);
     // The baseline is the paper's ordinary spline: within 1 % of its 7.52e5.
     QCOMPARE_LE(std::abs(r.baselineJerk - paper::kReportedJerkOrdinary) /
                     paper::kReportedJerkOrdinary,
@@ -136,6 +136,8 @@ void TestPlan::infeasibleFixedReportsSmallestFeasibleTime()
     in.limits.acceleration = uniform(20.0);
     const PlanResult r = plan(in);
     QCOMPARE(r.status, PlanStatus::Infeasible);
+    // Even the infeasible plan keeps the policy's total time (eq. (22)).
+    QCOMPARE_LE(std::abs(r.totalTime - in.policy.totalTime), 1e-9);
     QVERIFY(!r.violations.empty());
     QCOMPARE(r.violations.front().quantity, Quantity::Acceleration);
     QVERIFY2(r.message.find("acceleration") != std::string::npos, r.message.c_str());

@@ -22,6 +22,7 @@ private slots:
     void paperBaselineJerk();
     void intervalHelpers();
     void rejectsBadIntervals();
+    void verifyReportsEachViolationOnce();
 };
 
 //! An independent formulation: the 4n cubic coefficients solved densely from the conditions
@@ -256,6 +257,31 @@ void TestSpline::rejectsBadIntervals()
     QVERIFY(!buildSpline(paper::kTable3, h, Boundary{}));
     h[3] = std::nan("");
     QVERIFY(!buildSpline(paper::kTable3, h, Boundary{}));
+}
+
+void TestSpline::verifyReportsEachViolationOnce()
+{
+    const auto spline =
+        buildSpline(paper::kTable3, midpointKnotIntervals(std::vector<double>(5, 1.6)), Boundary{});
+    QVERIFY(spline);
+    Limits tight;
+    tight.velocity = uniform(40.0);
+    tight.acceleration = uniform(60.0);
+    const auto v = verify(*spline, paper::kTable3, tight, Boundary{});
+    QVERIFY(!v.ok);
+    QCOMPARE_GT(v.worstExcess, 0.0);
+    for (std::size_t a = 0; a < v.violations.size(); ++a)
+        for (std::size_t b = a + 1; b < v.violations.size(); ++b) {
+            const auto &x = v.violations[a], &y = v.violations[b];
+            QVERIFY2(
+                !(x.cylinder == y.cylinder && x.quantity == y.quantity &&
+                  std::abs(x.time - y.time) < 1e-12),
+                qPrintable(
+                    QString("cylinder %1 at %2 s listed twice").arg(x.cylinder + 1).arg(x.time)));
+        }
+    // Sorted by relative excess (counted beyond the rounding allowance): the first is the worst.
+    const auto &w = v.violations.front();
+    QCOMPARE_LE(std::abs(std::abs(w.value) / w.limit - 1.0 - kVerifyRelTol - v.worstExcess), 1e-12);
 }
 
 QTEST_APPLESS_MAIN(TestSpline)

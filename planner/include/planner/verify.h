@@ -18,6 +18,7 @@ struct Verification
 {
     bool ok = false;
     std::vector<Violation> violations; //!< every violation found, worst relative excess first
+    double worstExcess = 0.0;          //!< largest relative excess over a limit (0 when ok)
     CylinderValues maxVelocity{};      //!< [mm/s]
     CylinderValues maxAcceleration{};  //!< [mm/s^2]
     CylinderValues minPosition{};      //!< [mm]
