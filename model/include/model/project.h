@@ -5,6 +5,7 @@
 #include "planner/kinematics.h"
 #include "planner/types.h"
 
+#include <QJsonObject>
 #include <QString>
 #include <QStringList>
 
@@ -38,7 +39,12 @@ struct Project
     planner::Boundary boundary;   //!< [mm/s], [mm/s^2]
     planner::TimePolicy policy;   //!< total time [s], weights
     planner::VirtualKnots virtualKnots = planner::VirtualKnots::Midpoint;
+    //! Top-level keys this version does not know (e.g. a later "scene"), kept for the next save.
+    QJsonObject extra;
 };
+
+//! The project file format this build reads and writes ("format": "balance-studio-project").
+inline constexpr int kProjectFormatVersion = 1;
 
 //! A named platform preset, read from the Qt resources (":/presets/<name>.json").
 QStringList presetNames();

@@ -1,0 +1,144 @@
+// The project document's public functions: presets from the Qt resources, loading, and the
+// conversion to the planner's input. Reading is in project_reader.cpp, writing in
+// project_writer.cpp; docs/project-format.md describes the format: keep them in step.
+#include "model/project.h"
+
+#include "planner/plan.h"
+#include "project_reader.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QtMath>
+
+#include <cmath>
+
+namespace bs {
+
+namespace {
+
+//! A length outside the stroke with 1 decimal, or more where 1 would round it onto the stroke
+//! ("500.0 mm is outside the stroke 500-800 mm" would read as a contradiction).
+QString lengthOutside(double length, const planner::Limits &limits)
+{
+    if (!std::isfinite(length))
+        return detail::formatNumber(length);
+    for (int decimals = 1; decimals < 6; ++decimals) {
+        const QString text = QString::number(length, 'f', decimals);
+        const double shown = text.toDouble();
+        if (shown < limits.strokeMin || shown > limits.strokeMax)
+            return text;
+    }
+    return detail::formatNumber(length);
+}
+
+QString presetPath(const QString &name)
+{
+    return QStringLiteral(":/presets/%1.json").arg(name);
+}
+
+} // namespace
+
+QStringList presetNames()
+{
+    QStringList names;
+    const QStringList files = QDir(QStringLiteral(":/presets"))
+                                  .entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+    for (const QString &file : files)
+        names << file.chopped(5); // ".json"
+    return names;
+}
+
+std::optional<PlatformSpec> loadPreset(const QString &name, QString *error)
+{
+    const QStringList known = presetNames();
+    if (!known.contains(name)) {
+        if (error) {
+            *error = QCoreApplication::translate("bs::Project",
+                                                 "unknown preset \"%1\"; known presets: %2")
+                         .arg(name, known.join(QStringLiteral(", ")));
+        }
+        return std::nullopt;
+    }
+    const QString path = presetPath(name);
+    const auto data = detail::readFile(path, error);
+    if (!data)
+        return std::nullopt;
+    auto spec = detail::readPreset(*data, path, error);
+    if (spec)
+        spec->preset = name;
+    return spec;
+}
+
+std::optional<Project> parseProject(const QByteArray &json, const QString &source, QString *error)
+{
+    return detail::readProject(json, source, error);
+}
+
+std::optional<Project> loadProject(const QString &path, QString *error)
+{
+    const auto data = detail::readFile(path, error);
+    if (!data)
+        return std::nullopt;
+    return parseProject(*data, path, error);
+}
+
+std::optional<planner::PlanInput> toPlanInput(const Project &project, const QString &source,
+                                              QString *error)
+{
+    auto failed = [&](const QString &message) -> std::optional<planner::PlanInput> {
+        if (error)
+            *error = QCoreApplication::translate("bs::Project", "%1: %2").arg(source, message);
+        return std::nullopt;
+    };
+    const planner::Geometry &geometry = project.platform.geometry;
+    const planner::Limits &limits = project.platform.limits;
+    if (project.space == ViaPointSpace::Workspace) {
+        const std::string problem = geometry.validate();
+        if (!problem.empty())
+            return failed(QStringLiteral("platform: ") + QString::fromStdString(problem));
+    }
+
+    planner::PlanInput input;
+    input.limits = limits;
+    input.boundary = project.boundary;
+    input.policy = project.policy;
+    input.virtualKnots = project.virtualKnots;
+    input.viaPoints.reserve(project.viaPoints.size());
+    for (std::size_t i = 0; i < project.viaPoints.size(); ++i) {
+        const Row &row = project.viaPoints[i];
+        planner::CylinderValues lengths = row;
+        if (project.space == ViaPointSpace::Workspace) {
+            const planner::Pose pose{row[0],
+                                     row[1],
+                                     row[2],
+                                     qDegreesToRadians(row[3]),
+                                     qDegreesToRadians(row[4]),
+                                     qDegreesToRadians(row[5])};
+            lengths = planner::legLengths(geometry, pose);
+        }
+        for (int j = 0; j < planner::kCylinders; ++j) {
+            const double length = lengths[j];
+            if (!(length >= limits.strokeMin && length <= limits.strokeMax)) {
+                return failed(QCoreApplication::translate(
+                                  "bs::Project",
+                                  "via point %1, cylinder %2: length %3 mm is outside the stroke "
+                                  "%4-%5 mm")
+                                  .arg(i + 1)
+                                  .arg(j + 1)
+                                  .arg(lengthOutside(length, limits))
+                                  .arg(detail::formatNumber(limits.strokeMin),
+                                       detail::formatNumber(limits.strokeMax)));
+            }
+        }
+        input.viaPoints.push_back(lengths);
+    }
+
+    // The planner's own checks (T < T_min, a dwell under min_speed, ...) surface here too, so that
+    // every input error is found before planning starts.
+    const std::string problem = planner::validateInput(input);
+    if (!problem.empty())
+        return failed(QString::fromStdString(problem));
+    return input;
+}
+
+} // namespace bs

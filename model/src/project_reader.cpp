@@ -1,0 +1,842 @@
+// Reading project and preset files into values. Every error is one line naming the source, the
+// field and the value: "<source>: <field>: <what is wrong>, got <value>" (docs/project-format.md).
+#include "project_reader.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonParseError>
+
+#include <cmath>
+#include <initializer_list>
+#include <utility>
+
+namespace bs::detail {
+
+namespace {
+
+constexpr const char *kPresetFormat = "balance-studio-preset";
+constexpr int kPresetFormatVersion = 1;
+constexpr qint64 kMaxFileBytes = qint64(64) * 1024 * 1024;
+
+// "Absurd" bounds (docs/project-format.md): far beyond any platform, small enough that the
+// planner's arithmetic stays well inside double precision.
+constexpr double kMaxCoordinateMm = 1e5; //!< hinge points, translations, radii, home height
+constexpr double kMaxAngleDeg = 180.0;   //!< roll, pitch, yaw
+constexpr double kMaxLengthMm = 1e6;     //!< cylinder lengths and strokes
+constexpr double kMaxRate = 1e6;         //!< limits and boundary values [mm/s], [mm/s^2]
+constexpr double kMaxTimeS = 1e5;        //!< total time
+constexpr double kMaxWeight = 1e6;       //!< time and jerk weights
+
+const char *const kPoseNames[planner::kCylinders] = {"x", "y", "z", "roll", "pitch", "yaw"};
+
+//! What a number must satisfy; the message says which bound it breaks.
+struct Rule
+{
+    enum Kind
+    {
+        Symmetric,   //!< -max <= v <= max
+        Positive,    //!< 0 < v <= max
+        NonNegative, //!< 0 <= v <= max
+        HalfOpen,    //!< 0 <= v < max
+    };
+    Kind kind;
+    double max;
+    const char *unit; //!< a unit symbol, not translated ("" for none)
+};
+
+constexpr Rule kCoordinate{Rule::Symmetric, kMaxCoordinateMm, "mm"};
+constexpr Rule kAngle{Rule::Symmetric, kMaxAngleDeg, "deg"};
+constexpr Rule kDistance{Rule::Positive, kMaxCoordinateMm, "mm"};
+constexpr Rule kLength{Rule::Positive, kMaxLengthMm, "mm"};
+constexpr Rule kHalfSpacing{Rule::HalfOpen, 60.0, "deg"};
+constexpr Rule kSpeedLimit{Rule::Positive, kMaxRate, "mm/s"};
+constexpr Rule kAccelerationLimit{Rule::Positive, kMaxRate, "mm/s^2"};
+constexpr Rule kBoundarySpeed{Rule::Symmetric, kMaxRate, "mm/s"};
+constexpr Rule kBoundaryAcceleration{Rule::Symmetric, kMaxRate, "mm/s^2"};
+constexpr Rule kTime{Rule::Positive, kMaxTimeS, "s"};
+constexpr Rule kWeight{Rule::NonNegative, kMaxWeight, ""};
+
+//! Text from the file, made safe for a one-line message: control characters become escapes.
+QString oneLine(const QString &text)
+{
+    QString out;
+    out.reserve(text.size());
+    for (const QChar c : text) {
+        if (c.unicode() < 0x20 || c.unicode() == 0x7f || c == QChar::LineSeparator ||
+            c == QChar::ParagraphSeparator)
+            out += QStringLiteral("\\u%1").arg(c.unicode(), 4, 16, QLatin1Char('0'));
+        else
+            out += c;
+    }
+    return out;
+}
+
+QString withUnit(double value, const char *unit)
+{
+    return *unit ? QStringLiteral("%1 %2").arg(formatNumber(value), QLatin1String(unit))
+                 : formatNumber(value);
+}
+
+//! A JSON value as the user wrote it, shortened: for the "got ..." part of a message.
+QString describe(const QJsonValue &value)
+{
+    constexpr qsizetype kMaxChars = 60;
+    QString text;
+    switch (value.type()) {
+    case QJsonValue::Undefined:
+        return QCoreApplication::translate("bs::Project", "nothing");
+    case QJsonValue::Null:
+        return QStringLiteral("null");
+    case QJsonValue::Bool:
+        return value.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+    case QJsonValue::Double:
+        return formatNumber(value.toDouble());
+    case QJsonValue::String:
+        text = QLatin1Char('"') + oneLine(value.toString()) + QLatin1Char('"');
+        break;
+    case QJsonValue::Array:
+        text = QString::fromUtf8(QJsonDocument(value.toArray()).toJson(QJsonDocument::Compact));
+        break;
+    case QJsonValue::Object:
+        text = QString::fromUtf8(QJsonDocument(value.toObject()).toJson(QJsonDocument::Compact));
+        break;
+    }
+    if (text.size() > kMaxChars)
+        text = text.left(kMaxChars - 3) + QStringLiteral("...");
+    return text;
+}
+
+QString join(std::initializer_list<const char *> names)
+{
+    QStringList list;
+    for (const char *n : names)
+        list << QLatin1String(n);
+    return list.join(QStringLiteral(", "));
+}
+
+QString cylinderField(const QString &field, int index)
+{
+    return QCoreApplication::translate("bs::Project", "%1, cylinder %2").arg(field).arg(index + 1);
+}
+
+QString viaPointField(int index)
+{
+    return QCoreApplication::translate("bs::Project", "via point %1").arg(index + 1);
+}
+
+//! Reads one JSON document into values, stopping at the first error. Every message is one line:
+//! "<source>: <field>: <what is wrong>, got <value>".
+class ProjectReader
+{
+public:
+    explicit ProjectReader(QString source)
+        : m_source(std::move(source))
+    {}
+
+    const QString &error() const { return m_error; }
+
+    bool fail(const QString &field, const QString &what)
+    {
+        m_error =
+            QCoreApplication::translate("bs::Project", "%1: %2: %3").arg(m_source, field, what);
+        return false;
+    }
+    bool fail(const QString &field, const QString &what, const QString &got)
+    {
+        m_error = QCoreApplication::translate("bs::Project", "%1: %2: %3, got %4")
+                      .arg(m_source, field, what, got);
+        return false;
+    }
+    bool fail(const QString &field, const QString &what, const QJsonValue &got)
+    {
+        return fail(field, what, describe(got));
+    }
+    bool missing(const QString &field)
+    {
+        return fail(field, QCoreApplication::translate("bs::Project", "a required key is missing"));
+    }
+
+    //! Rejects keys outside `known`: in a nested object a typo must not silently drop a limit.
+    bool onlyKnownKeys(const QJsonObject &object, const QString &path,
+                       std::initializer_list<const char *> known)
+    {
+        for (auto it = object.begin(); it != object.end(); ++it) {
+            bool found = false;
+            for (const char *k : known)
+                found = found || it.key() == QLatin1String(k);
+            if (!found) {
+                return fail(
+                    path + QLatin1Char('.') + oneLine(it.key()),
+                    QCoreApplication::translate("bs::Project", "unknown key; known keys here: %1")
+                        .arg(join(known)));
+            }
+        }
+        return true;
+    }
+
+    bool readObject(const QJsonValue &value, const QString &field, QJsonObject &out)
+    {
+        if (!value.isObject()) {
+            return fail(field, QCoreApplication::translate("bs::Project", "must be an object"),
+                        value);
+        }
+        out = value.toObject();
+        return true;
+    }
+
+    bool readString(const QJsonValue &value, const QString &field, QString &out)
+    {
+        if (!value.isString()) {
+            return fail(field, QCoreApplication::translate("bs::Project", "must be a string"),
+                        value);
+        }
+        out = value.toString();
+        return true;
+    }
+
+    bool readNumber(const QJsonValue &value, const QString &field, const Rule &rule, double &out)
+    {
+        if (!value.isDouble()) {
+            return fail(field, QCoreApplication::translate("bs::Project", "must be a number"),
+                        value);
+        }
+        const double v = value.toDouble();
+        if (!std::isfinite(v)) {
+            return fail(field,
+                        QCoreApplication::translate("bs::Project", "must be a finite number"),
+                        value);
+        }
+        switch (rule.kind) {
+        case Rule::Symmetric:
+            if (std::abs(v) > rule.max) {
+                return fail(field,
+                            QCoreApplication::translate("bs::Project", "must be within \u00b1%1")
+                                .arg(withUnit(rule.max, rule.unit)),
+                            value);
+            }
+            break;
+        case Rule::Positive:
+            if (v <= 0.0) {
+                return fail(field, QCoreApplication::translate("bs::Project", "must be positive"),
+                            value);
+            }
+            break;
+        case Rule::NonNegative:
+        case Rule::HalfOpen:
+            if (v < 0.0) {
+                return fail(field,
+                            QCoreApplication::translate("bs::Project", "must not be negative"),
+                            value);
+            }
+            break;
+        }
+        if (rule.kind == Rule::HalfOpen && v >= rule.max) {
+            return fail(field,
+                        QCoreApplication::translate("bs::Project", "must be below %1")
+                            .arg(withUnit(rule.max, rule.unit)),
+                        value);
+        }
+        if (rule.kind != Rule::Symmetric && v > rule.max) {
+            return fail(field,
+                        QCoreApplication::translate("bs::Project", "must be at most %1")
+                            .arg(withUnit(rule.max, rule.unit)),
+                        value);
+        }
+        out = v;
+        return true;
+    }
+
+    //! A number for all six cylinders, or a list of six numbers (cylinder 1 first).
+    bool readPerCylinder(const QJsonValue &value, const QString &field, const Rule &rule,
+                         planner::CylinderValues &out)
+    {
+        if (value.isDouble()) {
+            double v = 0.0;
+            if (!readNumber(value, field, rule, v))
+                return false;
+            out = planner::uniform(v);
+            return true;
+        }
+        const QJsonArray array = value.toArray();
+        if (!value.isArray() || array.size() != planner::kCylinders) {
+            return fail(field,
+                        QCoreApplication::translate(
+                            "bs::Project", "must be a number or a list of 6 numbers (one per "
+                                           "cylinder)"),
+                        value);
+        }
+        planner::CylinderValues values{};
+        for (int j = 0; j < planner::kCylinders; ++j) {
+            if (!readNumber(array[j], cylinderField(field, j), rule, values[j]))
+                return false;
+        }
+        out = values;
+        return true;
+    }
+
+    //! Six hinge points [x, y, z], cylinder 1 first.
+    bool readJoints(const QJsonValue &value, const QString &field,
+                    std::array<Eigen::Vector3d, planner::kCylinders> &out)
+    {
+        const QJsonArray rows = value.toArray();
+        if (!value.isArray() || rows.size() != planner::kCylinders) {
+            return fail(field,
+                        QCoreApplication::translate("bs::Project",
+                                                    "must be a list of 6 points [x, y, z] (one per "
+                                                    "cylinder)"),
+                        value);
+        }
+        for (int j = 0; j < planner::kCylinders; ++j) {
+            const QString rowField = cylinderField(field, j);
+            const QJsonArray row = rows[j].toArray();
+            if (!rows[j].isArray() || row.size() != 3) {
+                return fail(rowField,
+                            QCoreApplication::translate("bs::Project",
+                                                        "must be a list of 3 numbers [x, y, z]"),
+                            rows[j]);
+            }
+            for (int k = 0; k < 3; ++k) {
+                const QString elementField =
+                    QStringLiteral("%1, %2").arg(rowField, QLatin1String(kPoseNames[k]));
+                if (!readNumber(row[k], elementField, kCoordinate, out[j][k]))
+                    return false;
+            }
+        }
+        return true;
+    }
+
+    bool readStroke(const QJsonValue &value, const QString &field, planner::Limits &limits)
+    {
+        const QJsonArray pair = value.toArray();
+        if (!value.isArray() || pair.size() != 2) {
+            return fail(field,
+                        QCoreApplication::translate("bs::Project",
+                                                    "must be a list of 2 numbers [min, max]"),
+                        value);
+        }
+        double low = 0.0;
+        double high = 0.0;
+        if (!readNumber(pair[0], field + QStringLiteral(", min"), kLength, low) ||
+            !readNumber(pair[1], field + QStringLiteral(", max"), kLength, high))
+            return false;
+        if (low >= high) {
+            return fail(
+                field,
+                QCoreApplication::translate("bs::Project", "the minimum must be below the maximum"),
+                value);
+        }
+        limits.strokeMin = low;
+        limits.strokeMax = high;
+        return true;
+    }
+
+    //! A platform object. With a preset (`allowPreset`) every key overrides the preset's value;
+    //! without one the geometry, home height, stroke and the velocity and acceleration limits are
+    //! required.
+    bool readPlatform(const QJsonValue &value, const QString &path, bool allowPreset,
+                      PlatformSpec &out)
+    {
+        QJsonObject object;
+        if (!value.isObject()) {
+            return fail(path,
+                        QCoreApplication::translate(
+                            "bs::Project", "must be an object such as {\"preset\": \"g-balance\"}"),
+                        value);
+        }
+        object = value.toObject();
+        if (!onlyKnownKeys(object, path,
+                           {"preset", "semi_regular", "base_joints_mm", "platform_joints_mm",
+                            "home_height_mm", "stroke_mm", "velocity_limit_mm_s",
+                            "acceleration_limit_mm_s2", "min_speed_mm_s"}))
+            return false;
+        auto field = [&path](const char *key) {
+            return path + QLatin1Char('.') + QLatin1String(key);
+        };
+
+        PlatformSpec spec;
+        const bool fromPreset = object.contains(QLatin1String("preset"));
+        if (fromPreset) {
+            if (!allowPreset) {
+                return fail(field("preset"),
+                            QCoreApplication::translate("bs::Project",
+                                                        "a preset cannot name another preset"),
+                            object.value(QLatin1String("preset")));
+            }
+            QString name;
+            if (!readString(object.value(QLatin1String("preset")), field("preset"), name))
+                return false;
+            const QStringList known = presetNames();
+            if (!known.contains(name)) {
+                return fail(
+                    field("preset"),
+                    QCoreApplication::translate("bs::Project", "unknown preset; known presets: %1")
+                        .arg(known.join(QStringLiteral(", "))),
+                    object.value(QLatin1String("preset")));
+            }
+            QString presetError;
+            const auto preset = loadPreset(name, &presetError);
+            if (!preset)
+                return fail(field("preset"), presetError);
+            spec = *preset;
+        }
+
+        const bool hasSemiRegular = object.contains(QLatin1String("semi_regular"));
+        if (hasSemiRegular && (object.contains(QLatin1String("base_joints_mm")) ||
+                               object.contains(QLatin1String("platform_joints_mm")))) {
+            return fail(field("semi_regular"),
+                        QCoreApplication::translate("bs::Project",
+                                                    "give either semi_regular or base_joints_mm "
+                                                    "and platform_joints_mm, not both"));
+        }
+        if (!fromPreset) {
+            const char *required[] = {"home_height_mm", "stroke_mm", "velocity_limit_mm_s",
+                                      "acceleration_limit_mm_s2"};
+            if (!hasSemiRegular) {
+                for (const char *key : {"base_joints_mm", "platform_joints_mm"}) {
+                    if (!object.contains(QLatin1String(key)))
+                        return missing(field(key));
+                }
+            }
+            for (const char *key : required) {
+                if (!object.contains(QLatin1String(key)))
+                    return missing(field(key));
+            }
+        }
+
+        auto has = [&object](const char *key) { return object.contains(QLatin1String(key)); };
+        auto at = [&object](const char *key) { return object.value(QLatin1String(key)); };
+        planner::Geometry &g = spec.geometry;
+        if (has("home_height_mm") &&
+            !readNumber(at("home_height_mm"), field("home_height_mm"), kDistance, g.homeHeight))
+            return false;
+        if (hasSemiRegular && !readSemiRegular(at("semi_regular"), field("semi_regular"), g))
+            return false;
+        if (has("base_joints_mm") &&
+            !readJoints(at("base_joints_mm"), field("base_joints_mm"), g.baseJoints))
+            return false;
+        if (has("platform_joints_mm") &&
+            !readJoints(at("platform_joints_mm"), field("platform_joints_mm"), g.platformJoints))
+            return false;
+        planner::Limits &limits = spec.limits;
+        if (has("stroke_mm") && !readStroke(at("stroke_mm"), field("stroke_mm"), limits))
+            return false;
+        if (has("velocity_limit_mm_s") &&
+            !readPerCylinder(at("velocity_limit_mm_s"), field("velocity_limit_mm_s"), kSpeedLimit,
+                             limits.velocity))
+            return false;
+        if (has("acceleration_limit_mm_s2") &&
+            !readPerCylinder(at("acceleration_limit_mm_s2"), field("acceleration_limit_mm_s2"),
+                             kAccelerationLimit, limits.acceleration))
+            return false;
+        if (has("min_speed_mm_s") && !readPerCylinder(at("min_speed_mm_s"), field("min_speed_mm_s"),
+                                                      kSpeedLimit, limits.minSpeed))
+            return false;
+
+        const std::string problem = g.validate();
+        if (!problem.empty())
+            return fail(path, QString::fromStdString(problem));
+        out = spec;
+        return true;
+    }
+
+    bool readSemiRegular(const QJsonValue &value, const QString &path, planner::Geometry &geometry)
+    {
+        QJsonObject object;
+        if (!readObject(value, path, object))
+            return false;
+        if (!onlyKnownKeys(object, path,
+                           {"base_radius_mm", "platform_radius_mm", "base_half_spacing_deg",
+                            "platform_half_spacing_deg"}))
+            return false;
+        double base = 0.0, platform = 0.0, baseSpacing = 0.0, platformSpacing = 0.0;
+        const std::pair<const char *, std::pair<const Rule *, double *>> keys[] = {
+            {"base_radius_mm", {&kDistance, &base}},
+            {"platform_radius_mm", {&kDistance, &platform}},
+            {"base_half_spacing_deg", {&kHalfSpacing, &baseSpacing}},
+            {"platform_half_spacing_deg", {&kHalfSpacing, &platformSpacing}},
+        };
+        for (const auto &[key, target] : keys) {
+            const QString field = path + QLatin1Char('.') + QLatin1String(key);
+            if (!object.contains(QLatin1String(key)))
+                return missing(field);
+            if (!readNumber(object.value(QLatin1String(key)), field, *target.first, *target.second))
+                return false;
+        }
+        const double home = geometry.homeHeight;
+        geometry =
+            planner::Geometry::semiRegular(base, platform, home, baseSpacing, platformSpacing);
+        return true;
+    }
+
+    //! The format and version keys, checked before anything else so that a newer file gets the
+    //! version message rather than one about a key this build does not know.
+    bool readHeader(const QJsonObject &root, const char *format, int version)
+    {
+        const QString formatKey = QStringLiteral("format");
+        if (!root.contains(formatKey))
+            return missing(formatKey);
+        if (root.value(formatKey) != QJsonValue(QLatin1String(format))) {
+            return fail(formatKey,
+                        QCoreApplication::translate("bs::Project", "must be \"%1\"")
+                            .arg(QLatin1String(format)),
+                        root.value(formatKey));
+        }
+        const QString versionKey = QStringLiteral("version");
+        if (!root.contains(versionKey))
+            return missing(versionKey);
+        const QJsonValue v = root.value(versionKey);
+        const double d = v.toDouble(-1.0);
+        if (!v.isDouble() || d != std::floor(d)) {
+            return fail(versionKey,
+                        QCoreApplication::translate("bs::Project", "must be a whole number"), v);
+        }
+        if (d > version) {
+            return fail(versionKey,
+                        QCoreApplication::translate(
+                            "bs::Project",
+                            "the file is from a newer Balance Studio; supported versions: %1")
+                            .arg(version),
+                        v);
+        }
+        if (d < 1) {
+            return fail(versionKey,
+                        QCoreApplication::translate("bs::Project",
+                                                    "unsupported version; supported versions: %1")
+                            .arg(version),
+                        v);
+        }
+        return true;
+    }
+
+    bool readViaPoints(const QJsonValue &value, const QString &field, ViaPointSpace space,
+                       std::vector<Row> &out)
+    {
+        if (!value.isArray()) {
+            return fail(field, QCoreApplication::translate("bs::Project", "must be a list of rows"),
+                        value);
+        }
+        const QJsonArray rows = value.toArray();
+        if (rows.size() < 2) {
+            return fail(
+                field,
+                QCoreApplication::translate("bs::Project", "at least 2 via points are needed"),
+                QString::number(rows.size()));
+        }
+        const bool workspace = space == ViaPointSpace::Workspace;
+        std::vector<Row> result;
+        result.reserve(std::size_t(rows.size()));
+        for (qsizetype i = 0; i < rows.size(); ++i) {
+            const QString rowField = viaPointField(int(i));
+            const QJsonArray row = rows[i].toArray();
+            if (!rows[i].isArray() || row.size() != planner::kCylinders) {
+                return fail(
+                    rowField,
+                    workspace
+                        ? QCoreApplication::translate(
+                              "bs::Project", "must be a list of 6 numbers [x, y, z, roll, pitch, "
+                                             "yaw]")
+                        : QCoreApplication::translate(
+                              "bs::Project", "must be a list of 6 cylinder lengths [L1, ..., L6]"),
+                    rows[i]);
+            }
+            Row r{};
+            for (int k = 0; k < planner::kCylinders; ++k) {
+                const QString elementField =
+                    workspace ? QStringLiteral("%1, %2").arg(rowField, QLatin1String(kPoseNames[k]))
+                              : cylinderField(rowField, k);
+                const Rule &rule = workspace ? (k < 3 ? kCoordinate : kAngle) : kLength;
+                if (!readNumber(row[k], elementField, rule, r[k]))
+                    return false;
+            }
+            result.push_back(r);
+        }
+        out = std::move(result);
+        return true;
+    }
+
+    bool readBoundary(const QJsonValue &value, planner::Boundary &out)
+    {
+        const QString path = QStringLiteral("boundary");
+        QJsonObject object;
+        if (!readObject(value, path, object))
+            return false;
+        if (!onlyKnownKeys(object, path,
+                           {"start_velocity_mm_s", "end_velocity_mm_s", "start_acceleration_mm_s2",
+                            "end_acceleration_mm_s2"}))
+            return false;
+        const std::pair<const char *, std::pair<const Rule *, planner::CylinderValues *>> keys[] = {
+            {"start_velocity_mm_s", {&kBoundarySpeed, &out.startVelocity}},
+            {"end_velocity_mm_s", {&kBoundarySpeed, &out.endVelocity}},
+            {"start_acceleration_mm_s2", {&kBoundaryAcceleration, &out.startAcceleration}},
+            {"end_acceleration_mm_s2", {&kBoundaryAcceleration, &out.endAcceleration}},
+        };
+        for (const auto &[key, target] : keys) {
+            if (object.contains(QLatin1String(key)) &&
+                !readPerCylinder(object.value(QLatin1String(key)),
+                                 path + QLatin1Char('.') + QLatin1String(key), *target.first,
+                                 *target.second))
+                return false;
+        }
+        return true;
+    }
+
+    bool readTimePolicy(const QJsonValue &value, planner::TimePolicy &out)
+    {
+        const QString path = QStringLiteral("time_policy");
+        QJsonObject object;
+        if (!readObject(value, path, object))
+            return false;
+        if (!onlyKnownKeys(object, path, {"kind", "total_time_s", "time_weight", "jerk_weight"}))
+            return false;
+        auto field = [&path](const char *key) {
+            return path + QLatin1Char('.') + QLatin1String(key);
+        };
+
+        planner::TimePolicy policy;
+        QString kind;
+        if (!object.contains(QLatin1String("kind")))
+            return missing(field("kind"));
+        if (!readString(object.value(QLatin1String("kind")), field("kind"), kind))
+            return false;
+        if (!planner::policyFromString(kind.toStdString(), policy.kind)) {
+            return fail(field("kind"),
+                        QCoreApplication::translate("bs::Project", "unknown kind; known kinds: %1")
+                            .arg(join({"fixed", "weighted", "min_speed", "equal"})),
+                        object.value(QLatin1String("kind")));
+        }
+        const bool needsTime =
+            policy.kind == planner::PolicyKind::Fixed || policy.kind == planner::PolicyKind::Equal;
+        if (needsTime && !object.contains(QLatin1String("total_time_s")))
+            return missing(field("total_time_s"));
+        // Keys the kind does not use are still read (and kept), so that switching the kind in
+        // the editor and back loses nothing.
+        if (object.contains(QLatin1String("total_time_s")) &&
+            !readNumber(object.value(QLatin1String("total_time_s")), field("total_time_s"), kTime,
+                        policy.totalTime))
+            return false;
+        if (object.contains(QLatin1String("time_weight")) &&
+            !readNumber(object.value(QLatin1String("time_weight")), field("time_weight"), kWeight,
+                        policy.timeWeight))
+            return false;
+        if (object.contains(QLatin1String("jerk_weight")) &&
+            !readNumber(object.value(QLatin1String("jerk_weight")), field("jerk_weight"), kWeight,
+                        policy.jerkWeight))
+            return false;
+        if (policy.kind == planner::PolicyKind::Weighted && policy.timeWeight == 0.0 &&
+            policy.jerkWeight == 0.0) {
+            return fail(path,
+                        QCoreApplication::translate(
+                            "bs::Project", "time_weight and jerk_weight cannot both be zero"),
+                        QStringLiteral("time_weight %1, jerk_weight %2")
+                            .arg(formatNumber(policy.timeWeight), formatNumber(policy.jerkWeight)));
+        }
+        out = policy;
+        return true;
+    }
+
+    bool readVirtualKnots(const QJsonValue &value, planner::VirtualKnots &out)
+    {
+        const QString field = QStringLiteral("virtual_knots");
+        QString text;
+        if (!readString(value, field, text))
+            return false;
+        for (auto knots : {planner::VirtualKnots::Midpoint, planner::VirtualKnots::Optimized}) {
+            if (text == QLatin1String(planner::toString(knots))) {
+                out = knots;
+                return true;
+            }
+        }
+        return fail(field,
+                    QCoreApplication::translate("bs::Project", "must be \"midpoint\" or "
+                                                               "\"optimized\""),
+                    value);
+    }
+
+    //! The whole document; a JSON syntax error names the line, column and byte offset.
+    bool readDocument(const QByteArray &json, QJsonObject &root)
+    {
+        QJsonParseError parseError;
+        const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
+        if (parseError.error != QJsonParseError::NoError) {
+            const qsizetype offset =
+                qBound(qsizetype(0), qsizetype(parseError.offset), json.size());
+            const QByteArray before = json.left(offset);
+            const qsizetype lineStart = before.lastIndexOf('\n') + 1;
+            const int line = int(before.count('\n')) + 1;
+            const int column = int(QString::fromUtf8(before.mid(lineStart)).size()) + 1;
+            return fail(QCoreApplication::translate("bs::Project", "line %1, column %2 (offset %3)")
+                            .arg(line)
+                            .arg(column)
+                            .arg(offset),
+                        QCoreApplication::translate("bs::Project", "not valid JSON: %1")
+                            .arg(parseError.errorString()));
+        }
+        if (!doc.isObject()) {
+            return fail(QCoreApplication::translate("bs::Project", "top level"),
+                        QCoreApplication::translate("bs::Project", "must be a JSON object"),
+                        doc.isArray() ? describe(doc.array()) : QStringLiteral("null"));
+        }
+        root = doc.object();
+        return true;
+    }
+
+private:
+    QString m_source;
+    QString m_error;
+};
+
+} // namespace
+
+QString formatNumber(double value)
+{
+    if (std::isnan(value))
+        return QStringLiteral("nan");
+    if (std::isinf(value))
+        return value > 0 ? QStringLiteral("inf") : QStringLiteral("-inf");
+    // Plain digits where they read well (100000, not 1e+05), the shortest exact form in any case.
+    const double magnitude = std::abs(value);
+    const bool plain = magnitude == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15);
+    return QString::number(value, plain ? 'f' : 'g', QLocale::FloatingPointShortest);
+}
+
+//! Reads the whole of a file, or says why not.
+std::optional<QByteArray> readFile(const QString &path, QString *error)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (error) {
+            *error = QCoreApplication::translate("bs::Project", "%1: cannot open the file: %2")
+                         .arg(path, file.errorString());
+        }
+        return std::nullopt;
+    }
+    if (file.size() > kMaxFileBytes) {
+        if (error) {
+            *error = QCoreApplication::translate(
+                         "bs::Project", "%1: the file is too large (%2 bytes; at most %3 bytes)")
+                         .arg(path)
+                         .arg(file.size())
+                         .arg(kMaxFileBytes);
+        }
+        return std::nullopt;
+    }
+    QByteArray data = file.readAll();
+    if (file.error() != QFileDevice::NoError) {
+        if (error) {
+            *error = QCoreApplication::translate("bs::Project", "%1: cannot read the file: %2")
+                         .arg(path, file.errorString());
+        }
+        return std::nullopt;
+    }
+    return data;
+}
+
+std::optional<Project> readProject(const QByteArray &json, const QString &source, QString *error)
+{
+    ProjectReader reader(source);
+    auto failed = [&]() -> std::optional<Project> {
+        if (error)
+            *error = reader.error();
+        return std::nullopt;
+    };
+
+    QJsonObject root;
+    if (!reader.readDocument(json, root) ||
+        !reader.readHeader(root, kProjectFormat, kProjectFormatVersion))
+        return failed();
+
+    Project project;
+    const QString nameKey = QStringLiteral("name");
+    if (root.contains(nameKey) && !reader.readString(root.value(nameKey), nameKey, project.name))
+        return failed();
+
+    const QString platformKey = QStringLiteral("platform");
+    if (!root.contains(platformKey)) {
+        reader.missing(platformKey);
+        return failed();
+    }
+    if (!reader.readPlatform(root.value(platformKey), platformKey, true, project.platform))
+        return failed();
+
+    const QString workspaceKey = QStringLiteral("via_points");
+    const QString jointKey = QStringLiteral("joint_via_points_mm");
+    const bool workspace = root.contains(workspaceKey);
+    const bool joint = root.contains(jointKey);
+    if (workspace && joint) {
+        reader.fail(jointKey, QCoreApplication::translate(
+                                  "bs::Project", "give either via_points or joint_via_points_mm, "
+                                                 "not both"));
+        return failed();
+    }
+    if (!workspace && !joint) {
+        reader.fail(workspaceKey,
+                    QCoreApplication::translate(
+                        "bs::Project", "a required key is missing (or give joint_via_points_mm)"));
+        return failed();
+    }
+    project.space = workspace ? ViaPointSpace::Workspace : ViaPointSpace::Joint;
+    const QString rowsKey = workspace ? workspaceKey : jointKey;
+    if (!reader.readViaPoints(root.value(rowsKey), rowsKey, project.space, project.viaPoints))
+        return failed();
+
+    const QString boundaryKey = QStringLiteral("boundary");
+    if (root.contains(boundaryKey) &&
+        !reader.readBoundary(root.value(boundaryKey), project.boundary))
+        return failed();
+
+    const QString policyKey = QStringLiteral("time_policy");
+    if (!root.contains(policyKey)) {
+        reader.missing(policyKey);
+        return failed();
+    }
+    if (!reader.readTimePolicy(root.value(policyKey), project.policy))
+        return failed();
+
+    const QString knotsKey = QStringLiteral("virtual_knots");
+    if (root.contains(knotsKey) &&
+        !reader.readVirtualKnots(root.value(knotsKey), project.virtualKnots))
+        return failed();
+
+    // Unknown top-level keys are kept, not rejected: a later version's "scene" survives a save.
+    const QStringList known = {QStringLiteral("format"),
+                               QStringLiteral("version"),
+                               nameKey,
+                               platformKey,
+                               workspaceKey,
+                               jointKey,
+                               boundaryKey,
+                               policyKey,
+                               knotsKey};
+    for (auto it = root.begin(); it != root.end(); ++it) {
+        if (!known.contains(it.key()))
+            project.extra.insert(it.key(), it.value());
+    }
+    return project;
+}
+
+std::optional<PlatformSpec> readPreset(const QByteArray &json, const QString &source,
+                                       QString *error)
+{
+    ProjectReader reader(source);
+    QJsonObject root;
+    PlatformSpec spec;
+    const bool ok =
+        reader.readDocument(json, root) &&
+        reader.readHeader(root, kPresetFormat, kPresetFormatVersion) &&
+        reader.onlyKnownKeys(root, QStringLiteral("preset"),
+                             {"format", "version", "description", "notes", "platform"}) &&
+        (root.contains(QLatin1String("platform"))
+             ? reader.readPlatform(root.value(QLatin1String("platform")),
+                                   QStringLiteral("platform"), false, spec)
+             : reader.missing(QStringLiteral("platform")));
+    if (!ok) {
+        if (error)
+            *error = reader.error();
+        return std::nullopt;
+    }
+    return spec;
+}
+
+} // namespace bs::detail

@@ -1,0 +1,29 @@
+// Reading project and preset files (internal to the model library).
+#pragma once
+
+#include "model/project.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <optional>
+
+namespace bs::detail {
+
+inline constexpr const char *kProjectFormat = "balance-studio-project";
+
+//! A number as messages show it: plain digits where they read well (100000, not 1e+05), always
+//! the shortest form that reads back exactly; "inf", "-inf", "nan" for the others.
+QString formatNumber(double value);
+
+//! The whole of a file, or nullopt with `error` = "<path>: cannot open the file: <OS reason>".
+std::optional<QByteArray> readFile(const QString &path, QString *error);
+
+//! A project document; see parseProject().
+std::optional<Project> readProject(const QByteArray &json, const QString &source, QString *error);
+
+//! The platform of a preset document (format "balance-studio-preset"); `preset` is left empty.
+std::optional<PlatformSpec> readPreset(const QByteArray &json, const QString &source,
+                                       QString *error);
+
+} // namespace bs::detail

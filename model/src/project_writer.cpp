@@ -1,0 +1,207 @@
+// Writing project files. QJsonDocument sorts keys and puts every number of a via point on its own
+// line; this writer keeps the documented key order and one via point per line. Scalars are still
+// formatted by Qt (the shortest form that reads back exactly), so load -> save -> load is exact.
+#include "model/project.h"
+
+#include "project_reader.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+#include <utility>
+
+namespace bs {
+
+namespace {
+
+using Members = std::vector<std::pair<QString, QByteArray>>;
+
+QByteArray pad(int level)
+{
+    return QByteArray(4 * level, ' ');
+}
+
+QByteArray scalar(const QJsonValue &value)
+{
+    const QByteArray text = QJsonDocument(QJsonArray{value}).toJson(QJsonDocument::Compact);
+    return text.mid(1, text.size() - 2); // strip "[" and "]"
+}
+
+QByteArray scalar(double value)
+{
+    return scalar(QJsonValue(value));
+}
+
+//! Any JSON value (an unknown key kept from loading), indented to `level`.
+QByteArray anyValue(const QJsonValue &value, int level)
+{
+    QByteArray text;
+    if (value.isObject())
+        text = QJsonDocument(value.toObject()).toJson(QJsonDocument::Indented);
+    else if (value.isArray())
+        text = QJsonDocument(value.toArray()).toJson(QJsonDocument::Indented);
+    else
+        return scalar(value);
+    text = text.trimmed();
+    return text.replace('\n', QByteArray("\n") + pad(level));
+}
+
+QByteArray objectText(const Members &members, int level)
+{
+    if (members.empty())
+        return "{}";
+    QByteArray out = "{\n";
+    for (std::size_t i = 0; i < members.size(); ++i) {
+        out += pad(level + 1) + scalar(QJsonValue(members[i].first)) + ": " + members[i].second;
+        out += i + 1 < members.size() ? ",\n" : "\n";
+    }
+    return out + pad(level) + "}";
+}
+
+template <typename Container> QByteArray inlineArray(const Container &values)
+{
+    QByteArray out = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (i > 0)
+            out += ", ";
+        out += scalar(values[i]);
+    }
+    return out + "]";
+}
+
+QByteArray perCylinderText(const planner::CylinderValues &values)
+{
+    for (double v : values) {
+        if (!(v == values[0]))
+            return inlineArray(values);
+    }
+    return scalar(values[0]);
+}
+
+QByteArray jointsText(const std::array<Eigen::Vector3d, planner::kCylinders> &joints, int level)
+{
+    QByteArray out = "[\n";
+    for (int j = 0; j < planner::kCylinders; ++j) {
+        out += pad(level + 1) +
+               inlineArray(std::array<double, 3>{joints[j].x(), joints[j].y(), joints[j].z()});
+        out += j + 1 < planner::kCylinders ? ",\n" : "\n";
+    }
+    return out + pad(level) + "]";
+}
+
+QByteArray platformText(const PlatformSpec &spec, int level)
+{
+    // With a known preset only what differs from it is written, so the file follows the preset.
+    std::optional<PlatformSpec> base;
+    if (!spec.preset.isEmpty() && presetNames().contains(spec.preset))
+        base = loadPreset(spec.preset);
+    const planner::Geometry &g = spec.geometry;
+    const planner::Limits &l = spec.limits;
+    Members m;
+    if (!spec.preset.isEmpty())
+        m.emplace_back(QStringLiteral("preset"), scalar(QJsonValue(spec.preset)));
+    if (!base || g.baseJoints != base->geometry.baseJoints)
+        m.emplace_back(QStringLiteral("base_joints_mm"), jointsText(g.baseJoints, level + 1));
+    if (!base || g.platformJoints != base->geometry.platformJoints)
+        m.emplace_back(QStringLiteral("platform_joints_mm"),
+                       jointsText(g.platformJoints, level + 1));
+    if (!base || g.homeHeight != base->geometry.homeHeight)
+        m.emplace_back(QStringLiteral("home_height_mm"), scalar(g.homeHeight));
+    if (!base || l.strokeMin != base->limits.strokeMin || l.strokeMax != base->limits.strokeMax)
+        m.emplace_back(QStringLiteral("stroke_mm"),
+                       inlineArray(std::array<double, 2>{l.strokeMin, l.strokeMax}));
+    if (!base || l.velocity != base->limits.velocity)
+        m.emplace_back(QStringLiteral("velocity_limit_mm_s"), perCylinderText(l.velocity));
+    if (!base || l.acceleration != base->limits.acceleration)
+        m.emplace_back(QStringLiteral("acceleration_limit_mm_s2"), perCylinderText(l.acceleration));
+    if (!base || l.minSpeed != base->limits.minSpeed)
+        m.emplace_back(QStringLiteral("min_speed_mm_s"), perCylinderText(l.minSpeed));
+    return objectText(m, level);
+}
+
+QByteArray timePolicyText(const planner::TimePolicy &policy, int level)
+{
+    const planner::TimePolicy defaults;
+    const bool needsTime =
+        policy.kind == planner::PolicyKind::Fixed || policy.kind == planner::PolicyKind::Equal;
+    const bool weighted = policy.kind == planner::PolicyKind::Weighted;
+    Members m;
+    m.emplace_back(QStringLiteral("kind"),
+                   scalar(QJsonValue(QLatin1String(planner::toString(policy.kind)))));
+    if (needsTime || policy.totalTime != defaults.totalTime)
+        m.emplace_back(QStringLiteral("total_time_s"), scalar(policy.totalTime));
+    if (weighted || policy.timeWeight != defaults.timeWeight)
+        m.emplace_back(QStringLiteral("time_weight"), scalar(policy.timeWeight));
+    if (weighted || policy.jerkWeight != defaults.jerkWeight)
+        m.emplace_back(QStringLiteral("jerk_weight"), scalar(policy.jerkWeight));
+    return objectText(m, level);
+}
+
+QByteArray boundaryText(const planner::Boundary &b, int level)
+{
+    Members m;
+    m.emplace_back(QStringLiteral("start_velocity_mm_s"), perCylinderText(b.startVelocity));
+    m.emplace_back(QStringLiteral("end_velocity_mm_s"), perCylinderText(b.endVelocity));
+    m.emplace_back(QStringLiteral("start_acceleration_mm_s2"),
+                   perCylinderText(b.startAcceleration));
+    m.emplace_back(QStringLiteral("end_acceleration_mm_s2"), perCylinderText(b.endAcceleration));
+    return objectText(m, level);
+}
+
+QByteArray viaPointsText(const std::vector<Row> &rows, int level)
+{
+    if (rows.empty())
+        return "[]";
+    QByteArray out = "[\n";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        out += pad(level + 1) + inlineArray(rows[i]);
+        out += i + 1 < rows.size() ? ",\n" : "\n";
+    }
+    return out + pad(level) + "]";
+}
+
+} // namespace
+
+QByteArray serializeProject(const Project &project)
+{
+    Members m;
+    m.emplace_back(QStringLiteral("format"),
+                   scalar(QJsonValue(QLatin1String(detail::kProjectFormat))));
+    m.emplace_back(QStringLiteral("version"), scalar(QJsonValue(kProjectFormatVersion)));
+    m.emplace_back(QStringLiteral("name"), scalar(QJsonValue(project.name)));
+    m.emplace_back(QStringLiteral("platform"), platformText(project.platform, 1));
+    m.emplace_back(project.space == ViaPointSpace::Workspace
+                       ? QStringLiteral("via_points")
+                       : QStringLiteral("joint_via_points_mm"),
+                   viaPointsText(project.viaPoints, 1));
+    m.emplace_back(QStringLiteral("boundary"), boundaryText(project.boundary, 1));
+    m.emplace_back(QStringLiteral("time_policy"), timePolicyText(project.policy, 1));
+    m.emplace_back(QStringLiteral("virtual_knots"),
+                   scalar(QJsonValue(QLatin1String(planner::toString(project.virtualKnots)))));
+    for (auto it = project.extra.begin(); it != project.extra.end(); ++it)
+        m.emplace_back(it.key(), anyValue(it.value(), 1));
+    return objectText(m, 0) + "\n";
+}
+
+bool saveProject(const Project &project, const QString &path, QString *error)
+{
+    QSaveFile file(path);
+    auto failed = [&](const char *what) {
+        if (error) {
+            *error = QCoreApplication::translate("bs::Project", what).arg(path, file.errorString());
+        }
+        return false;
+    };
+    if (!file.open(QIODevice::WriteOnly))
+        return failed(QT_TRANSLATE_NOOP("bs::Project", "%1: cannot write the file: %2"));
+    const QByteArray data = serializeProject(project);
+    if (file.write(data) != data.size())
+        return failed(QT_TRANSLATE_NOOP("bs::Project", "%1: cannot write the file: %2"));
+    if (!file.commit())
+        return failed(QT_TRANSLATE_NOOP("bs::Project", "%1: cannot save the file: %2"));
+    return true;
+}
+
+} // namespace bs
