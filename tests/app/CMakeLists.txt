@@ -1,0 +1,5 @@
+# The command line, run as a separate process: exit codes, JSON, overrides and bad input.
+bs_add_test(tst_command_line SOURCES tst_command_line.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_command_line PRIVATE
+  BS_APP_BINARY="$<TARGET_FILE:balance-studio>" BS_VERSION="${PROJECT_VERSION}")
+add_dependencies(tst_command_line balance-studio)
