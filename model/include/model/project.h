@@ -25,7 +25,8 @@ struct PlatformSpec
     planner::Limits limits;     //!< stroke [mm], VC [mm/s], AC [mm/s^2], LC [mm/s]
 };
 
-enum class ViaPointSpace {
+enum class ViaPointSpace
+{
     Workspace, //!< rows are x, y, z [mm], roll, pitch, yaw [deg]; inverse kinematics gives lengths
     Joint,     //!< rows are the six cylinder lengths L1..L6 [mm]
 };
@@ -36,8 +37,8 @@ struct Project
     PlatformSpec platform;
     ViaPointSpace space = ViaPointSpace::Workspace;
     std::vector<Row> viaPoints;
-    planner::Boundary boundary;   //!< [mm/s], [mm/s^2]
-    planner::TimePolicy policy;   //!< total time [s], weights
+    planner::Boundary boundary; //!< [mm/s], [mm/s^2]
+    planner::TimePolicy policy; //!< total time [s], weights
     planner::VirtualKnots virtualKnots = planner::VirtualKnots::Midpoint;
     //! Top-level keys this version does not know (e.g. a later "scene"), kept for the next save.
     QJsonObject extra;
@@ -52,8 +53,7 @@ std::optional<PlatformSpec> loadPreset(const QString &name, QString *error = nul
 
 //! Parses a project from JSON text. `source` names the file in messages. On failure returns
 //! nullopt and sets `error` to one line: "<source>: <field>: <what is wrong>, got <value>".
-std::optional<Project> parseProject(const QByteArray &json, const QString &source,
-                                    QString *error);
+std::optional<Project> parseProject(const QByteArray &json, const QString &source, QString *error);
 //! Reads and parses a project file; a missing or unreadable file is an error naming the path.
 std::optional<Project> loadProject(const QString &path, QString *error);
 
