@@ -13,6 +13,14 @@ namespace {
 //! SQP subproblem; every constraint is re-checked afterwards and the run repeated with the ones
 //! that came close, so leaving them out never lets a violation through (screening, not dropping).
 constexpr double kScreenBelow = -0.75;
+//! Positions sit mostly in the middle half of the stroke, so only those in its outer 10 % are
+//! screened in: g = (distance from the middle / half the stroke)^2 - 1 > 0.9^2 - 1.
+constexpr double kScreenPositionBelow = -0.19;
+
+double screenThreshold(const LimitConstraint &c)
+{
+    return c.kind == LimitConstraint::Position ? kScreenPositionBelow : kScreenBelow;
+}
 constexpr double kConstraintTol = 1e-8;
 constexpr int kScreenRounds = 4;
 
@@ -70,7 +78,7 @@ public:
             return;
         double d[5];
         for (const auto &c : m_all)
-            if (limitValue(m_sys, c, m_p.limits, kLimitMargin, d) > kScreenBelow)
+            if (limitValue(m_sys, c, m_p.limits, kLimitMargin, d) > screenThreshold(c))
                 m_screened.push_back(c);
         m_cacheValid = false;
     }
@@ -84,7 +92,7 @@ public:
         double d[5];
         for (const auto &c : m_all) {
             const double g = limitValue(m_sys, c, m_p.limits, kLimitMargin, d);
-            if (g <= kScreenBelow)
+            if (g <= screenThreshold(c))
                 continue;
             const bool known = std::any_of(m_screened.begin(), m_screened.end(), [&](auto &s) {
                 return s.kind == c.kind && s.cylinder == c.cylinder && s.index == c.index;
@@ -300,14 +308,73 @@ bool evaluate(SplineSystem &system, const Subproblem &p,
     return true;
 }
 
+double positionValue(const PieceState &p, const Limits &limits, double margin, double d[5])
+{
+    // The stroke as a band around its middle; the constraint is ((Q - mid) / half)^2 - 1 <= 0.
+    const double mid = 0.5 * (limits.strokeMax + limits.strokeMin);
+    const double half = 0.5 * (limits.strokeMax - limits.strokeMin) * (1.0 - margin);
+    // Candidates: the piece ends, and the zeros of v(s) = c + 2 b s + 3 a s^2 inside it, where
+    // the gradient is the partial derivative at fixed s (envelope theorem: v(s*) = 0).
+    const double h = p.h;
+    const double a = (p.m1 - p.m0) / (6.0 * h), b = p.m0 / 2.0;
+    const double c = (p.q1 - p.q0) / h - h * (2.0 * p.m0 + p.m1) / 6.0;
+    double bestQ = p.q0;
+    double grad[5] = {1.0, 0.0, 0.0, 0.0, 0.0};
+    auto consider = [&](double q, const double g[5]) {
+        if (std::abs(q - mid) > std::abs(bestQ - mid)) {
+            bestQ = q;
+            std::copy(g, g + 5, grad);
+        }
+    };
+    const double atEnd[5] = {0.0, 1.0, 0.0, 0.0, 0.0};
+    consider(p.q1, atEnd);
+    double roots[2];
+    int count = 0;
+    const double A = 3.0 * a, B = 2.0 * b, C = c;
+    if (std::abs(A) > 1e-300) {
+        const double disc = B * B - 4.0 * A * C;
+        if (disc >= 0.0) {
+            const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+            roots[count++] = q / A;
+            if (q != 0.0)
+                roots[count++] = C / q;
+        }
+    } else if (std::abs(B) > 1e-300) {
+        roots[count++] = -C / B;
+    }
+    for (int r = 0; r < count; ++r) {
+        const double s = roots[r];
+        if (!(s > 0.0 && s < h))
+            continue;
+        const double q = ((a * s + b) * s + c) * s + p.q0;
+        const double s2 = s * s, s3 = s2 * s;
+        // dQ/dz at fixed s for Q = a s^3 + b s^2 + c s + q0, with a, b, c of eq. (12).
+        const double g[5] = {
+            1.0 - s / h,
+            s / h,
+            -s3 / (6.0 * h) + s2 / 2.0 - s * h / 3.0,
+            s3 / (6.0 * h) - s * h / 6.0,
+            -s3 * (p.m1 - p.m0) / (6.0 * h * h) +
+                s * (-(p.q1 - p.q0) / (h * h) - (2.0 * p.m0 + p.m1) / 6.0),
+        };
+        consider(q, g);
+    }
+    const double u = (bestQ - mid) / half;
+    for (int t = 0; t < 5; ++t)
+        d[t] = 2.0 * u / half * grad[t];
+    return u * u - 1.0;
+}
+
 std::vector<LimitConstraint> limitConstraints(std::size_t first, std::size_t last, std::size_t n)
 {
     std::vector<LimitConstraint> list;
     for (int j = 0; j < kCylinders; ++j) {
         for (std::size_t k = std::max<std::size_t>(first + 1, 1); k < last && k < n; ++k)
             list.push_back({LimitConstraint::Acceleration, j, k});
-        for (std::size_t i = first; i < last; ++i)
+        for (std::size_t i = first; i < last; ++i) {
             list.push_back({LimitConstraint::Velocity, j, i});
+            list.push_back({LimitConstraint::Position, j, i});
+        }
     }
     return list;
 }
@@ -322,6 +389,8 @@ double limitValue(const SplineSystem &system, const LimitConstraint &c, const Li
         d[2] = 2.0 * m / (ac * ac);
         return m * m / (ac * ac) - 1.0; // eq. (19)
     }
+    if (c.kind == LimitConstraint::Position)
+        return positionValue(system.piece(c.cylinder, c.index), limits, margin, d);
     // eq. (18): the largest |v| on the piece is at an end or at the interior extremum.
     const double vc = limits.velocity[c.cylinder] * (1.0 - margin);
     const PieceState p = system.piece(c.cylinder, c.index);

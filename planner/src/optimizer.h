@@ -38,17 +38,19 @@ struct Subproblem
     Limits limits;
 };
 
-//! What a limit constraint refers to: the acceleration at a knot, or the largest |velocity| on a
-//! piece (its ends and its interior extremum, eq. (17)-(18)).
+//! What a limit constraint refers to: the acceleration at a knot, the largest |velocity| on a
+//! piece (its ends and its interior extremum, eq. (17)-(18)), or the position on a piece that is
+//! farthest from the middle of the stroke (its ends and the zeros of its velocity).
 struct LimitConstraint
 {
     enum Kind
     {
         Acceleration,
-        Velocity
+        Velocity,
+        Position
     } kind;
     int cylinder;
-    std::size_t index; //!< knot (Acceleration) or piece (Velocity)
+    std::size_t index; //!< knot (Acceleration) or piece (Velocity, Position)
 };
 
 struct Outcome
@@ -74,6 +76,10 @@ struct Hooks
 //! partial derivatives with respect to the piece's (q0, q1, m0, m1, h) or the knot's M.
 double limitValue(const SplineSystem &system, const LimitConstraint &c, const Limits &limits,
                   double margin, double d[5]);
+
+//! The stroke constraint of one piece: ((Q - mid) / half)^2 - 1 for the position Q on the piece
+//! farthest from the middle of the stroke, with its partials over (q0, q1, m0, m1, h).
+double positionValue(const PieceState &piece, const Limits &limits, double margin, double d[5]);
 
 //! All limit constraints of knots/pieces inside [first, last].
 std::vector<LimitConstraint> limitConstraints(std::size_t first, std::size_t last, std::size_t n);

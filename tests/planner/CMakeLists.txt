@@ -1,6 +1,7 @@
 # Planner tests. They may reach the planner's private headers (planner/src) to check gradients.
 set(planner_test_libs bs::planner Eigen3::Eigen ${BS_NLOPT})
 bs_add_test(tst_kinematics SOURCES tst_kinematics.cpp paper_data.h LIBS ${planner_test_libs})
+bs_add_test(tst_forward_kinematics SOURCES tst_forward_kinematics.cpp paper_data.h LIBS ${planner_test_libs})
 bs_add_test(tst_spline SOURCES tst_spline.cpp paper_data.h LIBS ${planner_test_libs})
 bs_add_test(tst_gradient SOURCES tst_gradient.cpp gradient_check.h random_script.h LIBS ${planner_test_libs})
 bs_add_test(tst_plan SOURCES tst_plan.cpp paper_data.h random_script.h LIBS ${planner_test_libs})

@@ -133,8 +133,10 @@ inline QString checkGradients(const std::vector<bs::planner::CylinderValues> &vi
                 return QString("constraint %1 (%2, cylinder %3, index %4) / x%5: analytic %6, "
                                "finite differences %7")
                     .arg(c)
-                    .arg(constraints[c].kind == LimitConstraint::Velocity ? "velocity"
-                                                                          : "acceleration")
+                    .arg(constraints[c].kind == LimitConstraint::Velocity
+                             ? "velocity"
+                             : (constraints[c].kind == LimitConstraint::Position ? "position"
+                                                                                 : "acceleration"))
                     .arg(constraints[c].cylinder + 1)
                     .arg(constraints[c].index)
                     .arg(v)

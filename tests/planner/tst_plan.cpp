@@ -5,6 +5,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -29,6 +30,7 @@ private slots:
     void windowedWithinOnePercentOfFull_data();
     void windowedWithinOnePercentOfFull();
     void thousandViaPoints();
+    void keepsTheStrokeBetweenViaPoints();
 };
 
 void TestPlan::paperComparison_data()
@@ -318,6 +320,30 @@ void TestPlan::thousandViaPoints()
     QVERIFY(r.windowed);
     QCOMPARE_LT(r.jerk, r.baselineJerk);
     QVERIFY(verify(r.spline, in.viaPoints, in.limits, in.boundary).ok);
+}
+
+void TestPlan::keepsTheStrokeBetweenViaPoints()
+{
+    // Cylinder 1 climbs to 799 mm and turns back: every via point is within the 500-800 mm
+    // stroke, but the equal-interval spline overshoots to about 813 mm between them.
+    PlanInput in;
+    const double path[] = {700, 760, 799, 790, 700};
+    for (double l : path) {
+        CylinderValues row = uniform(650.0);
+        row[0] = l;
+        in.viaPoints.push_back(row);
+    }
+    in.policy.totalTime = 6.0;
+    const PlanResult r = plan(in);
+    QVERIFY(!r.baselineFeasible);
+    const auto base = verify(r.baseline, in.viaPoints, in.limits, in.boundary);
+    QVERIFY(std::any_of(base.violations.begin(), base.violations.end(),
+                        [](const Violation &v) { return v.quantity == Quantity::Position; }));
+    QCOMPARE_GT(base.maxPosition[0], 810.0);
+    QCOMPARE(r.status, PlanStatus::Ok);
+    const auto v = verify(r.spline, in.viaPoints, in.limits, in.boundary);
+    QVERIFY(v.ok);
+    QCOMPARE_LE(v.maxPosition[0], in.limits.strokeMax);
 }
 
 QTEST_APPLESS_MAIN(TestPlan)
