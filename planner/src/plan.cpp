@@ -703,6 +703,23 @@ public:
             windowed ? solveWindowed(kind, total, x0) : solveFull(kind, total, x0);
         if (m_cancelled)
             return best;
+        // Windows that each keep their own share of time cannot always climb out of an
+        // infeasible start. Then start where the motion needs time, and for problems the dense
+        // solver still handles in seconds, solve the whole problem at once.
+        if (windowed && !m_probing && !(best && best->verification.ok)) {
+            auto again = solveWindowed(kind, total, travelProportional(kind, total, x0));
+            if (m_cancelled)
+                return best;
+            if (again && better(*again, best))
+                best = std::move(again);
+            if (!(best && best->verification.ok) && x0.size() <= 400) {
+                auto full = solveFull(kind, total, x0);
+                if (m_cancelled)
+                    return best;
+                if (full && better(*full, best))
+                    best = std::move(full);
+            }
+        }
         // The start itself is a candidate: the result is never worse than where it began
         // (for Fixed that is the equal-interval baseline).
         Candidate start = candidate(m_base.intervals(x0, m_n), kind, "none (starting point)");

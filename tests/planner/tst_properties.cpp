@@ -56,7 +56,7 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
     std::mt19937 rng(g_seed);
     std::uniform_int_distribution<int> count(2, 40);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    int feasible = 0, comparedToBaseline = 0;
+    int feasible = 0, comparedToBaseline = 0, windowedFeasible = 0;
     for (int c = 0; c < g_cases; ++c) {
         PlanInput in;
         const int m = count(rng);
@@ -82,13 +82,21 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
                                      : (policy == 1 ? PolicyKind::Weighted : PolicyKind::MinSpeed);
         in.policy.totalTime = std::max(tMin, tRef * std::max(s, 1e-3) * (0.6 + unit(rng)));
         in.solver.searchMinFeasibleTime = false; // tst_plan covers the search
+        // Every fourth case goes through the windowed optimiser (small windows, many seams).
+        const bool forceWindows = c % 4 == 3 && m >= 12;
+        if (forceWindows) {
+            in.solver.windowThreshold = 8;
+            in.solver.windowSize = 6;
+            in.solver.windowMargin = 4;
+        }
         const PlanResult r = plan(in);
-        const QString where = QString("case %1 (seed %2): %3 via points, %4, %5")
+        const QString where = QString("case %1 (seed %2): %3 via points, %4, %5%6")
                                   .arg(c)
                                   .arg(g_seed)
                                   .arg(m)
                                   .arg(toString(in.policy.kind))
-                                  .arg(toString(in.virtualKnots));
+                                  .arg(toString(in.virtualKnots))
+                                  .arg(forceWindows ? ", windowed" : "");
         if (r.status == PlanStatus::InputError) {
             // Only the documented reasons: a dwell under min_speed or no motion at all.
             QVERIFY2(r.message.find("same") != std::string::npos ||
@@ -101,6 +109,7 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
         if (r.status != PlanStatus::Ok)
             continue;
         ++feasible;
+        windowedFeasible += r.windowed ? 1 : 0;
         const QString broken = sampledViolation(r.spline, in.limits);
         QVERIFY2(broken.isEmpty(), qPrintable(where + ": " + broken));
         if (in.policy.kind == PolicyKind::Fixed && r.baselineFeasible) {
@@ -111,8 +120,8 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
                            QString(": jerk %1 above baseline %2").arg(r.jerk).arg(r.baselineJerk)));
         }
     }
-    qInfo("%d cases, %d feasible, %d compared with a feasible baseline", g_cases, feasible,
-          comparedToBaseline);
+    qInfo("%d cases, %d feasible (%d of them windowed), %d compared with a feasible baseline",
+          g_cases, feasible, windowedFeasible, comparedToBaseline);
     QVERIFY(feasible > g_cases / 2);
 }
 

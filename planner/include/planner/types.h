@@ -71,7 +71,7 @@ struct SolverOptions
     int maxEvaluations = 3000; //!< per SLSQP run
     double tolerance = 1e-9;   //!< relative tolerance on the (scaled) objective and variables
     //! Above this many decision variables the planner optimises in overlapping windows.
-    int windowThreshold = 150;
+    int windowThreshold = 60;
     int windowSize = 24;  //!< real intervals optimised together in one window
     int windowMargin = 8; //!< knots beyond a window whose accelerations are re-solved with it
     int windowSweeps = 3; //!< passes of (coarse, windowed) refinement
