@@ -28,6 +28,10 @@ find_package(LAPACK REQUIRED)
 find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
+# The window (widgets/, app/): Qt Widgets and Qt Charts.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts)
+# Scene files (glTF, FBX, OBJ, ...) are read and the glTF animation written through Assimp.
+find_package(assimp 5.2 REQUIRED CONFIG)
 qt_standard_project_setup()
 
 # Warnings for the project's own targets only.
@@ -37,6 +41,7 @@ target_compile_options(bs_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -
 
 add_subdirectory(planner)
 add_subdirectory(model)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(BS_BUILD_TESTS)
@@ -46,3 +51,22 @@ endif()
 if(BS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Installation and the Debian package (cmake --install, cpack -G DEB).
+add_subdirectory(assets)
+set(CPACK_PACKAGE_NAME balance-studio)
+set(CPACK_PACKAGE_VENDOR "Balance Studio developers")
+set(CPACK_PACKAGE_CONTACT "Balance Studio developers <balance-studio@example.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "Author optimal-jerk motion scripts for the G-Balance training platform")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Balance Studio plans smooth (optimal-jerk) motions of the six cylinders of the G-Balance gait and\n balance trainer within their limits, verifies them exactly and exports them linked to a VR scene.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# dpkg-shlibdeps derives the library dependencies (Qt 6, NLopt, LAPACK, Assimp) from the binary.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Loaded at run time, so invisible to dpkg-shlibdeps: Qt's platform plugins (xcb, wayland).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
+set(CPACK_GENERATOR DEB)
+include(CPack)

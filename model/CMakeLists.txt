@@ -20,3 +20,28 @@ qt_add_resources(model "presets"
   BASE ${PROJECT_SOURCE_DIR}/assets/presets
   FILES ${PROJECT_SOURCE_DIR}/assets/presets/g-balance.json
 )
+
+# The open document as the window edits it: undo commands, the via-point item model. QUndoStack
+# is in Qt GUI since Qt 6 (no Widgets here).
+target_sources(model PRIVATE
+  include/model/document.h
+  include/model/commands.h
+  include/model/via_point_model.h
+  src/document.cpp
+  src/commands.cpp
+  src/via_point_model.cpp
+)
+target_link_libraries(model PUBLIC Qt6::Gui)
+
+# Motion files, their independent verification, the scene link and the glTF animation (Assimp).
+target_sources(model PRIVATE
+  include/model/motion_file.h
+  include/model/motion_verify.h
+  include/model/scene_link.h
+  include/model/gltf_export.h
+  src/motion_file.cpp
+  src/motion_verify.cpp
+  src/scene_link.cpp
+  src/gltf_export.cpp
+)
+target_link_libraries(model PRIVATE assimp::assimp)

@@ -1,9 +1,16 @@
 #include "command_line.h"
 
+#include "model/gltf_export.h"
+#include "model/motion_file.h"
+#include "model/motion_verify.h"
 #include "model/project.h"
+#include "model/scene_link.h"
 #include "planner/plan.h"
+#include "report.h"
 
 #include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -118,6 +125,27 @@ double percentOf(double value, double limit)
     return limit > 0.0 ? 100.0 * value / limit : std::numeric_limits<double>::quiet_NaN();
 }
 
+//! --policy and --total-time replace the project's. Returns why the combination cannot mean
+//! anything (a usage error), or an empty string.
+QString applyOverrides(const CommandLineRequest &request, Project &project)
+{
+    planner::TimePolicy &policy = project.policy;
+    if (request.policy)
+        policy.kind = *request.policy;
+    const bool usesTotalTime = policy.kind == PolicyKind::Fixed || policy.kind == PolicyKind::Equal;
+    if (request.totalTime) {
+        if (!usesTotalTime)
+            return CommandLine::tr("--total-time applies to the fixed and equal policies only, "
+                                   "but the policy is %1")
+                .arg(QLatin1String(planner::toString(policy.kind)));
+        policy.totalTime = *request.totalTime;
+    } else if (request.policy && usesTotalTime && !(policy.totalTime > 0.0)) {
+        return CommandLine::tr("--policy %1 needs --total-time SECONDS: %2 gives no total time")
+            .arg(QLatin1String(planner::toString(policy.kind)), request.projectPath);
+    }
+    return QString();
+}
+
 //! The planning step of --plan, with everything it needs to report on.
 class PlanRun
 {
@@ -136,6 +164,10 @@ public:
         std::optional<Project> project = loadProject(m_request.projectPath, &error);
         if (!project)
             return badInput(error);
+        // A missing or changed scene does not stop planning; it is said plainly.
+        if (const QString warning = sceneLinkWarning(*project, m_request.projectPath);
+            !warning.isEmpty())
+            m_err << oneLine(tr("warning: %1").arg(warning)) << Qt::endl;
         if (const QString usage = applyOverrides(*project); !usage.isEmpty())
             return badUsage(usage);
         std::optional<planner::PlanInput> input =
@@ -169,26 +201,9 @@ public:
     }
 
 private:
-    //! --policy and --total-time replace the project's. Returns why the combination cannot mean
-    //! anything (a usage error), or an empty string.
     QString applyOverrides(Project &project) const
     {
-        planner::TimePolicy &policy = project.policy;
-        if (m_request.policy)
-            policy.kind = *m_request.policy;
-        const bool usesTotalTime =
-            policy.kind == PolicyKind::Fixed || policy.kind == PolicyKind::Equal;
-        if (m_request.totalTime) {
-            if (!usesTotalTime)
-                return tr("--total-time applies to the fixed and equal policies only, "
-                          "but the policy is %1")
-                    .arg(QLatin1String(planner::toString(policy.kind)));
-            policy.totalTime = *m_request.totalTime;
-        } else if (m_request.policy && usesTotalTime && !(policy.totalTime > 0.0)) {
-            return tr("--policy %1 needs --total-time SECONDS: %2 gives no total time")
-                .arg(QLatin1String(planner::toString(policy.kind)), m_request.projectPath);
-        }
-        return QString();
+        return bs::app::applyOverrides(m_request, project);
     }
 
     //! The planner's message names the worst violation and the smallest feasible total time.
@@ -395,6 +410,238 @@ private:
     QTextStream &m_err;
 };
 
+//! Loads, plans and checks a project for --export and --report. Returns an exit code when it
+//! cannot go on (the line is printed), else nullopt with `project`, `input` and `result` set.
+class PlannedProject
+{
+    Q_DECLARE_TR_FUNCTIONS(CommandLine)
+
+public:
+    PlannedProject(const CommandLineRequest &request, QTextStream &err)
+        : m_request(request)
+        , m_err(err)
+    {}
+
+    std::optional<int> plan()
+    {
+        QString error;
+        std::optional<Project> loaded = loadProject(m_request.projectPath, &error);
+        if (!loaded)
+            return badInput(error);
+        project = *loaded;
+        if (const QString usage = applyOverrides(m_request, project); !usage.isEmpty()) {
+            m_err << usageErrorLine(usage) << Qt::endl;
+            return exitCode(ExitCode::BadUsage);
+        }
+        std::optional<planner::PlanInput> planInput =
+            toPlanInput(project, m_request.projectPath, &error);
+        if (!planInput)
+            return badInput(error);
+        input = *planInput;
+        result = planner::plan(input);
+        if (result.status == PlanStatus::Infeasible) {
+            const QString reason = result.message.empty() ? tr("no plan within the limits")
+                                                          : QString::fromStdString(result.message);
+            m_err << oneLine(tr("%1: nothing written: %2").arg(m_request.projectPath, reason))
+                  << Qt::endl;
+            return exitCode(ExitCode::Infeasible);
+        }
+        if (result.status != PlanStatus::Ok)
+            return badInput(
+                tr("%1: %2").arg(m_request.projectPath, QString::fromStdString(result.message)));
+        return std::nullopt;
+    }
+
+    int badInput(const QString &message)
+    {
+        m_err << oneLine(message) << Qt::endl;
+        return exitCode(ExitCode::BadInput);
+    }
+
+    //! The output's folder must exist before anything is planned or written.
+    std::optional<int> checkOutputFolder(const QString &path)
+    {
+        const QFileInfo info(path);
+        const QFileInfo folder(info.absolutePath());
+        if (!folder.isDir())
+            return badInput(tr("%1: the folder %2 does not exist").arg(path, folder.filePath()));
+        if (!folder.isWritable())
+            return badInput(tr("%1: the folder %2 cannot be written").arg(path, folder.filePath()));
+        if (info.isDir())
+            return badInput(tr("%1: is a folder, not a file").arg(path));
+        return std::nullopt;
+    }
+
+    Project project;
+    planner::PlanInput input;
+    planner::PlanResult result;
+
+private:
+    const CommandLineRequest &m_request;
+    QTextStream &m_err;
+};
+
+//! --export: plan, build the motion (re-verified), write one file atomically, say where.
+class ExportRun
+{
+    Q_DECLARE_TR_FUNCTIONS(CommandLine)
+
+public:
+    ExportRun(const CommandLineRequest &request, QTextStream &out, QTextStream &err)
+        : m_request(request)
+        , m_out(out)
+        , m_planned(request, err)
+    {}
+
+    int run()
+    {
+        using Format = CommandLineRequest::Format;
+        const QString &path = m_request.outputPath;
+        if (auto code = m_planned.checkOutputFolder(path))
+            return *code;
+        QString error;
+        // The project's scene link is checked before planning: a wrong scene is bad input.
+        QString projectError;
+        const auto early = loadProject(m_request.projectPath, &projectError);
+        std::optional<MotionScene> scene;
+        if (early &&
+            !resolveMotionScene(*early, m_request.projectPath, m_request.scenePath, scene, &error))
+            return m_planned.badInput(error);
+        if (m_request.format == Format::Gltf && early && !scene)
+            return m_planned.badInput(
+                tr("%1: --format gltf needs a scene: the project links none; add a \"scene\" "
+                   "object")
+                    .arg(m_request.projectPath));
+        if (auto code = m_planned.plan())
+            return *code;
+        const std::optional<Motion> motion =
+            buildMotion(m_planned.project, m_planned.input, m_planned.result, m_request.rateHz,
+                        scene, m_request.projectPath, &error);
+        if (!motion)
+            return m_planned.badInput(error);
+
+        QString what;
+        switch (m_request.format) {
+        case Format::Motion:
+            if (!writeFileAtomically(path, serializeMotion(*motion, path), &error))
+                return m_planned.badInput(error);
+            what = tr("motion file");
+            break;
+        case Format::Csv:
+            if (!writeFileAtomically(path, serializeMotionCsv(*motion, path), &error))
+                return m_planned.badInput(error);
+            what = tr("CSV");
+            break;
+        case Format::Gltf:
+            if (!exportGltf(*motion, path, &error))
+                return m_planned.badInput(error);
+            what = tr("glTF scene with the platform animation");
+            break;
+        }
+        QString line =
+            tr("Wrote the %1 %2: %n samples at %3 Hz over %4 s", nullptr,
+               static_cast<int>(motion->samples.size()))
+                .arg(what, path, QString::number(motion->rateHz), fixed(motion->totalTime, 3));
+        if (motion->scene) {
+            line +=
+                tr(", scene %1 (platform node \"%2\", %n cues)", nullptr,
+                   static_cast<int>(motion->scene->cues.size()))
+                    .arg(QDir(QFileInfo(path).absolutePath()).relativeFilePath(motion->scene->path),
+                         motion->scene->platformNode);
+        }
+        m_out << line << Qt::endl;
+        return exitCode(ExitCode::Ok);
+    }
+
+private:
+    const CommandLineRequest &m_request;
+    QTextStream &m_out;
+    PlannedProject m_planned;
+};
+
+//! --report: plan and render the four charts.
+class ReportRun
+{
+    Q_DECLARE_TR_FUNCTIONS(CommandLine)
+
+public:
+    ReportRun(const CommandLineRequest &request, QTextStream &out, QTextStream &err)
+        : m_request(request)
+        , m_out(out)
+        , m_planned(request, err)
+    {}
+
+    int run()
+    {
+        const QString &path = m_request.outputPath;
+        if (auto code = m_planned.checkOutputFolder(path))
+            return *code;
+        if (auto code = m_planned.plan())
+            return *code;
+        QString error;
+        if (!renderReport(m_planned.project, m_planned.result, path, &error))
+            return m_planned.badInput(error);
+        m_out << tr("Wrote the report %1: position, velocity, acceleration and jerk of the six "
+                    "cylinders over %2 s")
+                     .arg(path, fixed(m_planned.result.totalTime, 3))
+              << Qt::endl;
+        return exitCode(ExitCode::Ok);
+    }
+
+private:
+    const CommandLineRequest &m_request;
+    QTextStream &m_out;
+    PlannedProject m_planned;
+};
+
+//! --verify: exit 0 when the file passes, 1 with the first violation.
+int verify(const CommandLineRequest &request, QTextStream &out, QTextStream &err)
+{
+    const MotionCheck check = verifyMotionFile(request.motionPath);
+    if (request.json) {
+        QJsonObject o;
+        o[u"status"_s] = check.ok ? u"ok"_s : u"failed"_s;
+        o[u"message"_s] = check.message;
+        o[u"file"_s] = request.motionPath;
+        o[u"kind"_s] = check.kind;
+        o[u"samples"_s] = check.samples;
+        o[u"rate_hz"_s] = jsonNumber(check.rateHz);
+        o[u"total_time_s"_s] = jsonNumber(check.totalTime);
+        o[u"samples_sha256"_s] = check.samplesSha256;
+        o[u"scene"_s] = check.scenePath.isEmpty() ? QJsonValue() : QJsonValue(check.scenePath);
+        o[u"velocity_tolerance_mm_s"_s] = jsonNumber(check.velocityTolerance);
+        o[u"acceleration_tolerance_mm_s2"_s] = jsonNumber(check.accelerationTolerance);
+        if (check.violation) {
+            const MotionViolation &v = *check.violation;
+            o[u"violation"_s] = QJsonObject{
+                {u"time_s"_s, jsonNumber(v.time)},
+                {u"cylinder"_s, v.cylinder > 0 ? QJsonValue(v.cylinder) : QJsonValue()},
+                {u"quantity"_s, v.quantity},
+                {u"value"_s, jsonNumber(v.value)},
+                {u"limit"_s, jsonNumber(v.limit)},
+                {u"unit"_s, v.unit},
+            };
+        }
+        out << QJsonDocument(o).toJson(QJsonDocument::Indented);
+    }
+    if (!check.ok) {
+        err << oneLine(check.message) << Qt::endl;
+        return exitCode(ExitCode::BadInput);
+    }
+    if (!request.json) {
+        QString line = CommandLine::tr("%1: passed: %2 file, %3 samples at %4 Hz over %5 s")
+                           .arg(request.motionPath, check.kind)
+                           .arg(check.samples)
+                           .arg(QString::number(check.rateHz, 'g', 6), fixed(check.totalTime, 3));
+        if (check.kind != u"gltf"_s)
+            line += CommandLine::tr(", checksum %1").arg(check.samplesSha256);
+        if (!check.scenePath.isEmpty())
+            line += CommandLine::tr(", scene %1 matches").arg(check.scenePath);
+        out << line << Qt::endl;
+    }
+    return exitCode(ExitCode::Ok);
+}
+
 } // namespace
 
 CommandLineRequest CommandLine::parse(const QStringList &arguments)
@@ -402,33 +649,67 @@ CommandLineRequest CommandLine::parse(const QStringList &arguments)
     QCommandLineParser parser;
     parser.setApplicationDescription(
         tr("Balance Studio plans optimal-jerk motions for the six cylinders of the G-Balance "
-           "training platform.\n\nExit status: 0 a feasible plan, 1 bad input, 2 bad usage, "
-           "3 no feasible plan."));
+           "training platform.\n\nExit status: 0 a feasible plan (a written export, a motion "
+           "file that passes --verify), 1 bad input (or a motion file that fails --verify), "
+           "2 bad usage, 3 no feasible plan."));
     const QCommandLineOption helpOption = parser.addHelpOption();
     const QCommandLineOption versionOption = parser.addVersionOption();
     const QCommandLineOption planOption(u"plan"_s,
                                         tr("Plan PROJECT without a window and print a summary."));
     const QCommandLineOption jsonOption(
-        u"json"_s, tr("With --plan: print one JSON object instead of the summary."));
+        u"json"_s, tr("With --plan or --verify: print one JSON object instead of the summary."));
     const QCommandLineOption policyOption(
         u"policy"_s,
-        tr("With --plan: use the time policy KIND (fixed, weighted, min_speed or equal) instead "
-           "of the project's."),
+        tr("With --plan, --export or --report: use the time policy KIND (fixed, weighted, "
+           "min_speed or equal) instead of the project's."),
         tr("KIND"));
     const QCommandLineOption totalTimeOption(
         u"total-time"_s,
-        tr("With --plan: the total time in seconds for the fixed and equal policies, instead of "
-           "the project's."),
+        tr("With --plan, --export or --report: the total time in seconds for the fixed and equal "
+           "policies, instead of the project's."),
         tr("SECONDS"));
-    parser.addOptions({planOption, jsonOption, policyOption, totalTimeOption});
+    const QCommandLineOption exportOption(
+        u"export"_s,
+        tr("Plan --project PROJECT without a window or a display and write the motion to OUT."),
+        tr("OUT"));
+    const QCommandLineOption projectOption(
+        u"project"_s, tr("With --export or --report: the project file to plan."), tr("PROJECT"));
+    const QCommandLineOption rateOption(
+        u"rate"_s, tr("With --export: the sample rate in Hz, 10 to 1000 (default 100)."), tr("HZ"));
+    const QCommandLineOption formatOption(
+        u"format"_s,
+        tr("With --export: motion (the JSON motion file), csv (time and six lengths) or gltf (the "
+           "scene with the platform's animation, binary .glb); default from OUT's extension, else "
+           "motion."),
+        tr("FORMAT"));
+    const QCommandLineOption sceneOption(
+        u"scene"_s,
+        tr("With --export: use the scene FILE instead of the project's (same node names)."),
+        tr("FILE"));
+    const QCommandLineOption verifyOption(
+        u"verify"_s,
+        tr("Check the motion file MOTION (JSON, CSV or glTF) without trusting its writer; exit 0 "
+           "when it passes, 1 with the first violation."),
+        tr("MOTION"));
+    const QCommandLineOption reportOption(
+        u"report"_s,
+        tr("Plan --project PROJECT and render the four charts (position, velocity, acceleration, "
+           "jerk per cylinder) to OUT.png or OUT.pdf."),
+        tr("OUT"));
+    parser.addOptions({planOption, jsonOption, policyOption, totalTimeOption, exportOption,
+                       projectOption, rateOption, formatOption, sceneOption, verifyOption,
+                       reportOption});
     parser.addPositionalArgument(u"PROJECT"_s, tr("A project file (.json)."), tr("[PROJECT]"));
 
     CommandLineRequest request;
     request.helpText = parser.helpText();
     request.usageText =
         tr("Usage: %1 --plan PROJECT [--json] [--policy KIND] [--total-time SECONDS]\n"
-           "Plans the project's motion without a window and prints a summary; "
-           "%1 --help lists every option.")
+           "       %1 --export OUT --project PROJECT [--rate HZ] [--format motion|csv|gltf] "
+           "[--scene FILE]\n"
+           "       %1 --verify MOTION [--json]\n"
+           "Plans the project's motion without a window and prints a summary, exports it or "
+           "verifies an exported file; %1 --help lists every option.")
             .arg(programName());
     const auto usageError = [&request](const QString &message) {
         request.action = Action::UsageError;
@@ -455,16 +736,59 @@ CommandLineRequest CommandLine::parse(const QStringList &arguments)
                               .arg(positional.join(QLatin1Char(' '))));
     request.projectPath = positional.value(0);
 
-    if (!parser.isSet(planOption)) {
-        for (const QCommandLineOption &option : {jsonOption, policyOption, totalTimeOption})
-            if (parser.isSet(option))
-                return usageError(tr("--%1 needs --plan").arg(option.names().constFirst()));
+    // Exactly one of the actions.
+    QStringList actions;
+    for (const QCommandLineOption &option : {planOption, exportOption, verifyOption, reportOption})
+        if (parser.isSet(option))
+            actions << u"--"_s + option.names().constFirst();
+    if (actions.size() > 1)
+        return usageError(tr("%1 cannot be combined").arg(actions.join(u", "_s)));
+    const bool plan = parser.isSet(planOption);
+    const bool exporting = parser.isSet(exportOption);
+    const bool verifying = parser.isSet(verifyOption);
+    const bool reporting = parser.isSet(reportOption);
+    const auto needs = [&](const QCommandLineOption &option, const QString &what) {
+        return usageError(tr("--%1 needs %2").arg(option.names().constFirst(), what));
+    };
+    if (parser.isSet(jsonOption) && !plan && !verifying)
+        return needs(jsonOption, u"--plan or --verify"_s);
+    for (const QCommandLineOption &option : {policyOption, totalTimeOption})
+        if (parser.isSet(option) && !plan && !exporting && !reporting)
+            return needs(option, u"--plan, --export or --report"_s);
+    for (const QCommandLineOption &option : {rateOption, formatOption, sceneOption})
+        if (parser.isSet(option) && !exporting)
+            return needs(option, u"--export"_s);
+    if (parser.isSet(projectOption) && !exporting && !reporting)
+        return needs(projectOption, u"--export or --report"_s);
+
+    if (actions.isEmpty()) {
         request.action = Action::OpenWindow;
         return request;
     }
-    if (request.projectPath.isEmpty())
-        return usageError(tr("--plan needs a PROJECT file"));
     request.json = parser.isSet(jsonOption);
+
+    if (verifying) {
+        if (!request.projectPath.isEmpty())
+            return usageError(tr("--verify takes no PROJECT, got %1").arg(request.projectPath));
+        request.motionPath = parser.value(verifyOption);
+        request.action = Action::Verify;
+        return request;
+    }
+    if (exporting || reporting) {
+        const QString project = parser.value(projectOption);
+        if (!request.projectPath.isEmpty() && !project.isEmpty())
+            return usageError(tr("give the project once, with --project"));
+        if (!project.isEmpty())
+            request.projectPath = project;
+        if (request.projectPath.isEmpty())
+            return needs(exporting ? exportOption : reportOption, u"--project PROJECT"_s);
+        request.outputPath = parser.value(exporting ? exportOption : reportOption);
+        if (request.outputPath.isEmpty())
+            return usageError(
+                tr("--%1 needs an output file").arg(exporting ? u"export"_s : u"report"_s));
+    } else if (request.projectPath.isEmpty()) {
+        return usageError(tr("--plan needs a PROJECT file"));
+    }
 
     if (parser.isSet(policyOption)) {
         const QString name = parser.value(policyOption);
@@ -483,6 +807,53 @@ CommandLineRequest CommandLine::parse(const QStringList &arguments)
             return usageError(
                 tr("--total-time: expected a positive number of seconds, got \"%1\"").arg(text));
         request.totalTime = seconds;
+    }
+
+    if (reporting) {
+        const QString suffix = QFileInfo(request.outputPath).suffix().toLower();
+        if (suffix != u"png"_s && suffix != u"pdf"_s)
+            return usageError(
+                tr("--report: OUT must end with .png or .pdf, got \"%1\"").arg(request.outputPath));
+        request.action = Action::Report;
+        return request;
+    }
+    if (exporting) {
+        if (parser.isSet(rateOption)) {
+            const QString text = parser.value(rateOption);
+            bool ok = false;
+            const double rate = text.toDouble(&ok);
+            if (!ok || !std::isfinite(rate) || rate < kMinSampleRateHz || rate > kMaxSampleRateHz)
+                return usageError(tr("--rate: expected a sample rate from %1 to %2 Hz, got \"%3\"")
+                                      .arg(kMinSampleRateHz)
+                                      .arg(kMaxSampleRateHz)
+                                      .arg(text));
+            request.rateHz = rate;
+        }
+        const QString suffix = QFileInfo(request.outputPath).suffix().toLower();
+        using Format = CommandLineRequest::Format;
+        if (parser.isSet(formatOption)) {
+            const QString name = parser.value(formatOption);
+            if (name == u"motion"_s)
+                request.format = Format::Motion;
+            else if (name == u"csv"_s)
+                request.format = Format::Csv;
+            else if (name == u"gltf"_s)
+                request.format = Format::Gltf;
+            else
+                return usageError(
+                    tr("--format: unknown format \"%1\", expected motion, csv or gltf").arg(name));
+        } else {
+            request.format = suffix == u"csv"_s                          ? Format::Csv
+                             : suffix == u"glb"_s || suffix == u"gltf"_s ? Format::Gltf
+                                                                         : Format::Motion;
+        }
+        if (request.format == Format::Gltf && suffix != u"glb"_s)
+            return usageError(tr("--format gltf writes binary glTF: OUT must end with .glb, got "
+                                 "\"%1\"")
+                                  .arg(request.outputPath));
+        request.scenePath = parser.value(sceneOption);
+        request.action = Action::Export;
+        return request;
     }
     request.action = Action::Plan;
     return request;
@@ -507,6 +878,12 @@ int CommandLine::run(const CommandLineRequest &request, QTextStream &out, QTextS
         return exitCode(ExitCode::BadUsage);
     case Action::Plan:
         break;
+    case Action::Export:
+        return ExportRun(request, out, err).run();
+    case Action::Verify:
+        return verify(request, out, err);
+    case Action::Report:
+        return ReportRun(request, out, err).run();
     }
     return PlanRun(request, out, err).run();
 }

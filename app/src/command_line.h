@@ -1,5 +1,7 @@
 // The command line of balance-studio: `--plan PROJECT [--json] [--policy KIND] [--total-time S]`
-// plans a project headless (no window, no display) and prints a summary or one JSON object.
+// plans a project headless (no window, no display) and prints a summary or one JSON object;
+// `--export OUT --project PROJECT [--rate HZ] [--format motion|csv|gltf] [--scene FILE]` plans and
+// writes a motion file; `--verify MOTION [--json]` checks one without trusting its writer.
 #pragma once
 
 #include "planner/types.h"
@@ -17,8 +19,9 @@ namespace bs::app {
 //! The process exit status; scripts rely on these values (README, "Command line").
 enum class ExitCode : int
 {
-    Ok = 0,         //!< a feasible plan (or --help, --version)
-    BadInput = 1,   //!< unreadable file, bad JSON, invalid project, planner input error
+    Ok = 0,         //!< a feasible plan, a written export, a motion file that passes --verify
+    BadInput = 1,   //!< unreadable file, bad JSON, invalid project, planner input error, a scene
+                    //!< problem, an unwritable output, a motion file that fails --verify
     BadUsage = 2,   //!< unknown option, bad option value, nothing to do
     Infeasible = 3, //!< no plan within the limits: summary and violations are printed
 };
@@ -30,6 +33,9 @@ struct CommandLineRequest
     enum class Action
     {
         Plan,       //!< --plan PROJECT: plan headless, print the summary or JSON
+        Export,     //!< --export OUT --project PROJECT: plan and write a motion file
+        Verify,     //!< --verify MOTION: check a motion file independently
+        Report,     //!< --report OUT.png|OUT.pdf --project PROJECT: the four charts
         OpenWindow, //!< [PROJECT] without --plan: the window (a later issue; usage error for now)
         Help,       //!< --help: the full help on stdout
         Version,    //!< --version
@@ -40,9 +46,20 @@ struct CommandLineRequest
     bool json = false;                         //!< --json: one JSON object on stdout
     std::optional<planner::PolicyKind> policy; //!< --policy: overrides the project's
     std::optional<double> totalTime;           //!< --total-time: overrides the project's [s]
-    QString error;                             //!< one line, for UsageError
-    QString helpText;                          //!< the full help, for --help
-    QString usageText;                         //!< the short help for a bare invocation
+    QString outputPath;                        //!< --export OUT / --report OUT
+    QString motionPath;                        //!< --verify MOTION
+    double rateHz = 100.0;                     //!< --rate [Hz], 10-1000
+    enum class Format
+    {
+        Motion, //!< the JSON motion file (docs/motion-format.md)
+        Csv,    //!< time and six lengths
+        Gltf,   //!< the scene with the platform node's animation, binary glTF (.glb)
+    };
+    Format format = Format::Motion; //!< --format, else from OUT's extension
+    QString scenePath;              //!< --scene FILE: overrides the project's scene
+    QString error;                  //!< one line, for UsageError
+    QString helpText;               //!< the full help, for --help
+    QString usageText;              //!< the short help for a bare invocation
 };
 
 class CommandLine

@@ -7,6 +7,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
+#include <QRegularExpression>
 
 #include <cmath>
 #include <initializer_list>
@@ -636,6 +637,102 @@ public:
         return true;
     }
 
+    //! A non-empty string without control characters (a file name, a node name, a cue name).
+    bool readName(const QJsonValue &value, const QString &field, QString &out)
+    {
+        if (!readString(value, field, out))
+            return false;
+        if (out.trimmed().isEmpty()) {
+            return fail(field, QCoreApplication::translate("bs::Project", "must not be empty"),
+                        value);
+        }
+        if (oneLine(out) != out) {
+            return fail(
+                field,
+                QCoreApplication::translate("bs::Project", "must not contain control characters"),
+                value);
+        }
+        return true;
+    }
+
+    //! The "scene" object; `viaPoints` bounds the cues' via points.
+    bool readScene(const QJsonValue &value, std::size_t viaPoints, SceneLink &out)
+    {
+        const QString path = QStringLiteral("scene");
+        QJsonObject object;
+        if (!readObject(value, path, object))
+            return false;
+        if (!onlyKnownKeys(object, path, {"file", "platform_node", "sha256", "cues"}))
+            return false;
+        auto field = [&path](const char *key) {
+            return path + QLatin1Char('.') + QLatin1String(key);
+        };
+        SceneLink link;
+        for (const auto &[key, target] : {std::pair<const char *, QString *>{"file", &link.file},
+                                          {"platform_node", &link.platformNode}}) {
+            if (!object.contains(QLatin1String(key)))
+                return missing(field(key));
+            if (!readName(object.value(QLatin1String(key)), field(key), *target))
+                return false;
+        }
+        if (object.contains(QLatin1String("sha256"))) {
+            const QJsonValue hash = object.value(QLatin1String("sha256"));
+            static const QRegularExpression hex(QStringLiteral("^[0-9a-f]{64}$"));
+            if (!hash.isString() || !hex.match(hash.toString()).hasMatch()) {
+                return fail(field("sha256"),
+                            QCoreApplication::translate("bs::Project",
+                                                        "must be 64 lower-case hexadecimal digits"),
+                            hash);
+            }
+            link.sha256 = hash.toString();
+        }
+        if (object.contains(QLatin1String("cues"))) {
+            const QJsonValue cuesValue = object.value(QLatin1String("cues"));
+            if (!cuesValue.isArray()) {
+                return fail(field("cues"),
+                            QCoreApplication::translate("bs::Project", "must be a list of cues"),
+                            cuesValue);
+            }
+            const QJsonArray cues = cuesValue.toArray();
+            for (qsizetype i = 0; i < cues.size(); ++i) {
+                const QString cuePath = QCoreApplication::translate("bs::Project", "%1, cue %2")
+                                            .arg(field("cues"))
+                                            .arg(i + 1);
+                QJsonObject cueObject;
+                if (!readObject(cues[i], cuePath, cueObject))
+                    return false;
+                if (!onlyKnownKeys(cueObject, cuePath, {"name", "via_point", "node"}))
+                    return false;
+                auto cueField = [&cuePath](const char *key) {
+                    return QStringLiteral("%1, %2").arg(cuePath, QLatin1String(key));
+                };
+                SceneCue cue;
+                if (!cueObject.contains(QLatin1String("name")))
+                    return missing(cueField("name"));
+                if (!readName(cueObject.value(QLatin1String("name")), cueField("name"), cue.name))
+                    return false;
+                if (!cueObject.contains(QLatin1String("via_point")))
+                    return missing(cueField("via_point"));
+                const QJsonValue via = cueObject.value(QLatin1String("via_point"));
+                const double v = via.toDouble(-1.0);
+                if (!via.isDouble() || v != std::floor(v) || v < 1.0 || v > double(viaPoints)) {
+                    return fail(cueField("via_point"),
+                                QCoreApplication::translate("bs::Project",
+                                                            "must be a via point from 1 to %1")
+                                    .arg(viaPoints),
+                                via);
+                }
+                cue.viaPoint = int(v);
+                if (cueObject.contains(QLatin1String("node")) &&
+                    !readName(cueObject.value(QLatin1String("node")), cueField("node"), cue.node))
+                    return false;
+                link.cues.push_back(cue);
+            }
+        }
+        out = link;
+        return true;
+    }
+
     bool readVirtualKnots(const QJsonValue &value, planner::VirtualKnots &out)
     {
         const QString field = QStringLiteral("virtual_knots");
@@ -799,7 +896,15 @@ std::optional<Project> readProject(const QByteArray &json, const QString &source
         !reader.readVirtualKnots(root.value(knotsKey), project.virtualKnots))
         return failed();
 
-    // Unknown top-level keys are kept, not rejected: a later version's "scene" survives a save.
+    const QString sceneKey = QStringLiteral("scene");
+    if (root.contains(sceneKey)) {
+        SceneLink link;
+        if (!reader.readScene(root.value(sceneKey), project.viaPoints.size(), link))
+            return failed();
+        project.scene = link;
+    }
+
+    // Unknown top-level keys are kept, not rejected: a later version's key survives a save.
     const QStringList known = {QStringLiteral("format"),
                                QStringLiteral("version"),
                                nameKey,
@@ -808,7 +913,8 @@ std::optional<Project> readProject(const QByteArray &json, const QString &source
                                jointKey,
                                boundaryKey,
                                policyKey,
-                               knotsKey};
+                               knotsKey,
+                               sceneKey};
     for (auto it = root.begin(); it != root.end(); ++it) {
         if (!known.contains(it.key()))
             project.extra.insert(it.key(), it.value());

@@ -162,6 +162,29 @@ QByteArray viaPointsText(const std::vector<Row> &rows, int level)
     return out + pad(level) + "]";
 }
 
+QByteArray sceneText(const SceneLink &scene, int level)
+{
+    Members m;
+    m.emplace_back(QStringLiteral("file"), scalar(QJsonValue(scene.file)));
+    m.emplace_back(QStringLiteral("platform_node"), scalar(QJsonValue(scene.platformNode)));
+    if (!scene.sha256.isEmpty())
+        m.emplace_back(QStringLiteral("sha256"), scalar(QJsonValue(scene.sha256)));
+    if (!scene.cues.empty()) {
+        // One cue per line, keys in the documented order.
+        QByteArray cues = "[\n";
+        for (std::size_t i = 0; i < scene.cues.size(); ++i) {
+            const SceneCue &cue = scene.cues[i];
+            cues += pad(level + 2) + "{\"name\": " + scalar(QJsonValue(cue.name)) +
+                    ", \"via_point\": " + scalar(QJsonValue(cue.viaPoint));
+            if (!cue.node.isEmpty())
+                cues += ", \"node\": " + scalar(QJsonValue(cue.node));
+            cues += i + 1 < scene.cues.size() ? "},\n" : "}\n";
+        }
+        m.emplace_back(QStringLiteral("cues"), cues + pad(level + 1) + "]");
+    }
+    return objectText(m, level);
+}
+
 } // namespace
 
 QByteArray serializeProject(const Project &project)
@@ -180,6 +203,8 @@ QByteArray serializeProject(const Project &project)
     m.emplace_back(QStringLiteral("time_policy"), timePolicyText(project.policy, 1));
     m.emplace_back(QStringLiteral("virtual_knots"),
                    scalar(QJsonValue(QLatin1String(planner::toString(project.virtualKnots)))));
+    if (project.scene)
+        m.emplace_back(QStringLiteral("scene"), sceneText(*project.scene, 1));
     for (auto it = project.extra.begin(); it != project.extra.end(); ++it)
         m.emplace_back(it.key(), anyValue(it.value(), 1));
     return objectText(m, 0) + "\n";

@@ -3,3 +3,7 @@ bs_add_test(tst_command_line SOURCES tst_command_line.cpp LIBS Qt6::Core)
 target_compile_definitions(tst_command_line PRIVATE
   BS_APP_BINARY="$<TARGET_FILE:balance-studio>" BS_VERSION="${PROJECT_VERSION}")
 add_dependencies(tst_command_line balance-studio)
+# --export, --verify and --report, run as separate processes with no display.
+bs_add_test(tst_export_cli SOURCES tst_export_cli.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_export_cli PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
+add_dependencies(tst_export_cli balance-studio)

@@ -45,6 +45,8 @@ inline QString firstDifference(const Project &a, const Project &b)
         return QStringLiteral("time_policy");
     if (a.virtualKnots != b.virtualKnots)
         return QStringLiteral("virtual_knots");
+    if (a.scene != b.scene)
+        return QStringLiteral("scene");
     if (a.extra != b.extra)
         return QStringLiteral("extra keys");
     return {};

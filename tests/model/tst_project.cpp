@@ -293,13 +293,13 @@ void ProjectTest::keepsUnknownTopLevelKeys()
 {
     const QJsonObject scene{{"file", "scenes/forest.glb"}, {"offset_mm", array({0, 0, -100})}};
     QJsonObject root = issueObject();
-    root.insert(QStringLiteral("scene"), scene);
+    root.insert(QStringLiteral("soundtrack"), scene);
     root.insert(QStringLiteral("zz_note"), QStringLiteral("kept"));
     QString error;
     const auto project = parseProject(text(root), kSource, &error);
     QVERIFY2(project, qPrintable(error));
     QCOMPARE(project->extra.size(), 2);
-    QCOMPARE(project->extra.value(QStringLiteral("scene")).toObject(), scene);
+    QCOMPARE(project->extra.value(QStringLiteral("soundtrack")).toObject(), scene);
 
     const auto again = parseProject(serializeProject(*project), kSource, &error);
     QVERIFY2(again, qPrintable(error));
@@ -338,7 +338,7 @@ void ProjectTest::roundTrip_data()
         {QStringLiteral("name")},
         QString::fromUtf8("Rig \"B\" \\ \u00e9\u6b65\u884c\n\ttab \U0001F600"));
     QTest::newRow("unknown keys") << issueWith(
-        {QStringLiteral("scene")},
+        {QStringLiteral("soundtrack")},
         QJsonObject{{"nested", QJsonObject{{"a", QJsonArray{1, "two", true}}}}});
 }
 

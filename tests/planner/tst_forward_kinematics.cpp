@@ -57,7 +57,8 @@ void TestForwardKinematics::inverseOfInverseKinematics()
     int iterations = 0;
     const auto found = forwardKinematics(g, legLengths(g, expected), Pose{}, {}, &iterations);
     QVERIFY(found);
-    QVERIFY2(distance(*found, expected) < 1e-9, qPrintable(QString::number(distance(*found, expected))));
+    QVERIFY2(distance(*found, expected) < 1e-9,
+             qPrintable(QString::number(distance(*found, expected))));
     QVERIFY(iterations < 20);
 }
 
@@ -69,7 +70,7 @@ void TestForwardKinematics::randomPosesRoundTrip()
     std::uniform_real_distribution<double> mm(-60.0, 60.0), deg(-15.0, 15.0), near(-2.0, 2.0);
     const Geometry g = paper::geometry();
     for (int k = 0; k < 500; ++k) {
-        const Pose expected{mm(random), mm(random), mm(random),
+        const Pose expected{mm(random),         mm(random),         mm(random),
                             deg(random) * kDeg, deg(random) * kDeg, deg(random) * kDeg};
         const Pose start{expected.x + near(random),
                          expected.y + near(random),

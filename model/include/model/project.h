@@ -31,6 +31,28 @@ enum class ViaPointSpace
     Joint,     //!< rows are the six cylinder lengths L1..L6 [mm]
 };
 
+//! A cue: a scene event tied to a via point, hence to a time of the plan.
+struct SceneCue
+{
+    QString name;
+    int viaPoint = 1; //!< the via point it fires at, 1-based as the user counts
+    QString node;     //!< the scene node it refers to ("" for none)
+
+    bool operator==(const SceneCue &) const = default;
+};
+
+//! The VR scene the trainee sees while the platform moves (docs/project-format.md, "Scene").
+struct SceneLink
+{
+    QString file;         //!< the scene file, relative to the project file's folder (or absolute)
+    QString platformNode; //!< the scene node that stands for the platform
+    //! Lower-case hex SHA-256 of the file when it was linked; "" when not recorded.
+    QString sha256;
+    std::vector<SceneCue> cues;
+
+    bool operator==(const SceneLink &) const = default;
+};
+
 struct Project
 {
     QString name;
@@ -40,7 +62,8 @@ struct Project
     planner::Boundary boundary; //!< [mm/s], [mm/s^2]
     planner::TimePolicy policy; //!< total time [s], weights
     planner::VirtualKnots virtualKnots = planner::VirtualKnots::Midpoint;
-    //! Top-level keys this version does not know (e.g. a later "scene"), kept for the next save.
+    std::optional<SceneLink> scene; //!< the linked VR scene, when there is one
+    //! Top-level keys this version does not know (a later version's), kept for the next save.
     QJsonObject extra;
 };
 

@@ -11,8 +11,8 @@ namespace bs::planner {
 
 struct ForwardKinematicsOptions
 {
-    int maxIterations = 50;          //!< Newton steps before giving up
-    double lengthTolerance = 1e-10;  //!< largest |L_i(pose) - L_i| accepted [mm]
+    int maxIterations = 50;         //!< Newton steps before giving up
+    double lengthTolerance = 1e-10; //!< largest |L_i(pose) - L_i| accepted [mm]
 };
 
 //! The pose near `start` whose leg lengths are `lengths` [mm], or nullopt when Newton's method
@@ -21,7 +21,8 @@ struct ForwardKinematicsOptions
 //! Newton's method reaches from `start`, so pass the previous sample's pose when following a
 //! motion. `iterations` receives the number of Newton steps taken.
 std::optional<Pose> forwardKinematics(const Geometry &geometry, const CylinderValues &lengths,
-                                      const Pose &start, const ForwardKinematicsOptions &options = {},
+                                      const Pose &start,
+                                      const ForwardKinematicsOptions &options = {},
                                       int *iterations = nullptr);
 
 //! d L_i / d (x, y, z, roll, pitch, yaw), row i = cylinder i [mm/mm, mm/rad].

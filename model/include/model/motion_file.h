@@ -1,0 +1,116 @@
+// The motion file: what a G-Balance controller plays. Built from a verified plan, written as
+// JSON ("balance-studio-motion", docs/motion-format.md) or as a plain CSV, always atomically.
+#pragma once
+
+#include "model/project.h"
+#include "planner/plan.h"
+
+#include <QDateTime>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace bs {
+
+//! The motion file format this build writes and verifies.
+inline constexpr int kMotionFormatVersion = 1;
+inline constexpr const char *kMotionFormat = "balance-studio-motion";
+inline constexpr const char *kMotionCsvFormat = "balance-studio-motion-csv";
+
+//! Sample rates an export accepts [Hz], and the default.
+inline constexpr double kMinSampleRateHz = 10.0;
+inline constexpr double kMaxSampleRateHz = 1000.0;
+inline constexpr double kDefaultSampleRateHz = 100.0;
+//! At most this many samples per file (10 minutes at 1000 Hz is 600001).
+inline constexpr qint64 kMaxSamples = 4'000'000;
+//! Samples are written with this many decimals (mm, mm/s, mm/s^2, s): 1 nm in length.
+inline constexpr int kSampleDecimals = 6;
+
+//! A cue with the time it fires at.
+struct MotionCue
+{
+    QString name;
+    int viaPoint = 1;  //!< 1-based
+    double time = 0.0; //!< [s], the time of that via point in the plan
+    QString node;      //!< "" for none
+};
+
+//! The scene a motion plays with. `path` is where the scene is now; the file records it relative
+//! to the motion file's folder.
+struct MotionScene
+{
+    QString path;   //!< absolute path of the scene file
+    QString sha256; //!< lower-case hex SHA-256 of the scene file
+    QString platformNode;
+    std::vector<MotionCue> cues;
+};
+
+//! One sample of all six cylinders.
+struct MotionSample
+{
+    double time = 0.0;                      //!< [s]
+    planner::CylinderValues position{};     //!< [mm]
+    planner::CylinderValues velocity{};     //!< [mm/s]
+    planner::CylinderValues acceleration{}; //!< [mm/s^2]
+};
+
+//! Everything a motion file holds, in memory (numbers unrounded).
+struct Motion
+{
+    QString writerProgram; //!< "balance-studio"
+    QString writerVersion; //!< e.g. "0.1.0"
+    QDateTime createdUtc;  //!< when it was built, UTC, whole seconds
+    QString projectName;
+    PlatformSpec platform; //!< geometry [mm] and limits it was planned for
+    planner::Boundary boundary;
+    planner::TimePolicy policy;
+    planner::VirtualKnots virtualKnots = planner::VirtualKnots::Midpoint;
+    QString algorithm;
+    double jerk = 0.0;                              //!< eq. (15) [mm^2/s^5]
+    double totalTime = 0.0;                         //!< [s]
+    planner::JointSpline spline;                    //!< knots, pieces (eq. (8))
+    std::vector<planner::CylinderValues> viaPoints; //!< joint via points [mm]
+    //! Where forward kinematics starts (the first via point of a workspace project, else home).
+    planner::Pose startPose;
+    double rateHz = kDefaultSampleRateHz;
+    std::vector<MotionSample> samples;
+    std::optional<MotionScene> scene;
+};
+
+//! The sample times of a motion of `totalTime` seconds at `rateHz` (docs/motion-format.md):
+//! k / rate for k = 0 .. K-1 with K = max(1, ceil(T rate - 1/2)), then T itself.
+std::vector<double> sampleTimes(double totalTime, double rateHz);
+
+//! Builds the motion of a plan. Refuses (nullopt, `error` one line) a rate outside 10-1000 Hz,
+//! too many samples, and any plan that is not feasible or that planner::verify does not pass
+//! when run again here. `source` prefixes messages (the project file).
+std::optional<Motion> buildMotion(const Project &project, const planner::PlanInput &input,
+                                  const planner::PlanResult &result, double rateHz,
+                                  const std::optional<MotionScene> &scene, const QString &source,
+                                  QString *error);
+
+//! The scene an export links to: the project's scene (checked against the file: it exists,
+//! Assimp reads it, the hash is the linked one, the nodes exist) or, with `overridePath`, that file
+//! with the project's node names. `out` stays empty when there is neither. False with `error`
+//! (one line) on any problem.
+bool resolveMotionScene(const Project &project, const QString &projectPath,
+                        const QString &overridePath, std::optional<MotionScene> &out,
+                        QString *error);
+
+//! The canonical text of one sample that the samples' SHA-256 covers: the values formatted with
+//! 6 decimals ("%.6f", never "-0.000000"), joined by ',' and ended by '\n'.
+QByteArray canonicalSampleLine(const std::vector<double> &values);
+//! A number as samples write it: fixed, 6 decimals, no negative zero.
+QByteArray sampleNumber(double value);
+
+//! The JSON motion file; the scene path is written relative to `motionPath`'s folder.
+QByteArray serializeMotion(const Motion &motion, const QString &motionPath);
+//! The CSV: '#' header lines (format, units, rate, scene, checksum), then "t,L1,...,L6" lines.
+QByteArray serializeMotionCsv(const Motion &motion, const QString &csvPath);
+
+//! Writes `data` to `path` atomically (QSaveFile): on failure nothing is left behind and `error`
+//! says why ("<path>: cannot write the file: <reason>").
+bool writeFileAtomically(const QString &path, const QByteArray &data, QString *error);
+
+} // namespace bs

@@ -1,0 +1,161 @@
+#include "model/scene_link.h"
+
+#include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+
+#include <exception>
+
+namespace bs {
+
+namespace {
+
+void collectNodes(const aiNode *node, QStringList &names)
+{
+    if (!node)
+        return;
+    names.append(QString::fromUtf8(node->mName.C_Str()));
+    for (unsigned int i = 0; i < node->mNumChildren; ++i)
+        collectNodes(node->mChildren[i], names);
+}
+
+QString quoted(const QString &text)
+{
+    return QLatin1Char('"') + text + QLatin1Char('"');
+}
+
+} // namespace
+
+std::optional<QString> fileSha256(const QString &path, QString *error)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (error) {
+            *error = QCoreApplication::translate("bs::Scene", "%1: cannot open the file: %2")
+                         .arg(path, file.errorString());
+        }
+        return std::nullopt;
+    }
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    if (!hash.addData(&file)) {
+        if (error) {
+            *error = QCoreApplication::translate("bs::Scene", "%1: cannot read the file: %2")
+                         .arg(path, file.errorString());
+        }
+        return std::nullopt;
+    }
+    return QString::fromLatin1(hash.result().toHex());
+}
+
+std::optional<SceneInfo> loadSceneInfo(const QString &path, QString *error)
+{
+    const QFileInfo info(path);
+    if (!info.isFile()) {
+        if (error) {
+            *error = QCoreApplication::translate("bs::Scene", "%1: the scene file does not exist")
+                         .arg(path);
+        }
+        return std::nullopt;
+    }
+    SceneInfo scene;
+    scene.path = info.absoluteFilePath();
+    const auto hash = fileSha256(scene.path, error);
+    if (!hash)
+        return std::nullopt;
+    scene.sha256 = *hash;
+
+    QString reason;
+    try {
+        Assimp::Importer importer;
+        // No post-processing: only the node hierarchy is needed, and it must stay as written.
+        const aiScene *imported = importer.ReadFile(QFile::encodeName(scene.path).toStdString(), 0);
+        if (!imported || !imported->mRootNode)
+            reason = QString::fromUtf8(importer.GetErrorString());
+        else
+            collectNodes(imported->mRootNode, scene.nodeNames);
+    } catch (const std::exception &e) {
+        reason = QString::fromUtf8(e.what());
+    } catch (...) {
+        reason = QStringLiteral("unknown error");
+    }
+    if (scene.nodeNames.isEmpty()) {
+        if (error) {
+            *error = QCoreApplication::translate("bs::Scene", "%1: cannot read the scene: %2")
+                         .arg(path, reason.simplified().isEmpty()
+                                        ? QCoreApplication::translate("bs::Scene", "no nodes found")
+                                        : reason.simplified());
+        }
+        return std::nullopt;
+    }
+    return scene;
+}
+
+QString resolveScenePath(const SceneLink &link, const QString &projectPath)
+{
+    if (QDir::isAbsolutePath(link.file))
+        return QDir::cleanPath(link.file);
+    return QDir::cleanPath(QFileInfo(projectPath).absoluteDir().filePath(link.file));
+}
+
+std::optional<SceneInfo> checkSceneLink(const SceneLink &link, const QString &projectPath,
+                                        QString *error)
+{
+    auto failed = [&](const QString &field, const QString &what) -> std::optional<SceneInfo> {
+        if (error) {
+            *error = QCoreApplication::translate("bs::Scene", "%1: %2: %3")
+                         .arg(projectPath, field, what);
+        }
+        return std::nullopt;
+    };
+    const QString path = resolveScenePath(link, projectPath);
+    if (!QFileInfo(path).isFile()) {
+        return failed(QStringLiteral("scene.file"),
+                      QCoreApplication::translate(
+                          "bs::Scene", "the scene file %1 does not exist (looked for %2)")
+                          .arg(quoted(link.file), path));
+    }
+    QString reason;
+    const auto scene = loadSceneInfo(path, &reason);
+    if (!scene)
+        return failed(QStringLiteral("scene.file"), reason);
+    if (!link.sha256.isEmpty() && link.sha256 != scene->sha256) {
+        return failed(QStringLiteral("scene.sha256"),
+                      QCoreApplication::translate(
+                          "bs::Scene",
+                          "the scene file %1 has changed since it was linked (SHA-256 now %2, "
+                          "linked %3)")
+                          .arg(quoted(link.file), scene->sha256, link.sha256));
+    }
+    if (!scene->nodeNames.contains(link.platformNode)) {
+        return failed(QStringLiteral("scene.platform_node"),
+                      QCoreApplication::translate("bs::Scene", "the scene has no node named %1")
+                          .arg(quoted(link.platformNode)));
+    }
+    for (std::size_t i = 0; i < link.cues.size(); ++i) {
+        const SceneCue &cue = link.cues[i];
+        if (!cue.node.isEmpty() && !scene->nodeNames.contains(cue.node)) {
+            return failed(
+                QCoreApplication::translate("bs::Scene", "scene.cues, cue %1, node").arg(i + 1),
+                QCoreApplication::translate("bs::Scene", "the scene has no node named %1")
+                    .arg(quoted(cue.node)));
+        }
+    }
+    return scene;
+}
+
+QString sceneLinkWarning(const Project &project, const QString &projectPath)
+{
+    if (!project.scene)
+        return {};
+    QString problem;
+    if (checkSceneLink(*project.scene, projectPath, &problem))
+        return {};
+    return problem;
+}
+
+} // namespace bs

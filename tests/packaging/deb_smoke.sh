@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Builds the .deb with CPack, unpacks it into a temporary root and runs the installed program
+# from there on an installed example: what a user who installs the package gets.
+# Usage: deb_smoke.sh BUILD_DIR
+set -euo pipefail
+build=$1
+root=$(mktemp -d)
+trap 'rm -rf "$root"' EXIT
+cd "$build"
+cpack -G DEB -B "$root/out" > "$root/cpack.log" 2>&1 || { cat "$root/cpack.log"; exit 1; }
+deb=$(ls "$root"/out/*.deb)
+echo "package: $(basename "$deb")"
+dpkg-deb --field "$deb" Package Version Depends
+dpkg-deb -x "$deb" "$root/install"
+for f in usr/bin/balance-studio usr/share/applications/io.github.gbalance.BalanceStudio.desktop \
+         usr/share/metainfo/io.github.gbalance.BalanceStudio.metainfo.xml \
+         usr/share/icons/hicolor/scalable/apps/balance-studio.svg \
+         usr/share/icons/hicolor/48x48/apps/balance-studio.png \
+         usr/share/balance-studio/examples/paper-table3.json; do
+  [ -e "$root/install/$f" ] || { echo "missing in the package: $f"; exit 1; }
+done
+# Run from an unrelated folder so nothing is found relative to the source or build tree.
+cd "$root"
+QT_QPA_PLATFORM=offscreen "$root/install/usr/bin/balance-studio" --plan \
+  "$root/install/usr/share/balance-studio/examples/paper-table3.json" --json > "$root/plan.json"
+grep -q '"status": "ok"' "$root/plan.json" || { cat "$root/plan.json"; exit 1; }
+echo "installed balance-studio planned the installed paper example: ok"
