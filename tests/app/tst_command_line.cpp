@@ -1,5 +1,6 @@
 // balance-studio's command line, run as a separate process the way a script would: exit codes,
 // the JSON object, the option overrides and one clear stderr line for every kind of bad input.
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -165,7 +166,7 @@ private slots:
     void initTestCase();
 
     void helpAndVersion();
-    void bareInvocationShowsUsage();
+    void screenshotRendersThePlannedWindow();
     void badUsage_data();
     void badUsage();
 
@@ -232,13 +233,23 @@ void TestCommandLine::helpAndVersion()
     QVERIFY2(version.out.contains(BS_VERSION), version.out.constData());
 }
 
-void TestCommandLine::bareInvocationShowsUsage()
+void TestCommandLine::screenshotRendersThePlannedWindow()
 {
-    const Run run = runApp({});
+    // Without --plan the program opens the window; --screenshot renders it, planned, to a PNG
+    // and exits, with no display (the offscreen platform).
+    QTemporaryDir dir;
+    const QString png = dir.filePath(u"window.png"_s);
+    const QString paper = QStringLiteral(BS_SOURCE_DIR "/assets/examples/paper-table3.json");
+    const Run run = runApp({u"--screenshot"_s, png, paper});
     QVERIFY2(run.finished, qPrintable(describe(run)));
-    QCOMPARE(run.exitCode, 2);
-    QVERIFY(run.out.isEmpty());
-    QVERIFY2(run.err.contains("--plan"), run.err.constData());
+    QCOMPARE(run.exitCode, 0);
+    QFile file(png);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QVERIFY(file.read(8) == QByteArray("\x89PNG\r\n\x1a\n", 8));
+    QVERIFY(file.size() > 20000);
+    const Run missing = runApp({u"--screenshot"_s, png, dir.filePath(u"missing.json"_s)});
+    QCOMPARE(missing.exitCode, 1);
+    QVERIFY2(missing.err.contains("missing.json"), missing.err.constData());
 }
 
 void TestCommandLine::badUsage_data()

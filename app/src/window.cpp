@@ -1,0 +1,112 @@
+#include "window.h"
+
+#include "command_line.h"
+#include "widgets/main_window.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QEventLoop>
+#include <QMessageBox>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTextStream>
+#include <QTimer>
+
+#include <cstdio>
+#include <cstring>
+
+using namespace Qt::StringLiterals;
+
+namespace bs::app {
+
+namespace {
+
+//! The longest a screenshot waits for its plan before it grabs the window anyway [ms].
+constexpr int kScreenshotPlanTimeoutMs = 120000;
+
+void setNames()
+{
+    QCoreApplication::setOrganizationName(u"balance-studio"_s);
+    QCoreApplication::setApplicationName(u"balance-studio"_s);
+    QCoreApplication::setApplicationVersion(QStringLiteral(BS_VERSION));
+}
+
+int screenshot(widgets::MainWindow &window, const QString &path)
+{
+    QTextStream err(stderr);
+    window.resize(1600, 1000);
+    window.show();
+    QEventLoop loop;
+    QObject::connect(&window, &widgets::MainWindow::planShown, &loop, &QEventLoop::quit);
+    QTimer::singleShot(kScreenshotPlanTimeoutMs, &loop, &QEventLoop::quit);
+    if (window.plan())
+        loop.exec();
+    QCoreApplication::processEvents();
+    if (!window.grab().save(path, "PNG")) {
+        err << QCoreApplication::translate("CommandLine", "%1: %2: cannot write the image")
+                   .arg(QCoreApplication::applicationName(), path)
+            << Qt::endl;
+        return static_cast<int>(ExitCode::BadInput);
+    }
+    return static_cast<int>(ExitCode::Ok);
+}
+
+} // namespace
+
+std::optional<WindowRequest> windowRequest(int argc, char *argv[])
+{
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i)
+        arguments << QString::fromLocal8Bit(argv[i]);
+    const qsizetype at = arguments.indexOf(u"--screenshot"_s);
+    if (at > 0) {
+        // --screenshot OUT.png [PROJECT]; nothing else may come with it.
+        QStringList rest = arguments.mid(1);
+        rest.removeAt(at - 1);
+        if (at + 1 >= arguments.size() || rest.size() > 2)
+            return std::nullopt; // CommandLine reports the unknown option
+        WindowRequest request;
+        request.screenshotPath = rest.takeAt(at - 1);
+        if (!rest.isEmpty()) {
+            if (rest.constFirst().startsWith(u"-"_s))
+                return std::nullopt;
+            request.projectPath = rest.constFirst();
+        }
+        return request;
+    }
+    const CommandLineRequest parsed = CommandLine::parse(arguments);
+    if (parsed.action != CommandLineRequest::Action::OpenWindow)
+        return std::nullopt;
+    return WindowRequest{parsed.projectPath, {}};
+}
+
+int runWindow(int &argc, char *argv[], const WindowRequest &request)
+{
+    const bool headless = !request.screenshotPath.isEmpty();
+    if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication application(argc, argv);
+    setNames();
+    // A screenshot must not depend on (or change) the user's saved window layout.
+    QTemporaryDir settingsDir;
+    if (headless)
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+
+    widgets::MainWindow window;
+    if (!request.projectPath.isEmpty()) {
+        QString error;
+        if (!window.openFile(request.projectPath, &error)) {
+            QTextStream(stderr) << error << Qt::endl;
+            if (headless)
+                return static_cast<int>(ExitCode::BadInput);
+            QMessageBox::warning(&window,
+                                 QCoreApplication::translate("CommandLine", "Open project"), error);
+        }
+    }
+    if (headless)
+        return screenshot(window, request.screenshotPath);
+    window.show();
+    return QApplication::exec();
+}
+
+} // namespace bs::app

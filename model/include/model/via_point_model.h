@@ -1,0 +1,69 @@
+// The via-point table: one row per via point, the six values as columns and a reach column that
+// says, in words and not only in colour, whether the via point is within every cylinder's stroke.
+#pragma once
+
+#include "model/document.h"
+
+#include <QAbstractTableModel>
+
+#include <vector>
+
+namespace bs {
+
+//! Whether a via point is within the stroke, from inverse kinematics on the project's platform.
+struct Reach
+{
+    bool reachable = true;
+    planner::CylinderValues lengths{}; //!< cylinder lengths [mm]
+    //! Per cylinder: how far outside the stroke [mm]; > 0 too long, < 0 too short, 0 inside.
+    planner::CylinderValues excess{};
+};
+
+class ViaPointModel : public QAbstractTableModel
+{
+    Q_OBJECT
+
+public:
+    static constexpr int kReachColumn = planner::kCylinders; //!< after the six value columns
+    //! Extra roles: the six lengths (QList<double>, mm) and whether the row is reachable (bool).
+    enum Role
+    {
+        LengthsRole = Qt::UserRole + 1,
+        ReachableRole,
+    };
+
+    explicit ViaPointModel(Document *document, QObject *parent = nullptr);
+
+    Document *document() const { return m_document; }
+    int rowCount(const QModelIndex &parent = {}) const override;
+    int columnCount(const QModelIndex &parent = {}) const override;
+    QVariant data(const QModelIndex &index, int role = Qt::DisplayRole) const override;
+    bool setData(const QModelIndex &index, const QVariant &value, int role = Qt::EditRole) override;
+    QVariant headerData(int section, Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
+    Qt::ItemFlags flags(const QModelIndex &index) const override;
+
+    const Reach &reach(int row) const { return m_reach[row]; }
+    int unreachableCount() const;
+    //! "Via point 3: cylinder 2 is 12.4 mm too long (812.4 mm, stroke 500-800 mm)." (one or more)
+    QString reachMessage(int row) const;
+    //! The column's unit ("mm" or "deg").
+    static QString unit(ViaPointSpace space, int column);
+    //! The column header without unit: x, y, z, roll, pitch, yaw or L1..L6.
+    static QString columnName(ViaPointSpace space, int column);
+    //! Rows as tab-separated text (a header line first), for the clipboard.
+    QString rowsAsText(const QList<int> &rows) const;
+
+signals:
+    //! After the reach of any row changed (the window's summary counts unreachable rows).
+    void reachChanged();
+
+private:
+    Reach computeReach(const Row &row) const;
+    void recomputeAll();
+
+    Document *m_document;
+    std::vector<Reach> m_reach;
+};
+
+} // namespace bs

@@ -1,0 +1,208 @@
+#include "model/commands.h"
+
+namespace bs {
+
+EditCellCommand::EditCellCommand(Document *document, int row, int column, double before,
+                                 double after)
+    : m_document(document)
+    , m_row(row)
+    , m_column(column)
+    , m_before(before)
+    , m_after(after)
+{}
+
+void EditCellCommand::redo()
+{
+    m_document->applyCell(m_row, m_column, m_after);
+}
+
+void EditCellCommand::undo()
+{
+    m_document->applyCell(m_row, m_column, m_before);
+}
+
+bool EditCellCommand::mergeWith(const QUndoCommand *other)
+{
+    const auto *next = static_cast<const EditCellCommand *>(other);
+    if (next->m_row != m_row || next->m_column != m_column)
+        return false;
+    m_after = next->m_after;
+    // Back where it started: the step changes nothing and leaves the history.
+    setObsolete(m_after == m_before);
+    return true;
+}
+
+InsertRowsCommand::InsertRowsCommand(Document *document, int position, std::vector<Row> rows,
+                                     const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_position(position)
+    , m_rows(std::move(rows))
+{}
+
+void InsertRowsCommand::redo()
+{
+    m_document->applyInsert(m_position, m_rows);
+}
+
+void InsertRowsCommand::undo()
+{
+    m_document->applyRemove(m_position, static_cast<int>(m_rows.size()));
+}
+
+RemoveRowsCommand::RemoveRowsCommand(Document *document,
+                                     std::vector<std::pair<int, std::vector<Row>>> blocks,
+                                     const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_blocks(std::move(blocks))
+{}
+
+void RemoveRowsCommand::redo()
+{
+    // Last block first, so that the earlier positions stay valid.
+    for (auto it = m_blocks.rbegin(); it != m_blocks.rend(); ++it)
+        m_document->applyRemove(it->first, static_cast<int>(it->second.size()));
+}
+
+void RemoveRowsCommand::undo()
+{
+    for (const auto &[first, rows] : m_blocks)
+        m_document->applyInsert(first, rows);
+}
+
+MoveRowsCommand::MoveRowsCommand(Document *document, int first, int count, int delta,
+                                 const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_first(first)
+    , m_count(count)
+    , m_delta(delta)
+{}
+
+void MoveRowsCommand::redo()
+{
+    m_document->applyMove(m_first, m_count, m_delta);
+}
+
+void MoveRowsCommand::undo()
+{
+    m_document->applyMove(m_first + m_delta, m_count, -m_delta);
+}
+
+ReplaceViaPointsCommand::ReplaceViaPointsCommand(Document *document, ViaPointSpace space,
+                                                 std::vector<Row> rows, const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_beforeSpace(document->project().space)
+    , m_afterSpace(space)
+    , m_before(document->project().viaPoints)
+    , m_after(std::move(rows))
+{}
+
+void ReplaceViaPointsCommand::redo()
+{
+    m_document->applyViaPoints(m_afterSpace, m_after);
+}
+
+void ReplaceViaPointsCommand::undo()
+{
+    m_document->applyViaPoints(m_beforeSpace, m_before);
+}
+
+SetTimePolicyCommand::SetTimePolicyCommand(Document *document, planner::TimePolicy before,
+                                           planner::TimePolicy after, EditKey key,
+                                           const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_before(before)
+    , m_after(after)
+    , m_key(key)
+{}
+
+void SetTimePolicyCommand::redo()
+{
+    m_document->applyTimePolicy(m_after);
+}
+
+void SetTimePolicyCommand::undo()
+{
+    m_document->applyTimePolicy(m_before);
+}
+
+bool SetTimePolicyCommand::mergeWith(const QUndoCommand *other)
+{
+    const auto *next = static_cast<const SetTimePolicyCommand *>(other);
+    if (m_key == EditKey::None || next->m_key != m_key)
+        return false;
+    m_after = next->m_after;
+    setObsolete(sameTimePolicy(m_before, m_after));
+    return true;
+}
+
+SetVirtualKnotsCommand::SetVirtualKnotsCommand(Document *document, planner::VirtualKnots before,
+                                               planner::VirtualKnots after, const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_before(before)
+    , m_after(after)
+{}
+
+void SetVirtualKnotsCommand::redo()
+{
+    m_document->applyVirtualKnots(m_after);
+}
+
+void SetVirtualKnotsCommand::undo()
+{
+    m_document->applyVirtualKnots(m_before);
+}
+
+SetPlatformCommand::SetPlatformCommand(Document *document, PlatformSpec before, PlatformSpec after,
+                                       EditKey key, const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_before(std::move(before))
+    , m_after(std::move(after))
+    , m_key(key)
+{}
+
+void SetPlatformCommand::redo()
+{
+    m_document->applyPlatform(m_after);
+}
+
+void SetPlatformCommand::undo()
+{
+    m_document->applyPlatform(m_before);
+}
+
+bool SetPlatformCommand::mergeWith(const QUndoCommand *other)
+{
+    const auto *next = static_cast<const SetPlatformCommand *>(other);
+    if (m_key == EditKey::None || next->m_key != m_key)
+        return false;
+    m_after = next->m_after;
+    setObsolete(samePlatform(m_before, m_after));
+    return true;
+}
+
+SetBoundaryCommand::SetBoundaryCommand(Document *document, planner::Boundary before,
+                                       planner::Boundary after, const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_before(before)
+    , m_after(after)
+{}
+
+void SetBoundaryCommand::redo()
+{
+    m_document->applyBoundary(m_after);
+}
+
+void SetBoundaryCommand::undo()
+{
+    m_document->applyBoundary(m_before);
+}
+
+} // namespace bs

@@ -1,0 +1,6 @@
+# The window's parts: the document and its item model (model/), the panels, the charts and the
+# planning runner (widgets/). All run offscreen; none sleeps to wait for a thread.
+bs_add_test(tst_document SOURCES tst_document.cpp LIBS bs::model)
+target_include_directories(tst_document PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
+bs_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS bs::widgets)
+target_include_directories(tst_main_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)

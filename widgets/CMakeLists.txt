@@ -1,0 +1,29 @@
+# widgets: the main window and its parts (Qt Widgets, Qt Charts). The document and its undo
+# commands are in model; this library only shows and edits them, and runs the planner off the
+# GUI thread (PlanningRunner).
+add_library(widgets STATIC
+  include/widgets/main_window.h
+  include/widgets/plan_charts.h
+  include/widgets/planning_runner.h
+  include/widgets/platform_dialog.h
+  include/widgets/summary_strip.h
+  include/widgets/time_policy_panel.h
+  include/widgets/via_point_editor.h
+  src/boundary_dialog.cpp
+  src/boundary_dialog.h
+  src/main_window.cpp
+  src/plan_chart_view.cpp
+  src/plan_chart_view.h
+  src/plan_charts.cpp
+  src/planning_runner.cpp
+  src/platform_dialog.cpp
+  src/preferences_dialog.cpp
+  src/preferences_dialog.h
+  src/summary_strip.cpp
+  src/time_policy_panel.cpp
+  src/via_point_editor.cpp
+)
+add_library(bs::widgets ALIAS widgets)
+target_include_directories(widgets PUBLIC include PRIVATE src)
+target_link_libraries(widgets PUBLIC bs::model Qt6::Widgets Qt6::Charts PRIVATE bs_warnings)
+target_compile_definitions(widgets PRIVATE QT_NO_CAST_FROM_ASCII)

@@ -1,0 +1,136 @@
+// The main window: via points, platform and time policy on the left; the summary strip and the
+// four charts on the right; planning on a worker thread, replanning shortly after each edit.
+#pragma once
+
+#include "widgets/planning_runner.h"
+
+#include <QMainWindow>
+
+#include <memory>
+#include <optional>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QSplitter;
+class QTimer;
+class QUndoView;
+
+namespace bs {
+class Document;
+class ViaPointModel;
+} // namespace bs
+
+namespace bs::widgets {
+
+class PlanCharts;
+class SummaryStrip;
+class TimePolicyPanel;
+class ViaPointEditor;
+struct Preferences;
+
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    explicit MainWindow(QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    //! Opens a project file; on failure the document is unchanged and `error` says why.
+    bool openFile(const QString &path, QString *error = nullptr);
+    //! Starts planning the document as it is now. Returns false, and says why in place, when the
+    //! input cannot be planned (T < T_min, a via point out of reach, ...).
+    bool plan();
+    void cancelPlan();
+    void setAutoReplan(bool on);
+
+    Document *document() const { return m_document; }
+    ViaPointModel *viaPointModel() const { return m_model; }
+    ViaPointEditor *viaPointEditor() const { return m_editor; }
+    TimePolicyPanel *policyPanel() const { return m_policy; }
+    PlanCharts *charts() const { return m_charts; }
+    SummaryStrip *summary() const { return m_summary; }
+    PlanningRunner *runner() const { return m_runner; }
+    //! The plan on display (the last finished one of a current document), if any.
+    const std::optional<PlanOutcome> &shownPlan() const { return m_shown; }
+    //! The text of the message above the charts ("" when there is none).
+    QString issueText() const;
+    QAction *planAction() const { return m_planAction; }
+    QAction *cancelAction() const { return m_cancelAction; }
+    QAction *fixAction() const { return m_fixAction; }
+
+signals:
+    //! A run ended and its result is shown (not emitted for a dropped, stale result).
+    void planShown();
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void buildActions();
+    void buildMenus();
+    void buildLayout();
+    void readSettings();
+    void writeSettings();
+
+    void newFromPreset(const QString &preset);
+    void open();
+    bool save();
+    bool saveAs();
+    bool maybeSave();
+    void importCsv();
+    void exportPng();
+    void exportCsv();
+    void editPlatform();
+    void editBoundary();
+    void editPreferences();
+    void about();
+
+    void addRecentFile(const QString &path);
+    void rebuildRecentMenu();
+    void updateTitle();
+    void updatePlatformSummary();
+    void onDocumentChanged();
+    void onProgress(const PlanProgress &progress);
+    void onFinished(const PlanOutcome &outcome);
+    void showIssue(const QString &text, bool error, const QString &fixText = {});
+    void hideIssue();
+
+    Document *m_document = nullptr;
+    ViaPointModel *m_model = nullptr;
+    PlanningRunner *m_runner = nullptr;
+    ViaPointEditor *m_editor = nullptr;
+    TimePolicyPanel *m_policy = nullptr;
+    PlanCharts *m_charts = nullptr;
+    SummaryStrip *m_summary = nullptr;
+    QLabel *m_platformSummary = nullptr;
+    QLabel *m_reachSummary = nullptr;
+    QWidget *m_issue = nullptr;
+    QLabel *m_issueText = nullptr;
+    QPushButton *m_issueButton = nullptr;
+    QSplitter *m_splitter = nullptr;
+    QUndoView *m_undoView = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QLabel *m_statusLabel = nullptr;
+    QTimer *m_replanTimer = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QMenu *m_newMenu = nullptr;
+
+    QAction *m_openAction = nullptr, *m_saveAction = nullptr, *m_saveAsAction = nullptr,
+            *m_importAction = nullptr, *m_exportPngAction = nullptr, *m_exportCsvAction = nullptr,
+            *m_quitAction = nullptr, *m_undoAction = nullptr, *m_redoAction = nullptr,
+            *m_platformAction = nullptr, *m_boundaryAction = nullptr,
+            *m_preferencesAction = nullptr, *m_planAction = nullptr, *m_cancelAction = nullptr,
+            *m_autoReplanAction = nullptr, *m_baselineAction = nullptr,
+            *m_resetZoomAction = nullptr, *m_aboutAction = nullptr, *m_fixAction = nullptr,
+            *m_historyAction = nullptr;
+
+    std::optional<PlanOutcome> m_shown;
+    std::unique_ptr<Preferences> m_preferences;
+    double m_fixTime = 0.0; //!< the total time the one-click fix sets [s]
+};
+
+} // namespace bs::widgets

@@ -1,0 +1,102 @@
+// The four stacked charts of a plan, sharing one time axis: position, velocity, acceleration and
+// jerk of the six cylinders (the paper's Figures 8-11). Curves are sampled from the spline to the
+// plot's pixel width (a minimum and a maximum per pixel column), so that a plan of 1000 via points
+// draws as fast as one of six; series are replaced in bulk.
+#pragma once
+
+#include "planner/plan.h"
+
+#include <QWidget>
+
+#include <memory>
+
+class QChart;
+class QLabel;
+class QLineSeries;
+class QTimer;
+
+namespace bs::widgets {
+
+class PlanChartView;
+
+class PlanCharts : public QWidget
+{
+    Q_OBJECT
+
+public:
+    enum Kind
+    {
+        Position,
+        Velocity,
+        Acceleration,
+        Jerk,
+        KindCount
+    };
+
+    explicit PlanCharts(QWidget *parent = nullptr);
+    ~PlanCharts() override;
+
+    //! Shows a finished plan: curves, the equal baseline (when switched on), limits, via-point
+    //! markers and, for an infeasible plan, the violating stretches.
+    void setPlan(std::shared_ptr<const planner::PlanResult> result,
+                 std::shared_ptr<const planner::PlanInput> input);
+    //! Shows the current iterate of a running plan (curves only; markers follow its knots).
+    void showIterate(std::shared_ptr<const planner::JointSpline> spline,
+                     const planner::Limits &limits);
+    void clear();
+    bool hasPlan() const { return m_spline != nullptr; }
+
+    void setBaselineVisible(bool visible);
+    bool isBaselineVisible() const { return m_baselineVisible; }
+    //! Shows the whole motion again.
+    void resetZoom();
+    //! Hides or shows one cylinder (0-based) in all four charts (as clicking its legend entry).
+    void setCylinderVisible(int cylinder, bool visible);
+    bool isCylinderVisible(int cylinder) const { return m_cylinderVisible[cylinder]; }
+
+    //! The four charts as one PNG.
+    bool exportPng(const QString &path, QString *error) const;
+    //! The plan sampled every `step` seconds: t, L1..L6, v1..v6, a1..a6, j1..j6.
+    bool exportCsv(const QString &path, double step, QString *error) const;
+
+    // For tests and the window.
+    QChart *chart(Kind kind) const;
+    //! The six cylinder series of one chart, cylinder 1 first.
+    QList<QLineSeries *> cylinderSeries(Kind kind) const;
+    QList<QLineSeries *> baselineSeries(Kind kind) const;
+    //! Visible time range [s].
+    std::pair<double, double> visibleRange() const;
+    //! The hover read-out line ("" when the cursor is outside the charts).
+    QString readout() const;
+
+signals:
+    void readoutChanged(const QString &text);
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    void buildCharts();
+    void applyRange(double from, double to);
+    void scheduleResample();
+    void resample();
+    void updateMarkers();
+    void updateLimits();
+    void hideBaselineMarkers();
+    void onHover(int chart, double t);
+    void onLeave();
+
+    struct ChartParts;
+    std::vector<std::unique_ptr<ChartParts>> m_charts;
+    QLabel *m_readout = nullptr;
+    QTimer *m_resampleTimer = nullptr;
+    std::shared_ptr<const planner::JointSpline> m_spline;
+    std::shared_ptr<const planner::PlanResult> m_result;
+    std::shared_ptr<const planner::PlanInput> m_input;
+    planner::Limits m_limits;
+    bool m_baselineVisible = false;
+    bool m_syncing = false;
+    std::array<bool, planner::kCylinders> m_cylinderVisible{true, true, true, true, true, true};
+};
+
+} // namespace bs::widgets

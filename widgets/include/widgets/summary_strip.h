@@ -1,0 +1,39 @@
+// The strip above the charts: total time, T_min, jerk beside the equal baseline and their ratio,
+// the verdict, and the largest |v| and |a| as a share of the limits.
+#pragma once
+
+#include "planner/plan.h"
+
+#include <QWidget>
+
+class QLabel;
+
+namespace bs::widgets {
+
+class SummaryStrip : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit SummaryStrip(QWidget *parent = nullptr);
+
+    void showResult(const planner::PlanResult &result, const planner::PlanInput &input);
+    //! While a plan runs: evaluation count and the current objective.
+    void showProgress(int evaluation, double objective, double worstViolation,
+                      const QString &stage);
+    //! The document changed since the plan shown: its numbers are marked as out of date.
+    void setOutOfDate(bool outOfDate);
+    void clear(const QString &reason = {});
+    //! The verdict's text ("Feasible", "Infeasible", ...), for tests.
+    QString verdict() const;
+
+private:
+    QLabel *addField(const QString &name, const QString &tip);
+
+    QLabel *m_total = nullptr, *m_tMin = nullptr, *m_jerk = nullptr, *m_baseline = nullptr,
+           *m_ratio = nullptr, *m_verdict = nullptr, *m_velocity = nullptr,
+           *m_acceleration = nullptr;
+    bool m_outOfDate = false;
+};
+
+} // namespace bs::widgets

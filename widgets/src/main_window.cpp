@@ -1,0 +1,788 @@
+#include "widgets/main_window.h"
+
+#include "boundary_dialog.h"
+#include "model/document.h"
+#include "model/via_point_model.h"
+#include "preferences_dialog.h"
+#include "widgets/plan_charts.h"
+#include "widgets/platform_dialog.h"
+#include "widgets/summary_strip.h"
+#include "widgets/time_policy_panel.h"
+#include "widgets/via_point_editor.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTableView>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QUndoView>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace bs::widgets {
+
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+const QString kRecentKey = QStringLiteral("recentFiles");
+
+//! A total time rounded up to the hundredth of a second, so that it is never below `t`.
+double roundUp(double t)
+{
+    return std::ceil(t * 100.0 - 1e-9) / 100.0;
+}
+
+QString number(double v, int decimals)
+{
+    return QString::number(v, 'f', decimals);
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget *parent)
+    : QMainWindow(parent)
+    , m_document(new Document(this))
+    , m_model(new ViaPointModel(m_document, this))
+    , m_runner(new PlanningRunner(this))
+    , m_preferences(std::make_unique<Preferences>(Preferences::load()))
+{
+    m_replanTimer = new QTimer(this);
+    m_replanTimer->setSingleShot(true);
+    m_replanTimer->setInterval(m_preferences->autoReplanDelayMs);
+    connect(m_replanTimer, &QTimer::timeout, this, [this] { plan(); });
+
+    buildActions();
+    buildLayout();
+    buildMenus();
+
+    connect(m_document, &Document::changed, this, &MainWindow::onDocumentChanged);
+    connect(m_document, &Document::cleanChanged, this,
+            [this](bool clean) { setWindowModified(!clean); });
+    connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &Document::platformChanged, this, &MainWindow::updatePlatformSummary);
+    connect(m_model, &ViaPointModel::reachChanged, this, &MainWindow::updatePlatformSummary);
+    connect(m_runner, &PlanningRunner::progress, this, &MainWindow::onProgress);
+    connect(m_runner, &PlanningRunner::finished, this, &MainWindow::onFinished);
+    connect(m_runner, &PlanningRunner::runningChanged, this, [this](bool running) {
+        m_cancelAction->setEnabled(running);
+        m_progress->setVisible(running);
+        if (running)
+            m_statusLabel->setText(tr("Planning\u2026"));
+    });
+    connect(m_policy, &TimePolicyPanel::blockedChanged, this, [this](bool blocked) {
+        m_planAction->setEnabled(!blocked);
+        if (blocked)
+            m_replanTimer->stop();
+    });
+    connect(m_editor, &ViaPointEditor::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 8000); });
+
+    readSettings();
+    newFromPreset(presetNames().value(0, QStringLiteral("g-balance")));
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildActions()
+{
+    auto make = [this](const QString &text, const QKeySequence &key = {},
+                       QStyle::StandardPixmap icon = QStyle::SP_CustomBase) {
+        auto *action = new QAction(text, this);
+        if (!key.isEmpty())
+            action->setShortcut(key);
+        if (icon != QStyle::SP_CustomBase)
+            action->setIcon(style()->standardIcon(icon));
+        return action;
+    };
+    m_openAction = make(tr("&Open\u2026"), QKeySequence::Open, QStyle::SP_DialogOpenButton);
+    m_saveAction = make(tr("&Save"), QKeySequence::Save, QStyle::SP_DialogSaveButton);
+    m_saveAsAction = make(tr("Save &as\u2026"), QKeySequence::SaveAs);
+    m_importAction =
+        make(tr("&Import via points from CSV\u2026"), QKeySequence(Qt::CTRL | Qt::Key_I));
+    m_exportPngAction = make(tr("Export charts as &PNG\u2026"));
+    m_exportCsvAction = make(tr("Export curves as &CSV\u2026"));
+    m_quitAction = make(tr("&Quit"), QKeySequence::Quit);
+    m_undoAction = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    m_undoAction->setShortcut(QKeySequence::Undo);
+    m_undoAction->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
+    m_redoAction = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    m_redoAction->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    m_redoAction->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
+    m_platformAction = make(tr("&Platform\u2026"));
+    m_boundaryAction = make(tr("&Start and end conditions\u2026"));
+    m_preferencesAction = make(tr("Pre&ferences\u2026"), QKeySequence(Qt::CTRL | Qt::Key_Comma));
+    m_planAction = make(tr("&Plan"), QKeySequence(Qt::Key_F5), QStyle::SP_MediaPlay);
+    m_planAction->setToolTip(tr("Plan the motion (F5)"));
+    m_cancelAction =
+        make(tr("&Cancel planning"), QKeySequence(Qt::Key_Escape), QStyle::SP_MediaStop);
+    m_cancelAction->setEnabled(false);
+    m_autoReplanAction = make(tr("Plan &automatically after each change"));
+    m_autoReplanAction->setCheckable(true);
+    m_autoReplanAction->setChecked(m_preferences->autoReplan);
+    m_baselineAction = make(tr("Show the &equal baseline"), QKeySequence(Qt::CTRL | Qt::Key_B));
+    m_baselineAction->setCheckable(true);
+    m_baselineAction->setToolTip(tr("Overlay the ordinary spline with equal intervals (dashed)"));
+    m_resetZoomAction = make(tr("Show the &whole motion"), QKeySequence(Qt::CTRL | Qt::Key_0));
+    m_aboutAction = make(tr("&About Balance Studio"));
+    m_fixAction = make(tr("Use the smallest feasible total time"));
+    m_fixAction->setEnabled(false);
+
+    connect(m_openAction, &QAction::triggered, this, &MainWindow::open);
+    connect(m_saveAction, &QAction::triggered, this, &MainWindow::save);
+    connect(m_saveAsAction, &QAction::triggered, this, &MainWindow::saveAs);
+    connect(m_importAction, &QAction::triggered, this, &MainWindow::importCsv);
+    connect(m_exportPngAction, &QAction::triggered, this, &MainWindow::exportPng);
+    connect(m_exportCsvAction, &QAction::triggered, this, &MainWindow::exportCsv);
+    connect(m_quitAction, &QAction::triggered, this, &QWidget::close);
+    connect(m_platformAction, &QAction::triggered, this, &MainWindow::editPlatform);
+    connect(m_boundaryAction, &QAction::triggered, this, &MainWindow::editBoundary);
+    connect(m_preferencesAction, &QAction::triggered, this, &MainWindow::editPreferences);
+    connect(m_planAction, &QAction::triggered, this, &MainWindow::plan);
+    connect(m_cancelAction, &QAction::triggered, this, &MainWindow::cancelPlan);
+    connect(m_autoReplanAction, &QAction::toggled, this, &MainWindow::setAutoReplan);
+    connect(m_aboutAction, &QAction::triggered, this, &MainWindow::about);
+    connect(m_fixAction, &QAction::triggered, this, [this] {
+        if (!(m_fixTime > 0))
+            return;
+        planner::TimePolicy policy = m_document->project().policy;
+        policy.totalTime = m_fixTime;
+        m_document->setTimePolicy(policy);
+        plan();
+    });
+}
+
+void MainWindow::buildLayout()
+{
+    m_splitter = new QSplitter(Qt::Horizontal, this);
+
+    auto *left = new QWidget;
+    auto *leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(6, 6, 0, 6);
+    auto *pointsBox = new QGroupBox(tr("Via points"));
+    auto *pointsLayout = new QVBoxLayout(pointsBox);
+    m_editor = new ViaPointEditor(m_document, m_model);
+    pointsLayout->addWidget(m_editor);
+    m_reachSummary = new QLabel;
+    m_reachSummary->setWordWrap(true);
+    pointsLayout->addWidget(m_reachSummary);
+    leftLayout->addWidget(pointsBox, 1);
+
+    auto *platformBox = new QGroupBox(tr("Platform"));
+    auto *platformLayout = new QHBoxLayout(platformBox);
+    m_platformSummary = new QLabel;
+    m_platformSummary->setWordWrap(true);
+    platformLayout->addWidget(m_platformSummary, 1);
+    auto *editPlatformButton = new QPushButton(tr("&Edit\u2026"));
+    connect(editPlatformButton, &QPushButton::clicked, this, &MainWindow::editPlatform);
+    platformLayout->addWidget(editPlatformButton, 0, Qt::AlignTop);
+    leftLayout->addWidget(platformBox);
+
+    auto *policyBox = new QGroupBox(tr("Time policy"));
+    auto *policyLayout = new QVBoxLayout(policyBox);
+    m_policy = new TimePolicyPanel(m_document, m_model);
+    policyLayout->addWidget(m_policy);
+    leftLayout->addWidget(policyBox);
+
+    auto *right = new QWidget;
+    auto *rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 6, 6, 6);
+    rightLayout->setSpacing(4);
+    m_summary = new SummaryStrip;
+    m_summary->setAutoFillBackground(true);
+    rightLayout->addWidget(m_summary);
+    m_issue = new QFrame;
+    auto *issueLayout = new QHBoxLayout(m_issue);
+    issueLayout->setContentsMargins(8, 4, 8, 4);
+    m_issueText = new QLabel;
+    m_issueText->setWordWrap(true);
+    m_issueText->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    issueLayout->addWidget(m_issueText, 1);
+    m_issueButton = new QPushButton;
+    connect(m_issueButton, &QPushButton::clicked, m_fixAction, &QAction::trigger);
+    issueLayout->addWidget(m_issueButton);
+    m_issue->setVisible(false);
+    rightLayout->addWidget(m_issue);
+    m_charts = new PlanCharts;
+    rightLayout->addWidget(m_charts, 1);
+
+    m_splitter->addWidget(left);
+    m_splitter->addWidget(right);
+    m_splitter->setStretchFactor(0, 0);
+    m_splitter->setStretchFactor(1, 1);
+    m_splitter->setSizes({600, 1000});
+    setCentralWidget(m_splitter);
+
+    auto *dock = new QDockWidget(tr("Undo history"), this);
+    dock->setObjectName(QStringLiteral("undoHistory"));
+    m_undoView = new QUndoView(m_document->undoStack());
+    m_undoView->setEmptyLabel(tr("<opened>"));
+    dock->setWidget(m_undoView);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    dock->hide();
+    m_historyAction = dock->toggleViewAction();
+    m_historyAction->setText(tr("Undo &history"));
+    m_historyAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_H));
+
+    m_progress = new QProgressBar;
+    m_progress->setRange(0, 0);
+    m_progress->setMaximumWidth(160);
+    m_progress->setVisible(false);
+    m_statusLabel = new QLabel;
+    statusBar()->addPermanentWidget(m_statusLabel);
+    statusBar()->addPermanentWidget(m_progress);
+
+    connect(m_baselineAction, &QAction::toggled, m_charts, &PlanCharts::setBaselineVisible);
+    connect(m_resetZoomAction, &QAction::triggered, m_charts, &PlanCharts::resetZoom);
+}
+
+void MainWindow::buildMenus()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    m_newMenu = file->addMenu(style()->standardIcon(QStyle::SP_FileIcon), tr("&New from preset"));
+    const QStringList presets = presetNames();
+    for (int i = 0; i < presets.size(); ++i) {
+        QAction *action = m_newMenu->addAction(presets[i]);
+        if (i == 0)
+            action->setShortcut(QKeySequence::New);
+        connect(action, &QAction::triggered, this, [this, name = presets[i]] {
+            if (maybeSave())
+                newFromPreset(name);
+        });
+    }
+    file->addAction(m_openAction);
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+    rebuildRecentMenu();
+    file->addAction(m_saveAction);
+    file->addAction(m_saveAsAction);
+    file->addSeparator();
+    file->addAction(m_importAction);
+    file->addAction(m_exportPngAction);
+    file->addAction(m_exportCsvAction);
+    file->addSeparator();
+    file->addAction(m_quitAction);
+
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(m_undoAction);
+    edit->addAction(m_redoAction);
+    edit->addSeparator();
+    for (QAction *a :
+         {m_editor->appendAction(), m_editor->insertAction(), m_editor->duplicateAction(),
+          m_editor->deleteAction(), m_editor->moveUpAction(), m_editor->moveDownAction()})
+        edit->addAction(a);
+    edit->addSeparator();
+    edit->addAction(m_editor->copyAction());
+    edit->addAction(m_editor->pasteAction());
+    edit->addSeparator();
+    edit->addAction(m_platformAction);
+    edit->addAction(m_boundaryAction);
+    edit->addSeparator();
+    edit->addAction(m_preferencesAction);
+
+    QMenu *planMenu = menuBar()->addMenu(tr("&Plan"));
+    planMenu->addAction(m_planAction);
+    planMenu->addAction(m_cancelAction);
+    planMenu->addAction(m_autoReplanAction);
+    planMenu->addSeparator();
+    planMenu->addAction(m_fixAction);
+
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    view->addAction(m_baselineAction);
+    view->addAction(m_resetZoomAction);
+    view->addSeparator();
+    view->addAction(m_historyAction);
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(m_aboutAction);
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+
+    QToolBar *bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("mainToolBar"));
+    bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    bar->addAction(m_openAction);
+    bar->addAction(m_saveAction);
+    bar->addSeparator();
+    bar->addAction(m_undoAction);
+    bar->addAction(m_redoAction);
+    bar->addSeparator();
+    bar->addAction(m_planAction);
+    bar->addAction(m_cancelAction);
+    bar->addSeparator();
+    bar->addAction(m_baselineAction);
+    bar->addAction(m_resetZoomAction);
+    view->addAction(bar->toggleViewAction());
+}
+
+void MainWindow::readSettings()
+{
+    QSettings settings;
+    const QByteArray geometry = settings.value(QStringLiteral("window/geometry")).toByteArray();
+    if (geometry.isEmpty() || !restoreGeometry(geometry))
+        resize(1600, 1000);
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    m_splitter->restoreState(settings.value(QStringLiteral("window/splitter")).toByteArray());
+    m_baselineAction->setChecked(settings.value(QStringLiteral("charts/baseline"), false).toBool());
+}
+
+void MainWindow::writeSettings()
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/splitter"), m_splitter->saveState());
+    settings.setValue(QStringLiteral("charts/baseline"), m_baselineAction->isChecked());
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    m_runner->cancel();
+    writeSettings();
+    event->accept();
+}
+
+bool MainWindow::maybeSave()
+{
+    if (m_document->isClean())
+        return true;
+    QMessageBox box(QMessageBox::Warning, tr("Balance Studio"),
+                    tr("The project \u201c%1\u201d has changes that are not saved.")
+                        .arg(m_document->displayName()),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setInformativeText(tr("Do you want to save them first?"));
+    box.setDefaultButton(QMessageBox::Save);
+    switch (box.exec()) {
+    case QMessageBox::Save:
+        return save();
+    case QMessageBox::Discard:
+        return true;
+    default:
+        return false;
+    }
+}
+
+void MainWindow::newFromPreset(const QString &preset)
+{
+    QString error;
+    auto project = Document::newProject(preset, &error);
+    if (!project) {
+        QMessageBox::warning(this, tr("New project"), error);
+        return;
+    }
+    m_runner->cancel();
+    m_shown.reset();
+    m_charts->clear();
+    m_summary->clear();
+    hideIssue();
+    m_document->reset(std::move(*project));
+    updateTitle();
+}
+
+bool MainWindow::openFile(const QString &path, QString *error)
+{
+    QString problem;
+    if (!m_document->load(path, &problem)) {
+        if (error)
+            *error = problem;
+        return false;
+    }
+    m_shown.reset();
+    m_charts->clear();
+    m_summary->clear();
+    hideIssue();
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    updateTitle();
+    return true;
+}
+
+void MainWindow::open()
+{
+    if (!maybeSave())
+        return;
+    const QString dir = QFileInfo(m_document->filePath()).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open project"), m_document->filePath().isEmpty() ? QString() : dir,
+        tr("Balance Studio projects (*.json);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!openFile(path, &error))
+        QMessageBox::warning(this, tr("Open project"), error);
+}
+
+bool MainWindow::save()
+{
+    if (m_document->filePath().isEmpty())
+        return saveAs();
+    QString error;
+    if (!m_document->save(m_document->filePath(), &error)) {
+        QMessageBox::warning(this, tr("Save project"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(m_document->displayName()), 4000);
+    return true;
+}
+
+bool MainWindow::saveAs()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save project"), m_document->filePath(),
+                                                tr("Balance Studio projects (*.json)"));
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".json");
+    QString error;
+    if (!m_document->save(path, &error)) {
+        QMessageBox::warning(this, tr("Save project"), error);
+        return false;
+    }
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    updateTitle();
+    return true;
+}
+
+void MainWindow::importCsv()
+{
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import via points"), QString(),
+        tr("Comma- or tab-separated values (*.csv *.tsv *.txt);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!m_document->importCsv(path, &error))
+        QMessageBox::warning(this, tr("Import via points"), error);
+}
+
+void MainWindow::exportPng()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export charts"), QString(),
+                                                      tr("PNG images (*.png)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!m_charts->exportPng(path, &error))
+        QMessageBox::warning(this, tr("Export charts"), error);
+}
+
+void MainWindow::exportCsv()
+{
+    if (!m_charts->hasPlan()) {
+        statusBar()->showMessage(tr("There is no plan to export yet."), 5000);
+        return;
+    }
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export curves"), QString(), tr("CSV files (*.csv)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!m_charts->exportCsv(path, m_preferences->csvStep, &error))
+        QMessageBox::warning(this, tr("Export curves"), error);
+}
+
+void MainWindow::editPlatform()
+{
+    PlatformDialog dialog(m_document->project().platform, this);
+    if (dialog.exec() == QDialog::Accepted)
+        m_document->setPlatform(dialog.platform());
+}
+
+void MainWindow::editBoundary()
+{
+    BoundaryDialog dialog(m_document->project().boundary, this);
+    if (dialog.exec() == QDialog::Accepted)
+        m_document->setBoundary(dialog.boundary());
+}
+
+void MainWindow::editPreferences()
+{
+    PreferencesDialog dialog(*m_preferences, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    *m_preferences = dialog.preferences();
+    m_preferences->save();
+    m_replanTimer->setInterval(m_preferences->autoReplanDelayMs);
+    m_autoReplanAction->setChecked(m_preferences->autoReplan);
+}
+
+void MainWindow::setAutoReplan(bool on)
+{
+    if (m_autoReplanAction->isChecked() != on)
+        m_autoReplanAction->setChecked(on); // calls back here
+    if (m_preferences->autoReplan != on) {
+        m_preferences->autoReplan = on;
+        m_preferences->save();
+    }
+    if (!on)
+        m_replanTimer->stop();
+}
+
+void MainWindow::about()
+{
+    QMessageBox::about(
+        this, tr("About Balance Studio"),
+        tr("<h3>Balance Studio %1</h3><p>Authoring of optimal-jerk motion scripts for the "
+           "G-Balance gait and balance trainer, a Stewart platform with six electric "
+           "cylinders.</p><p>The planner follows the optimal-jerk method of the G-Balance paper "
+           "and checks every limit exactly.</p>")
+            .arg(QCoreApplication::applicationVersion()));
+}
+
+void MainWindow::addRecentFile(const QString &path)
+{
+    QSettings settings;
+    QStringList files = settings.value(kRecentKey).toStringList();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > kMaxRecentFiles)
+        files.removeLast();
+    settings.setValue(kRecentKey, files);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList files = QSettings().value(kRecentKey).toStringList();
+    for (int i = 0; i < files.size(); ++i) {
+        const QString &path = files[i];
+        QAction *action =
+            m_recentMenu->addAction(tr("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        action->setToolTip(path);
+        action->setStatusTip(path);
+        connect(action, &QAction::triggered, this, [this, path] {
+            if (!maybeSave())
+                return;
+            QString error;
+            if (!openFile(path, &error))
+                QMessageBox::warning(this, tr("Open project"), error);
+        });
+    }
+    if (files.isEmpty())
+        m_recentMenu->addAction(tr("No recent projects"))->setEnabled(false);
+    else {
+        m_recentMenu->addSeparator();
+        m_recentMenu->addAction(tr("&Clear the list"), this, [this] {
+            QSettings().remove(kRecentKey);
+            rebuildRecentMenu();
+        });
+    }
+}
+
+void MainWindow::updateTitle()
+{
+    setWindowTitle(tr("%1[*] \u2014 Balance Studio").arg(m_document->displayName()));
+    setWindowModified(!m_document->isClean());
+}
+
+void MainWindow::updatePlatformSummary()
+{
+    const Project &project = m_document->project();
+    const planner::Limits &l = project.platform.limits;
+    auto values = [](const planner::CylinderValues &v) {
+        const bool same = std::all_of(v.begin(), v.end(), [&](double x) { return x == v[0]; });
+        if (same)
+            return QString::number(v[0], 'g', 6);
+        const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+        return QStringLiteral("%1\u2013%2").arg(*lo).arg(*hi);
+    };
+    const QString preset =
+        project.platform.preset.isEmpty() ? tr("custom geometry") : project.platform.preset;
+    m_platformSummary->setText(
+        tr("<b>%1</b><br>Stroke %2\u2013%3 mm, velocity limit %4 mm/s, acceleration limit %5 "
+           "mm/s\u00b2, minimum speed %6 mm/s")
+            .arg(preset.toHtmlEscaped())
+            .arg(l.strokeMin)
+            .arg(l.strokeMax)
+            .arg(values(l.velocity), values(l.acceleration), values(l.minSpeed)));
+    const int unreachable = m_model->unreachableCount();
+    if (unreachable == 0) {
+        m_reachSummary->setText(
+            tr("All %n via points are within reach.", nullptr, m_model->rowCount()));
+        m_reachSummary->setStyleSheet(QString());
+    } else {
+        int first = 0;
+        while (first < m_model->rowCount() && m_model->reach(first).reachable)
+            ++first;
+        m_reachSummary->setText(
+            (unreachable == 1
+                 ? tr("\u26a0 Via point %1 is out of reach. Hover over its row for details.")
+                 : tr("\u26a0 %n via points are out of reach, the first is via point %1. Hover "
+                      "over a row for details.",
+                      nullptr, unreachable))
+                .arg(first + 1));
+        m_reachSummary->setStyleSheet(QStringLiteral("color: #a00000;"));
+    }
+}
+
+QString MainWindow::issueText() const
+{
+    return m_issue->isVisible() || !m_issueText->text().isEmpty() ? m_issueText->text() : QString();
+}
+
+void MainWindow::showIssue(const QString &text, bool error, const QString &fixText)
+{
+    m_issueText->setText(text);
+    m_issue->setStyleSheet(error ? QStringLiteral("QFrame { background: #fde2e2; }")
+                                 : QStringLiteral("QFrame { background: #fff4d6; }"));
+    m_issueButton->setVisible(!fixText.isEmpty());
+    m_issueButton->setText(fixText);
+    m_issue->setVisible(true);
+}
+
+void MainWindow::hideIssue()
+{
+    m_issueText->clear();
+    m_issue->setVisible(false);
+    m_fixAction->setEnabled(false);
+    m_fixTime = 0.0;
+}
+
+bool MainWindow::plan()
+{
+    m_replanTimer->stop();
+    if (!m_policy->canPlan()) {
+        statusBar()->showMessage(m_policy->blockReason(), 8000);
+        return false;
+    }
+    QString error;
+    const auto input = toPlanInput(m_document->project(), m_document->displayName(), &error);
+    if (!input) {
+        m_runner->cancel();
+        showIssue(error, true);
+        m_summary->clear(tr("Not planned"));
+        return false;
+    }
+    m_runner->start(*input, m_document->generation());
+    return true;
+}
+
+void MainWindow::cancelPlan()
+{
+    m_replanTimer->stop();
+    m_runner->cancel();
+}
+
+void MainWindow::onDocumentChanged()
+{
+    m_summary->setOutOfDate(!m_shown || m_shown->generation != m_document->generation());
+    updatePlatformSummary();
+    if (m_autoReplanAction->isChecked() && m_policy->canPlan())
+        m_replanTimer->start();
+    else if (m_runner->isRunning())
+        m_runner->cancel(); // its result would be stale anyway
+}
+
+void MainWindow::onProgress(const PlanProgress &progress)
+{
+    if (progress.generation != m_document->generation())
+        return;
+    if (progress.iterate)
+        m_charts->showIterate(progress.iterate, m_document->project().platform.limits);
+    m_summary->showProgress(progress.evaluation, progress.objective, progress.worstViolation,
+                            progress.stage);
+    m_statusLabel->setText(tr("Planning: step %1").arg(progress.evaluation));
+}
+
+void MainWindow::onFinished(const PlanOutcome &outcome)
+{
+    if (outcome.generation != m_document->generation()) {
+        // Planned for an older version of the document: not shown (a replan follows the edit).
+        m_statusLabel->setText(tr("An out-of-date plan was dropped."));
+        return;
+    }
+    const planner::PlanResult &r = *outcome.result;
+    if (r.status == planner::PlanStatus::Cancelled) {
+        m_statusLabel->setText(tr("Planning cancelled."));
+        if (m_shown)
+            m_charts->setPlan(m_shown->result, m_shown->input);
+        else
+            m_charts->clear();
+        m_summary->clear(tr("Cancelled"));
+        emit planShown();
+        return;
+    }
+    m_shown = outcome;
+    m_charts->setPlan(outcome.result, outcome.input);
+    m_summary->showResult(r, *outcome.input);
+    m_fixAction->setEnabled(false);
+    m_fixTime = 0.0;
+    if (r.status == planner::PlanStatus::Ok) {
+        hideIssue();
+        m_statusLabel->setText(tr("Planned in %1 ms (%2).")
+                                   .arg(number(r.solveMs, 0), QString::fromStdString(r.algorithm)));
+    } else if (r.status == planner::PlanStatus::Infeasible) {
+        QString text;
+        if (!r.violations.empty()) {
+            const planner::Violation &v = r.violations.front();
+            const QString t = number(v.time, 2);
+            switch (v.quantity) {
+            case planner::Quantity::Velocity:
+                text = tr("Cylinder %1 is too fast at t = %2 s: %3 mm/s, its velocity limit is "
+                          "%4 mm/s.")
+                           .arg(v.cylinder + 1)
+                           .arg(t, number(std::abs(v.value), 1), number(v.limit, 1));
+                break;
+            case planner::Quantity::Acceleration:
+                text = tr("Cylinder %1 accelerates too hard at t = %2 s: %3 mm/s\u00b2, its "
+                          "acceleration limit is %4 mm/s\u00b2.")
+                           .arg(v.cylinder + 1)
+                           .arg(t, number(std::abs(v.value), 1), number(v.limit, 1));
+                break;
+            case planner::Quantity::Position:
+                text = tr("Cylinder %1 leaves its stroke at t = %2 s: %3 mm, the stroke ends at "
+                          "%4 mm.")
+                           .arg(v.cylinder + 1)
+                           .arg(t, number(v.value, 1), number(v.limit, 1));
+                break;
+            default:
+                text = tr("Cylinder %1 breaks a limit at t = %2 s: %3 against %4.")
+                           .arg(v.cylinder + 1)
+                           .arg(t, number(v.value, 3), number(v.limit, 3));
+                break;
+            }
+        } else {
+            text = QString::fromStdString(r.message);
+        }
+        QString fix;
+        if (std::isfinite(r.minFeasibleTime)) {
+            m_fixTime = roundUp(r.minFeasibleTime);
+            fix = tr("Use T = %1 s").arg(number(m_fixTime, 2));
+            m_fixAction->setText(
+                tr("Use the smallest feasible total time (%1 s)").arg(number(m_fixTime, 2)));
+            m_fixAction->setEnabled(true);
+            text = tr("No plan within the limits. %1 The smallest total time with a feasible "
+                      "plan is %2 s.")
+                       .arg(text, number(m_fixTime, 2));
+        } else {
+            text = tr("No plan within the limits. %1").arg(text);
+        }
+        showIssue(text, true, fix);
+        m_statusLabel->setText(tr("No plan within the limits."));
+    } else {
+        showIssue(QString::fromStdString(r.message), true);
+        m_statusLabel->setText(tr("Not planned."));
+    }
+    emit planShown();
+}
+
+} // namespace bs::widgets

@@ -1,0 +1,276 @@
+#include "plan_chart_view.h"
+
+#include <QChart>
+#include <QGraphicsLayout>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QValueAxis>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace bs::widgets {
+
+namespace {
+
+QValueAxis *timeAxis(QChart *chart)
+{
+    const auto axes = chart->axes(Qt::Horizontal);
+    return axes.isEmpty() ? nullptr : qobject_cast<QValueAxis *>(axes.constFirst());
+}
+
+} // namespace
+
+PlanChartView::PlanChartView(QChart *chart, QWidget *parent)
+    : QChartView(chart, parent)
+{
+    setRenderHint(QPainter::Antialiasing, true);
+    setRubberBand(QChartView::HorizontalRubberBand);
+    setMouseTracking(true);
+    setFocusPolicy(Qt::ClickFocus);
+    setMinimumHeight(120);
+}
+
+void PlanChartView::setVerticalMargins(int top, int bottom)
+{
+    m_top = top;
+    m_bottom = bottom;
+    layoutPlotArea();
+}
+
+void PlanChartView::setMarkers(std::vector<double> viaPoints, std::vector<double> virtualKnots)
+{
+    m_viaPoints = std::move(viaPoints);
+    m_virtualKnots = std::move(virtualKnots);
+    viewport()->update();
+}
+
+void PlanChartView::setHighlights(std::vector<Highlight> highlights)
+{
+    m_highlights = std::move(highlights);
+    viewport()->update();
+}
+
+void PlanChartView::setCursorTime(std::optional<double> t)
+{
+    if (m_cursor == t)
+        return;
+    m_cursor = t;
+    viewport()->update();
+}
+
+void PlanChartView::setTimeLimits(double from, double to)
+{
+    m_limitFrom = from;
+    m_limitTo = std::max(to, from + 1e-9);
+}
+
+void PlanChartView::setTimeRange(double from, double to)
+{
+    if (QValueAxis *axis = timeAxis(chart()))
+        axis->setRange(from, to);
+}
+
+double PlanChartView::visibleFrom() const
+{
+    QValueAxis *axis = timeAxis(chart());
+    return axis ? axis->min() : 0.0;
+}
+
+double PlanChartView::visibleTo() const
+{
+    QValueAxis *axis = timeAxis(chart());
+    return axis ? axis->max() : 1.0;
+}
+
+void PlanChartView::resizeEvent(QResizeEvent *event)
+{
+    QChartView::resizeEvent(event);
+    layoutPlotArea();
+}
+
+void PlanChartView::layoutPlotArea()
+{
+    // A fixed plot area instead of Qt Charts' automatic one: the four charts have y labels of
+    // different widths, and their time axes must line up exactly.
+    const QRectF r = chart()->rect();
+    if (r.width() <= kLeftMargin + kRightMargin + 10 || r.height() <= m_top + m_bottom + 10)
+        return;
+    chart()->setPlotArea(QRectF(kLeftMargin, m_top, r.width() - kLeftMargin - kRightMargin,
+                                r.height() - m_top - m_bottom));
+    chart()->layout()->invalidate();
+}
+
+double PlanChartView::timeAt(double x) const
+{
+    const QRectF area = chart()->plotArea();
+    const double from = visibleFrom(), to = visibleTo();
+    return from + (x - area.left()) / std::max(area.width(), 1.0) * (to - from);
+}
+
+double PlanChartView::xAt(double t) const
+{
+    const QRectF area = chart()->plotArea();
+    const double from = visibleFrom(), to = visibleTo();
+    return area.left() + (t - from) / std::max(to - from, 1e-12) * area.width();
+}
+
+void PlanChartView::requestRange(double from, double to)
+{
+    const double span = std::min(to - from, m_limitTo - m_limitFrom);
+    if (from < m_limitFrom) {
+        from = m_limitFrom;
+        to = from + span;
+    }
+    if (to > m_limitTo) {
+        to = m_limitTo;
+        from = to - span;
+    }
+    emit timeRangeRequested(from, to);
+}
+
+void PlanChartView::wheelEvent(QWheelEvent *event)
+{
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps == 0.0) {
+        event->ignore();
+        return;
+    }
+    // Zoom in time about the point under the cursor; 1.25x per wheel step.
+    const double factor = std::pow(1.25, -steps);
+    const double anchor = timeAt(event->position().x());
+    const double from = visibleFrom(), to = visibleTo();
+    const double minSpan = (m_limitTo - m_limitFrom) * 1e-4;
+    const double span = std::max((to - from) * factor, minSpan);
+    const double share = (anchor - from) / std::max(to - from, 1e-12);
+    requestRange(anchor - share * span, anchor - share * span + span);
+    event->accept();
+}
+
+void PlanChartView::mousePressEvent(QMouseEvent *event)
+{
+    // Pan: middle button, or Shift with the left button; the left button alone zooms (rubber band).
+    if (event->button() == Qt::MiddleButton ||
+        (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))) {
+        m_panFrom = event->position().toPoint();
+        setCursor(Qt::ClosedHandCursor);
+        event->accept();
+        return;
+    }
+    QChartView::mousePressEvent(event);
+}
+
+void PlanChartView::mouseMoveEvent(QMouseEvent *event)
+{
+    const QPointF pos = event->position();
+    if (m_panFrom) {
+        const double dt = (pos.x() - m_panFrom->x()) / std::max(chart()->plotArea().width(), 1.0) *
+                          (visibleTo() - visibleFrom());
+        m_panFrom = pos.toPoint();
+        requestRange(visibleFrom() - dt, visibleTo() - dt);
+        event->accept();
+    } else {
+        QChartView::mouseMoveEvent(event);
+    }
+    if (chart()->plotArea().contains(pos))
+        emit hovered(timeAt(pos.x()));
+    else
+        emit left();
+}
+
+void PlanChartView::mouseReleaseEvent(QMouseEvent *event)
+{
+    if (m_panFrom) {
+        m_panFrom.reset();
+        unsetCursor();
+        event->accept();
+        return;
+    }
+    QChartView::mouseReleaseEvent(event);
+}
+
+void PlanChartView::mouseDoubleClickEvent(QMouseEvent *event)
+{
+    emit resetRequested();
+    event->accept();
+}
+
+void PlanChartView::keyPressEvent(QKeyEvent *event)
+{
+    const double span = visibleTo() - visibleFrom();
+    switch (event->key()) {
+    case Qt::Key_Left:
+        requestRange(visibleFrom() - 0.1 * span, visibleTo() - 0.1 * span);
+        break;
+    case Qt::Key_Right:
+        requestRange(visibleFrom() + 0.1 * span, visibleTo() + 0.1 * span);
+        break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+        requestRange(visibleFrom() + 0.1 * span, visibleTo() - 0.1 * span);
+        break;
+    case Qt::Key_Minus:
+        requestRange(visibleFrom() - 0.125 * span, visibleTo() + 0.125 * span);
+        break;
+    case Qt::Key_Home:
+        emit resetRequested();
+        break;
+    default:
+        QChartView::keyPressEvent(event);
+        return;
+    }
+    event->accept();
+}
+
+void PlanChartView::leaveEvent(QEvent *event)
+{
+    emit left();
+    QChartView::leaveEvent(event);
+}
+
+void PlanChartView::drawForeground(QPainter *painter, const QRectF &rect)
+{
+    QChartView::drawForeground(painter, rect);
+    const QRectF area = chart()->mapRectToScene(chart()->plotArea());
+    if (area.width() <= 0)
+        return;
+    const double offset = area.left() - chart()->plotArea().left();
+    painter->save();
+    painter->setClipRect(area);
+    painter->setRenderHint(QPainter::Antialiasing, false);
+
+    for (const Highlight &h : m_highlights) {
+        const double x0 = xAt(h.from) + offset, x1 = xAt(h.to) + offset;
+        painter->fillRect(
+            QRectF(QPointF(x0, area.top()), QPointF(std::max(x1, x0 + 2), area.bottom())),
+            h.strong ? QColor(220, 30, 30, 70) : QColor(220, 30, 30, 28));
+    }
+
+    // Via points: thin grey lines; virtual knots: dashed blue. Markers closer than 6 px to the
+    // last one drawn are skipped, so 1000 via points stay cheap and legible.
+    auto drawMarkers = [&](const std::vector<double> &times, const QPen &pen) {
+        painter->setPen(pen);
+        double last = -1e9;
+        for (double t : times) {
+            const double x = xAt(t) + offset;
+            if (x < area.left() - 1 || x > area.right() + 1 || x - last < 6.0)
+                continue;
+            painter->drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+            last = x;
+        }
+    };
+    drawMarkers(m_viaPoints, QPen(QColor(0, 0, 0, 60), 1, Qt::SolidLine));
+    QPen virtualPen(QColor(40, 90, 200, 150), 1, Qt::DashLine);
+    drawMarkers(m_virtualKnots, virtualPen);
+
+    if (m_cursor) {
+        const double x = xAt(*m_cursor) + offset;
+        painter->setPen(QPen(QColor(0, 0, 0, 160), 1, Qt::DotLine));
+        painter->drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+    }
+    painter->restore();
+}
+
+} // namespace bs::widgets

@@ -1,0 +1,74 @@
+// One of the four stacked charts: a QChartView with wheel zoom and panning in time, a hover
+// position, and the overlays Qt Charts has no series for (via-point markers, the violating
+// stretches, the hover line) painted in drawForeground so that 1000 via points cost nothing.
+#pragma once
+
+#include <QChartView>
+
+#include <optional>
+#include <vector>
+
+namespace bs::widgets {
+
+class PlanChartView : public QChartView
+{
+    Q_OBJECT
+
+public:
+    //! Fixed plot-area margins [px], the same in all four charts so that their time axes align.
+    static constexpr int kLeftMargin = 72;
+    static constexpr int kRightMargin = 16;
+
+    struct Highlight
+    {
+        double from = 0.0, to = 0.0; //!< [s]
+        bool strong = false;         //!< the quantity of this chart is the one violated
+    };
+
+    explicit PlanChartView(QChart *chart, QWidget *parent = nullptr);
+
+    void setVerticalMargins(int top, int bottom);
+    //! Via-point times and virtual-knot times [s].
+    void setMarkers(std::vector<double> viaPoints, std::vector<double> virtualKnots);
+    void setHighlights(std::vector<Highlight> highlights);
+    void setCursorTime(std::optional<double> t);
+    //! The time range that can be shown (zoom and pan stay inside it) [s].
+    void setTimeLimits(double from, double to);
+    //! Sets the visible time range, clamped to the limits.
+    void setTimeRange(double from, double to);
+    double visibleFrom() const;
+    double visibleTo() const;
+
+signals:
+    void hovered(double t);
+    void left();
+    //! The user zoomed or panned to [from, to].
+    void timeRangeRequested(double from, double to);
+    void resetRequested();
+
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void mouseDoubleClickEvent(QMouseEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
+    void leaveEvent(QEvent *event) override;
+    void drawForeground(QPainter *painter, const QRectF &rect) override;
+
+private:
+    void layoutPlotArea();
+    double timeAt(double x) const;
+    double xAt(double t) const;
+    void requestRange(double from, double to);
+
+    int m_top = 8, m_bottom = 24;
+    std::vector<double> m_viaPoints, m_virtualKnots;
+    std::vector<Highlight> m_highlights;
+    std::optional<double> m_cursor;
+    double m_limitFrom = 0.0, m_limitTo = 1.0;
+    std::optional<QPoint> m_panFrom;
+};
+
+} // namespace bs::widgets

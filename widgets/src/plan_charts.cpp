@@ -1,0 +1,647 @@
+#include "widgets/plan_charts.h"
+
+#include "plan_chart_view.h"
+
+#include <QChart>
+#include <QEvent>
+#include <QGraphicsLayout>
+#include <QLabel>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QSaveFile>
+#include <QTextStream>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace bs::widgets {
+
+namespace {
+
+//! Okabe-Ito colours: distinguishable with the common colour-vision deficiencies.
+const QColor kCylinderColours[planner::kCylinders] = {
+    QColor(0x00, 0x72, 0xB2), QColor(0xE6, 0x9F, 0x00), QColor(0x00, 0x9E, 0x73),
+    QColor(0xCC, 0x79, 0xA7), QColor(0x56, 0xB4, 0xE9), QColor(0xD5, 0x5E, 0x00)};
+
+const QColor kLimitColour(170, 20, 20);
+
+//! Value of one quantity of a sample.
+const planner::CylinderValues &quantity(const planner::JointSpline::Sample &s, int kind)
+{
+    switch (kind) {
+    case PlanCharts::Position:
+        return s.position;
+    case PlanCharts::Velocity:
+        return s.velocity;
+    case PlanCharts::Acceleration:
+        return s.acceleration;
+    default:
+        return s.jerk;
+    }
+}
+
+QString formatReadout(double v)
+{
+    return QString::number(v, 'f', std::abs(v) >= 100 ? 1 : 2);
+}
+
+} // namespace
+
+struct PlanCharts::ChartParts
+{
+    QChart *chart = nullptr;
+    PlanChartView *view = nullptr;
+    QValueAxis *time = nullptr;
+    QValueAxis *value = nullptr;
+    QList<QLineSeries *> cylinders;
+    QList<QLineSeries *> baseline;
+    QList<QLineSeries *> limits; //!< +limit and -limit, one pair per distinct limit
+    QString title;
+    QString unit;
+};
+
+PlanCharts::PlanCharts(QWidget *parent)
+    : QWidget(parent)
+{
+    m_resampleTimer = new QTimer(this);
+    m_resampleTimer->setSingleShot(true);
+    m_resampleTimer->setInterval(15);
+    connect(m_resampleTimer, &QTimer::timeout, this, &PlanCharts::resample);
+    buildCharts();
+}
+
+PlanCharts::~PlanCharts() = default;
+
+void PlanCharts::buildCharts()
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    const char *titles[KindCount] = {QT_TR_NOOP("Position"), QT_TR_NOOP("Velocity"),
+                                     QT_TR_NOOP("Acceleration"), QT_TR_NOOP("Jerk")};
+    const QString units[KindCount] = {tr("mm"), tr("mm/s"), tr("mm/s\u00b2"), tr("mm/s\u00b3")};
+    for (int k = 0; k < KindCount; ++k) {
+        auto parts = std::make_unique<ChartParts>();
+        parts->title = tr(titles[k]);
+        parts->unit = units[k];
+        auto *chart = new QChart;
+        parts->chart = chart;
+        chart->setBackgroundRoundness(0);
+        chart->setMargins(QMargins(0, 0, 0, 0));
+        chart->layout()->setContentsMargins(0, 0, 0, 0);
+        QFont small = font();
+        small.setPointSizeF(small.pointSizeF() * 0.85);
+
+        parts->time = new QValueAxis;
+        parts->time->setLabelFormat(QStringLiteral("%g"));
+        parts->time->setTickCount(9);
+        parts->time->setLabelsFont(small);
+        if (k == Jerk) {
+            parts->time->setTitleText(tr("Time [s]"));
+            parts->time->setTitleFont(small);
+        }
+        parts->value = new QValueAxis;
+        parts->value->setLabelFormat(QStringLiteral("%g"));
+        parts->value->setTitleText(tr("%1 [%2]").arg(parts->title, parts->unit));
+        parts->value->setTitleFont(small);
+        parts->value->setLabelsFont(small);
+        chart->addAxis(parts->time, Qt::AlignBottom);
+        chart->addAxis(parts->value, Qt::AlignLeft);
+
+        for (int j = 0; j < planner::kCylinders; ++j) {
+            auto *baseline = new QLineSeries;
+            QColor light = kCylinderColours[j];
+            light.setAlpha(150);
+            baseline->setPen(QPen(light, 1.2, Qt::DashLine));
+            baseline->setName(tr("L%1 equal").arg(j + 1));
+            baseline->setVisible(false);
+            chart->addSeries(baseline);
+            baseline->attachAxis(parts->time);
+            baseline->attachAxis(parts->value);
+            parts->baseline << baseline;
+        }
+        for (int j = 0; j < planner::kCylinders; ++j) {
+            auto *series = new QLineSeries;
+            series->setPen(QPen(kCylinderColours[j], 1.6));
+            series->setName(tr("L%1").arg(j + 1));
+            chart->addSeries(series);
+            series->attachAxis(parts->time);
+            series->attachAxis(parts->value);
+            parts->cylinders << series;
+        }
+
+        QLegend *legend = chart->legend();
+        if (k == Position) {
+            legend->setAlignment(Qt::AlignTop);
+            legend->setFont(small);
+            const auto markers = legend->markers();
+            for (QLegendMarker *marker : markers) {
+                const int j = static_cast<int>(
+                    parts->cylinders.indexOf(qobject_cast<QLineSeries *>(marker->series())));
+                if (j < 0) {
+                    marker->setVisible(false);
+                    continue;
+                }
+                connect(marker, &QLegendMarker::clicked, this,
+                        [this, j] { setCylinderVisible(j, !m_cylinderVisible[j]); });
+            }
+        } else {
+            legend->hide();
+        }
+
+        parts->view = new PlanChartView(chart, this);
+        parts->view->setVerticalMargins(k == Position ? 30 : 8, k == Jerk ? 40 : 22);
+        parts->view->setToolTip(tr("Drag to zoom in time, wheel to zoom, Shift+drag or the "
+                                   "middle button to pan, double-click to show everything"));
+        layout->addWidget(parts->view, 1);
+
+        connect(parts->time, &QValueAxis::rangeChanged, this, [this](qreal from, qreal to) {
+            if (!m_syncing)
+                applyRange(from, to);
+        });
+        connect(parts->view, &PlanChartView::timeRangeRequested, this, &PlanCharts::applyRange);
+        connect(parts->view, &PlanChartView::resetRequested, this, &PlanCharts::resetZoom);
+        connect(parts->view, &PlanChartView::hovered, this, [this, k](double t) { onHover(k, t); });
+        connect(parts->view, &PlanChartView::left, this, &PlanCharts::onLeave);
+        m_charts.push_back(std::move(parts));
+    }
+    m_readout = new QLabel(this);
+    m_readout->setTextFormat(Qt::RichText);
+    m_readout->setContentsMargins(PlanChartView::kLeftMargin, 2, 4, 2);
+    m_readout->setMinimumHeight(m_readout->fontMetrics().height() + 6);
+    layout->addWidget(m_readout);
+    clear();
+}
+
+QChart *PlanCharts::chart(Kind kind) const
+{
+    return m_charts[kind]->chart;
+}
+
+QList<QLineSeries *> PlanCharts::cylinderSeries(Kind kind) const
+{
+    return m_charts[kind]->cylinders;
+}
+
+QList<QLineSeries *> PlanCharts::baselineSeries(Kind kind) const
+{
+    return m_charts[kind]->baseline;
+}
+
+std::pair<double, double> PlanCharts::visibleRange() const
+{
+    return {m_charts[0]->time->min(), m_charts[0]->time->max()};
+}
+
+QString PlanCharts::readout() const
+{
+    return m_readout->text();
+}
+
+void PlanCharts::clear()
+{
+    m_spline.reset();
+    m_result.reset();
+    m_input.reset();
+    for (auto &parts : m_charts) {
+        for (QLineSeries *s : std::as_const(parts->cylinders))
+            s->clear();
+        for (QLineSeries *s : std::as_const(parts->baseline))
+            s->clear();
+        for (QLineSeries *s : std::as_const(parts->limits)) {
+            parts->chart->removeSeries(s);
+            delete s;
+        }
+        parts->limits.clear();
+        parts->view->setMarkers({}, {});
+        parts->view->setHighlights({});
+        parts->view->setTimeLimits(0, 1);
+    }
+    applyRange(0, 1);
+    for (auto &parts : m_charts)
+        parts->value->setRange(-1, 1);
+    m_readout->setText(tr("No plan yet: press F5 to plan."));
+}
+
+void PlanCharts::setPlan(std::shared_ptr<const planner::PlanResult> result,
+                         std::shared_ptr<const planner::PlanInput> input)
+{
+    const bool sameSpan =
+        m_spline && result && std::abs(m_spline->totalTime() - result->spline.totalTime()) < 1e-9;
+    m_result = std::move(result);
+    m_input = std::move(input);
+    m_limits = m_input ? m_input->limits : planner::Limits{};
+    m_spline = m_result && !m_result->spline.empty()
+                   ? std::shared_ptr<const planner::JointSpline>(m_result, &m_result->spline)
+                   : nullptr;
+    if (!m_spline) {
+        const QString message = m_result ? QString::fromStdString(m_result->message) : QString();
+        clear();
+        if (!message.isEmpty())
+            m_readout->setText(message.toHtmlEscaped());
+        return;
+    }
+    for (auto &parts : m_charts)
+        parts->view->setTimeLimits(0, m_spline->totalTime());
+    updateLimits();
+    updateMarkers();
+    // Keep the user's zoom when the new plan has the same length (an edit, a replan).
+    if (!sameSpan)
+        resetZoom();
+    resample();
+    m_readout->setText(QString());
+}
+
+void PlanCharts::showIterate(std::shared_ptr<const planner::JointSpline> spline,
+                             const planner::Limits &limits)
+{
+    if (!spline || spline->empty())
+        return;
+    const bool sameSpan = m_spline && std::abs(m_spline->totalTime() - spline->totalTime()) < 1e-6;
+    m_result.reset();
+    m_spline = std::move(spline);
+    m_limits = limits;
+    for (auto &parts : m_charts) {
+        parts->view->setTimeLimits(0, m_spline->totalTime());
+        parts->view->setHighlights({});
+    }
+    updateLimits();
+    updateMarkers();
+    if (!sameSpan)
+        resetZoom();
+    else
+        scheduleResample();
+}
+
+void PlanCharts::updateMarkers()
+{
+    std::vector<double> real, virtuals;
+    if (m_spline) {
+        const auto &knots = m_spline->knots();
+        for (std::size_t i = 0; i < knots.size(); ++i)
+            (m_spline->isVirtualKnot(i) ? virtuals : real).push_back(knots[i]);
+    }
+    std::vector<std::vector<PlanChartView::Highlight>> highlights(KindCount);
+    if (m_result && m_result->status == planner::PlanStatus::Infeasible && m_spline) {
+        const auto &knots = m_spline->knots();
+        for (const planner::Violation &v : m_result->violations) {
+            const std::size_t piece = m_spline->pieceAt(v.time);
+            const double from = knots[piece], to = knots[std::min(piece + 1, knots.size() - 1)];
+            const int strong = v.quantity == planner::Quantity::Position       ? Position
+                               : v.quantity == planner::Quantity::Acceleration ? Acceleration
+                                                                               : Velocity;
+            // One band per piece, however many limits it breaks; strong where any is this chart's.
+            for (int k = 0; k < KindCount; ++k) {
+                auto &list = highlights[k];
+                auto same = std::find_if(list.begin(), list.end(), [&](const auto &h) {
+                    return h.from == from && h.to == to;
+                });
+                if (same == list.end())
+                    list.push_back({from, to, k == strong});
+                else
+                    same->strong = same->strong || k == strong;
+            }
+        }
+    }
+    for (int k = 0; k < KindCount; ++k) {
+        m_charts[k]->view->setMarkers(real, virtuals);
+        m_charts[k]->view->setHighlights(highlights[k]);
+    }
+}
+
+void PlanCharts::updateLimits()
+{
+    const double end = m_spline ? m_spline->totalTime() : 1.0;
+    for (int k : {Velocity, Acceleration}) {
+        ChartParts &parts = *m_charts[k];
+        const planner::CylinderValues &limit =
+            k == Velocity ? m_limits.velocity : m_limits.acceleration;
+        const bool uniform =
+            std::all_of(limit.begin(), limit.end(), [&](double v) { return v == limit[0]; });
+        const int pairs = uniform ? 1 : planner::kCylinders;
+        while (parts.limits.size() > 2 * pairs) {
+            QLineSeries *s = parts.limits.takeLast();
+            parts.chart->removeSeries(s);
+            delete s;
+        }
+        while (parts.limits.size() < 2 * pairs) {
+            auto *s = new QLineSeries;
+            parts.chart->addSeries(s);
+            s->attachAxis(parts.time);
+            s->attachAxis(parts.value);
+            parts.chart->legend()->markers(s).constFirst()->setVisible(false);
+            parts.limits << s;
+        }
+        for (int p = 0; p < pairs; ++p) {
+            const QColor colour = uniform ? kLimitColour : kCylinderColours[p];
+            for (int sign = 0; sign < 2; ++sign) {
+                QLineSeries *s = parts.limits[2 * p + sign];
+                s->setPen(QPen(colour, 1.2, Qt::DashLine));
+                s->setName(k == Velocity ? tr("Velocity limit") : tr("Acceleration limit"));
+                const double y = (sign == 0 ? 1 : -1) * limit[p];
+                s->replace(QList<QPointF>{{0.0, y}, {end, y}});
+            }
+        }
+    }
+}
+
+void PlanCharts::setBaselineVisible(bool visible)
+{
+    m_baselineVisible = visible;
+    for (auto &parts : m_charts)
+        for (int j = 0; j < planner::kCylinders; ++j)
+            parts->baseline[j]->setVisible(visible && m_cylinderVisible[j]);
+    hideBaselineMarkers();
+    resample();
+}
+
+void PlanCharts::setCylinderVisible(int cylinder, bool visible)
+{
+    m_cylinderVisible[cylinder] = visible;
+    for (auto &parts : m_charts) {
+        parts->cylinders[cylinder]->setVisible(visible);
+        parts->baseline[cylinder]->setVisible(visible && m_baselineVisible);
+    }
+    hideBaselineMarkers();
+    // A hidden series hides its legend entry too; keep it, faded, so that it can be clicked back.
+    QLineSeries *series = m_charts[Position]->cylinders[cylinder];
+    const auto markers = m_charts[Position]->chart->legend()->markers(series);
+    for (QLegendMarker *marker : markers) {
+        marker->setVisible(true);
+        const float alpha = visible ? 1.0f : 0.35f;
+        QColor label = palette().color(QPalette::WindowText);
+        label.setAlphaF(alpha);
+        marker->setLabelBrush(label);
+        QColor c = kCylinderColours[cylinder];
+        c.setAlphaF(alpha);
+        marker->setBrush(c);
+        marker->setPen(QPen(c));
+    }
+    resample();
+}
+
+void PlanCharts::hideBaselineMarkers()
+{
+    // Showing a series shows its legend entry; the dashed baseline needs none of its own.
+    QLegend *legend = m_charts[Position]->chart->legend();
+    for (QLineSeries *s : std::as_const(m_charts[Position]->baseline))
+        for (QLegendMarker *marker : legend->markers(s))
+            marker->setVisible(false);
+}
+
+void PlanCharts::resetZoom()
+{
+    applyRange(0, m_spline ? m_spline->totalTime() : 1.0);
+}
+
+void PlanCharts::applyRange(double from, double to)
+{
+    if (!(to > from))
+        return;
+    const double end = m_spline ? m_spline->totalTime() : 1.0;
+    const double span = std::min(to - from, end);
+    from = std::clamp(from, 0.0, end - span);
+    to = from + span;
+    // Ticks at round times (1, 2 or 5 times a power of ten), about eight across.
+    const double raw = (to - from) / 8.0;
+    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+    const double step = raw / decade < 1.5   ? decade
+                        : raw / decade < 3.5 ? 2 * decade
+                        : raw / decade < 7.5 ? 5 * decade
+                                             : 10 * decade;
+    const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
+    m_syncing = true;
+    for (auto &parts : m_charts) {
+        QValueAxis *axis = parts->time;
+        axis->setTickType(QValueAxis::TicksDynamic);
+        axis->setTickAnchor(0.0);
+        axis->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
+        // Never a wide range with a fine interval, not even for a moment: Qt Charts would
+        // create an item for every one of those ticks.
+        if (step > axis->tickInterval()) {
+            axis->setTickInterval(step);
+            axis->setRange(from, to);
+        } else {
+            axis->setRange(from, to);
+            axis->setTickInterval(step);
+        }
+    }
+    m_syncing = false;
+    scheduleResample();
+}
+
+void PlanCharts::scheduleResample()
+{
+    if (!m_resampleTimer->isActive())
+        m_resampleTimer->start();
+}
+
+void PlanCharts::resample()
+{
+    m_resampleTimer->stop();
+    if (!m_spline || m_spline->empty())
+        return;
+    const double from = m_charts[0]->time->min();
+    const double to = m_charts[0]->time->max();
+    const double width = m_charts[0]->chart->plotArea().width();
+    const int buckets = std::clamp(width > 10 ? static_cast<int>(width) : 800, 400, 4000);
+    constexpr int kSub = 4; // samples per pixel column; its minimum and maximum are drawn
+
+    std::array<double, KindCount> low, high;
+    low.fill(std::numeric_limits<double>::infinity());
+    high.fill(-std::numeric_limits<double>::infinity());
+
+    auto sampleInto = [&](const planner::JointSpline &spline, bool isBaseline) {
+        std::array<std::array<QList<QPointF>, planner::kCylinders>, KindCount> points;
+        for (auto &perKind : points)
+            for (auto &list : perKind)
+                list.reserve(2 * buckets + 4);
+        struct Extreme
+        {
+            double min, tMin, max, tMax;
+        };
+        std::array<std::array<Extreme, planner::kCylinders>, KindCount> ex;
+        // The exact ends first and last, the extremes of every pixel column in between.
+        auto appendSample = [&](double t) {
+            const auto sample = spline.evaluate(t);
+            for (int k = 0; k < KindCount; ++k)
+                for (int j = 0; j < planner::kCylinders; ++j)
+                    points[k][j].append({t, quantity(sample, k)[j]});
+        };
+        appendSample(from);
+        for (int b = 0; b < buckets; ++b) {
+            const double t0 = from + (to - from) * b / buckets;
+            const double t1 = from + (to - from) * (b + 1) / buckets;
+            for (auto &perKind : ex)
+                for (Extreme &e : perKind)
+                    e = {std::numeric_limits<double>::infinity(), 0,
+                         -std::numeric_limits<double>::infinity(), 0};
+            const int last = b == buckets - 1 ? kSub : kSub - 1;
+            for (int s = 0; s <= last; ++s) {
+                const double t = t0 + (t1 - t0) * s / kSub;
+                const auto sample = spline.evaluate(t);
+                for (int k = 0; k < KindCount; ++k) {
+                    const auto &values = quantity(sample, k);
+                    for (int j = 0; j < planner::kCylinders; ++j) {
+                        Extreme &e = ex[k][j];
+                        if (values[j] < e.min)
+                            e.min = values[j], e.tMin = t;
+                        if (values[j] > e.max)
+                            e.max = values[j], e.tMax = t;
+                    }
+                }
+            }
+            for (int k = 0; k < KindCount; ++k) {
+                for (int j = 0; j < planner::kCylinders; ++j) {
+                    const Extreme &e = ex[k][j];
+                    QList<QPointF> &list = points[k][j];
+                    if (e.tMin == e.tMax) {
+                        list.append({e.tMin, e.min});
+                    } else if (e.tMin < e.tMax) {
+                        list.append({e.tMin, e.min});
+                        list.append({e.tMax, e.max});
+                    } else {
+                        list.append({e.tMax, e.max});
+                        list.append({e.tMin, e.min});
+                    }
+                    if (m_cylinderVisible[j]) {
+                        low[k] = std::min(low[k], e.min);
+                        high[k] = std::max(high[k], e.max);
+                    }
+                }
+            }
+        }
+        appendSample(to);
+        for (int k = 0; k < KindCount; ++k) {
+            auto &series = isBaseline ? m_charts[k]->baseline : m_charts[k]->cylinders;
+            for (int j = 0; j < planner::kCylinders; ++j)
+                series[j]->replace(points[k][j]);
+        }
+    };
+
+    sampleInto(*m_spline, false);
+    const bool showBaseline = m_baselineVisible && m_result && !m_result->baseline.empty();
+    if (showBaseline)
+        sampleInto(m_result->baseline, true);
+    else
+        for (auto &parts : m_charts)
+            for (QLineSeries *s : std::as_const(parts->baseline))
+                s->clear();
+
+    // The value axes fit the visible curves; velocity and acceleration also show their limits,
+    // so that the headroom is always in view.
+    for (int k = 0; k < KindCount; ++k) {
+        double lo = low[k], hi = high[k];
+        if (!std::isfinite(lo) || !std::isfinite(hi)) {
+            lo = -1;
+            hi = 1;
+        }
+        if (k == Velocity || k == Acceleration) {
+            const auto &limit = k == Velocity ? m_limits.velocity : m_limits.acceleration;
+            const double l = *std::max_element(limit.begin(), limit.end());
+            lo = std::min(lo, -l);
+            hi = std::max(hi, l);
+        }
+        const double pad = std::max((hi - lo) * 0.06, 1e-6);
+        m_charts[k]->value->setRange(lo - pad, hi + pad);
+        m_charts[k]->value->applyNiceNumbers();
+    }
+}
+
+void PlanCharts::onHover(int chart, double t)
+{
+    if (!m_spline)
+        return;
+    const auto sample = m_spline->evaluate(t);
+    const auto &values = quantity(sample, chart);
+    QStringList parts;
+    for (int j = 0; j < planner::kCylinders; ++j) {
+        parts << QStringLiteral("<span style=\"color:%1\"><b>L%2</b></span> %3")
+                     .arg(kCylinderColours[j].name())
+                     .arg(j + 1)
+                     .arg(formatReadout(values[j]));
+    }
+    const QString text =
+        tr("t = %1 s, %2 [%3]: %4")
+            .arg(QString::number(t, 'f', 3), m_charts[chart]->title.toLower(),
+                 m_charts[chart]->unit.toHtmlEscaped(), parts.join(QStringLiteral("&nbsp;&nbsp;")));
+    m_readout->setText(text);
+    for (auto &p : m_charts)
+        p->view->setCursorTime(t);
+    emit readoutChanged(text);
+}
+
+void PlanCharts::onLeave()
+{
+    for (auto &p : m_charts)
+        p->view->setCursorTime(std::nullopt);
+}
+
+void PlanCharts::changeEvent(QEvent *event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange)
+        for (int j = 0; j < planner::kCylinders; ++j)
+            if (!m_cylinderVisible[j])
+                setCylinderVisible(j, false);
+}
+
+bool PlanCharts::exportPng(const QString &path, QString *error) const
+{
+    const QPixmap pixmap = const_cast<PlanCharts *>(this)->grab();
+    if (!pixmap.save(path, "PNG")) {
+        if (error)
+            *error = tr("%1: cannot write the image").arg(path);
+        return false;
+    }
+    return true;
+}
+
+bool PlanCharts::exportCsv(const QString &path, double step, QString *error) const
+{
+    if (!m_spline || !(step > 0)) {
+        if (error)
+            *error = tr("There is no plan to export.");
+        return false;
+    }
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
+        if (error)
+            *error = tr("%1: cannot write the file: %2").arg(path, file.errorString());
+        return false;
+    }
+    QTextStream out(&file);
+    out << "t_s";
+    const char *heads[KindCount] = {"L%1_mm", "v%1_mm_s", "a%1_mm_s2", "j%1_mm_s3"};
+    for (int k = 0; k < KindCount; ++k)
+        for (int j = 0; j < planner::kCylinders; ++j)
+            out << ',' << QString::fromLatin1(heads[k]).arg(j + 1);
+    out << '\n';
+    const double end = m_spline->totalTime();
+    const auto count = static_cast<long long>(std::floor(end / step + 1e-9));
+    for (long long i = 0; i <= count + 1; ++i) {
+        const double t = i <= count ? static_cast<double>(i) * step : end;
+        if (i == count + 1 && std::abs(static_cast<double>(count) * step - end) < 1e-9)
+            break; // the last sample already sits on the end
+        const auto sample = m_spline->evaluate(t);
+        out << QString::number(t, 'g', 10);
+        for (int k = 0; k < KindCount; ++k)
+            for (double v : quantity(sample, k))
+                out << ',' << QString::number(v, 'g', 10);
+        out << '\n';
+    }
+    out.flush();
+    if (!file.commit()) {
+        if (error)
+            *error = tr("%1: cannot write the file: %2").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+} // namespace bs::widgets

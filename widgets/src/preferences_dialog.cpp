@@ -1,0 +1,69 @@
+#include "preferences_dialog.h"
+
+#include <QCheckBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QSettings>
+#include <QSpinBox>
+
+namespace bs::widgets {
+
+Preferences Preferences::load()
+{
+    QSettings settings;
+    Preferences p;
+    p.autoReplan = settings.value(QStringLiteral("planning/autoReplan"), p.autoReplan).toBool();
+    p.autoReplanDelayMs =
+        settings.value(QStringLiteral("planning/autoReplanDelayMs"), p.autoReplanDelayMs).toInt();
+    p.csvStep = settings.value(QStringLiteral("export/csvStepS"), p.csvStep).toDouble();
+    if (p.autoReplanDelayMs < 0 || p.autoReplanDelayMs > 10000)
+        p.autoReplanDelayMs = 400;
+    if (!(p.csvStep >= 0.001 && p.csvStep <= 10.0))
+        p.csvStep = 0.01;
+    return p;
+}
+
+void Preferences::save() const
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("planning/autoReplan"), autoReplan);
+    settings.setValue(QStringLiteral("planning/autoReplanDelayMs"), autoReplanDelayMs);
+    settings.setValue(QStringLiteral("export/csvStepS"), csvStep);
+}
+
+PreferencesDialog::PreferencesDialog(const Preferences &preferences, QWidget *parent)
+    : QDialog(parent)
+{
+    setWindowTitle(tr("Preferences"));
+    auto *form = new QFormLayout(this);
+    m_autoReplan = new QCheckBox(tr("&Plan again automatically after each change"));
+    m_autoReplan->setChecked(preferences.autoReplan);
+    form->addRow(m_autoReplan);
+    m_delay = new QSpinBox;
+    m_delay->setRange(0, 10000);
+    m_delay->setSingleStep(100);
+    m_delay->setSuffix(tr(" ms"));
+    m_delay->setValue(preferences.autoReplanDelayMs);
+    m_delay->setToolTip(tr("How long after the last change the plan starts"));
+    form->addRow(tr("&Wait before planning:"), m_delay);
+    m_csvStep = new QDoubleSpinBox;
+    m_csvStep->setRange(0.001, 10.0);
+    m_csvStep->setDecimals(3);
+    m_csvStep->setSuffix(tr(" s"));
+    m_csvStep->setValue(preferences.csvStep);
+    form->addRow(tr("CSV export &sample step:"), m_csvStep);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    form->addRow(buttons);
+    connect(m_autoReplan, &QCheckBox::toggled, m_delay, &QWidget::setEnabled);
+    m_delay->setEnabled(preferences.autoReplan);
+}
+
+Preferences PreferencesDialog::preferences() const
+{
+    return {m_autoReplan->isChecked(), m_delay->value(), m_csvStep->value()};
+}
+
+} // namespace bs::widgets

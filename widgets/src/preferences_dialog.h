@@ -1,0 +1,36 @@
+// Preferences, kept in QSettings: automatic replanning and its delay, the CSV export's sample step.
+#pragma once
+
+#include <QDialog>
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QSpinBox;
+
+namespace bs::widgets {
+
+struct Preferences
+{
+    bool autoReplan = true;      //!< plan again shortly after every edit
+    int autoReplanDelayMs = 400; //!< quiet time after the last edit before replanning [ms]
+    double csvStep = 0.01;       //!< sample step of the CSV export [s]
+
+    static Preferences load();
+    void save() const;
+};
+
+class PreferencesDialog : public QDialog
+{
+    Q_OBJECT
+
+public:
+    explicit PreferencesDialog(const Preferences &preferences, QWidget *parent = nullptr);
+    Preferences preferences() const;
+
+private:
+    QCheckBox *m_autoReplan = nullptr;
+    QSpinBox *m_delay = nullptr;
+    QDoubleSpinBox *m_csvStep = nullptr;
+};
+
+} // namespace bs::widgets
