@@ -3,6 +3,7 @@
 # GUI thread (PlanningRunner).
 add_library(widgets STATIC
   include/widgets/main_window.h
+  include/widgets/motion_exporter.h
   include/widgets/plan_charts.h
   include/widgets/planning_runner.h
   include/widgets/platform_dialog.h
@@ -11,7 +12,10 @@ add_library(widgets STATIC
   include/widgets/via_point_editor.h
   src/boundary_dialog.cpp
   src/boundary_dialog.h
+  src/export_dialog.cpp
+  src/export_dialog.h
   src/main_window.cpp
+  src/motion_exporter.cpp
   src/plan_chart_view.cpp
   src/plan_chart_view.h
   src/plan_charts.cpp

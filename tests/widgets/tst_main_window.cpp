@@ -3,6 +3,7 @@
 // dropped, an infeasible plan offers its fix, the title follows the undo stack, the charts stay
 // decimated at 1000 via points. No test sleeps: QSignalSpy::wait and QTRY_*.
 #include "model/document.h"
+#include "model/motion_verify.h"
 #include "model/via_point_model.h"
 #include "random_script.h"
 #include "widgets/main_window.h"
@@ -70,6 +71,7 @@ private slots:
     void weightedSliderMapsFasterToSmoother();
     void chartsStayDecimatedAndExport();
     void legendAndBaselineToggle();
+    void exportWritesVerifiedMotionFiles();
 
 private:
     std::unique_ptr<MainWindow> m_window;
@@ -378,6 +380,47 @@ void TestMainWindow::legendAndBaselineToggle()
     QVERIFY(baseline->isVisible());
     QVERIFY(baseline->count() > 100);
     QVERIFY(qAbs(baseline->at(baseline->count() - 1).x() - 8.0) < 1e-9);
+}
+
+void TestMainWindow::exportWritesVerifiedMotionFiles()
+{
+    // File > Export motion, without the dialog: every format of a scene-linked example, written
+    // on the worker and passed by the independent verifier.
+    QString error;
+    QVERIFY2(m_window->openFile(QStringLiteral(BS_SOURCE_DIR "/assets/examples/surf-waves.json"),
+                                &error),
+             qPrintable(error));
+    QSignalSpy shown(m_window.get(), &MainWindow::planShown);
+    QVERIFY(m_window->plan());
+    QVERIFY(shown.wait(kPlanTimeoutMs));
+    QVERIFY(m_window->exportMotionAction()->isEnabled());
+    QTemporaryDir dir;
+    QSignalSpy exported(m_window.get(), &MainWindow::motionExported);
+    const struct
+    {
+        const char *file;
+        MotionFormat format;
+    } cases[] = {{"surf.motion.json", MotionFormat::Motion},
+                 {"surf.csv", MotionFormat::Csv},
+                 {"surf.glb", MotionFormat::Gltf}};
+    for (const auto &c : cases) {
+        const QString path = dir.filePath(QString::fromLatin1(c.file));
+        QVERIFY(m_window->exportMotionTo(path, c.format, 50.0));
+        QVERIFY(exported.wait(kPlanTimeoutMs));
+        const QList<QVariant> args = exported.takeFirst();
+        QVERIFY2(args.at(0).toBool(), qPrintable(args.at(1).toString()));
+        const MotionCheck check = verifyMotionFile(path);
+        QVERIFY2(check.ok, qPrintable(path));
+    }
+    // An edit makes the shown plan out of date: nothing is exported until it is planned again.
+    m_window->setAutoReplan(false);
+    Project changed = m_window->document()->project();
+    changed.policy.totalTime += 1.0;
+    m_window->document()->reset(changed, m_window->document()->filePath());
+    QVERIFY(!m_window->exportMotionAction()->isEnabled());
+    QVERIFY(!m_window->exportMotionTo(dir.filePath(QStringLiteral("stale.json")),
+                                      MotionFormat::Motion, 100.0));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("stale.json"))));
 }
 
 QTEST_MAIN(TestMainWindow)

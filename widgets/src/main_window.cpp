@@ -1,6 +1,7 @@
 #include "widgets/main_window.h"
 
 #include "boundary_dialog.h"
+#include "export_dialog.h"
 #include "model/document.h"
 #include "model/via_point_model.h"
 #include "preferences_dialog.h"
@@ -118,6 +119,10 @@ void MainWindow::buildActions()
         make(tr("&Import via points from CSV\u2026"), QKeySequence(Qt::CTRL | Qt::Key_I));
     m_exportPngAction = make(tr("Export charts as &PNG\u2026"));
     m_exportCsvAction = make(tr("Export curves as &CSV\u2026"));
+    m_exportMotionAction = make(tr("&Export motion\u2026"), QKeySequence(Qt::CTRL | Qt::Key_E));
+    m_exportMotionAction->setToolTip(
+        tr("Write the planned motion for the platform controller or the VR scene"));
+    m_exportMotionAction->setEnabled(false);
     m_quitAction = make(tr("&Quit"), QKeySequence::Quit);
     m_undoAction = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
     m_undoAction->setShortcut(QKeySequence::Undo);
@@ -150,6 +155,7 @@ void MainWindow::buildActions()
     connect(m_importAction, &QAction::triggered, this, &MainWindow::importCsv);
     connect(m_exportPngAction, &QAction::triggered, this, &MainWindow::exportPng);
     connect(m_exportCsvAction, &QAction::triggered, this, &MainWindow::exportCsv);
+    connect(m_exportMotionAction, &QAction::triggered, this, &MainWindow::exportMotion);
     connect(m_quitAction, &QAction::triggered, this, &QWidget::close);
     connect(m_platformAction, &QAction::triggered, this, &MainWindow::editPlatform);
     connect(m_boundaryAction, &QAction::triggered, this, &MainWindow::editBoundary);
@@ -274,6 +280,7 @@ void MainWindow::buildMenus()
     file->addAction(m_saveAsAction);
     file->addSeparator();
     file->addAction(m_importAction);
+    file->addAction(m_exportMotionAction);
     file->addAction(m_exportPngAction);
     file->addAction(m_exportCsvAction);
     file->addSeparator();
@@ -685,6 +692,7 @@ void MainWindow::cancelPlan()
 void MainWindow::onDocumentChanged()
 {
     m_summary->setOutOfDate(!m_shown || m_shown->generation != m_document->generation());
+    updateExportAction();
     updatePlatformSummary();
     if (m_autoReplanAction->isChecked() && m_policy->canPlan())
         m_replanTimer->start();
@@ -696,8 +704,13 @@ void MainWindow::onProgress(const PlanProgress &progress)
 {
     if (progress.generation != m_document->generation())
         return;
-    if (progress.iterate)
+    // The numbers follow every report (<= 25/s); redrawing four charts of six curves costs far
+    // more, so the curves of the current iterate follow at most every kIterateRedrawMs.
+    if (progress.iterate &&
+        (!m_iterateDrawn.isValid() || m_iterateDrawn.elapsed() >= kIterateRedrawMs)) {
         m_charts->showIterate(progress.iterate, m_document->project().platform.limits);
+        m_iterateDrawn.start();
+    }
     m_summary->showProgress(progress.evaluation, progress.objective, progress.worstViolation,
                             progress.stage);
     m_statusLabel->setText(tr("Planning: step %1").arg(progress.evaluation));
@@ -723,6 +736,7 @@ void MainWindow::onFinished(const PlanOutcome &outcome)
     }
     m_shown = outcome;
     m_charts->setPlan(outcome.result, outcome.input);
+    updateExportAction();
     m_summary->showResult(r, *outcome.input);
     m_fixAction->setEnabled(false);
     m_fixTime = 0.0;
@@ -783,6 +797,68 @@ void MainWindow::onFinished(const PlanOutcome &outcome)
         m_statusLabel->setText(tr("Not planned."));
     }
     emit planShown();
+}
+
+void MainWindow::updateExportAction()
+{
+    // Only a feasible plan of the document as it is now may be exported (it is verified again
+    // before anything is written).
+    const bool current = m_shown && m_shown->generation == m_document->generation() &&
+                         m_shown->result->status == planner::PlanStatus::Ok;
+    m_exportMotionAction->setEnabled(current && !(m_exporter && m_exporter->isRunning()));
+}
+
+void MainWindow::exportMotion()
+{
+    if (!m_exportMotionAction->isEnabled())
+        return;
+    const Project &project = m_document->project();
+    QString sceneText;
+    if (project.scene) {
+        sceneText = tr("%1, platform node \u201c%2\u201d")
+                        .arg(project.scene->file, project.scene->platformNode);
+    }
+    const QString base = m_document->filePath().isEmpty()
+                             ? tr("motion")
+                             : QFileInfo(m_document->filePath()).completeBaseName();
+    ExportDialog dialog(base, sceneText, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    exportMotionTo(dialog.outputPath(), dialog.format(), dialog.rateHz());
+}
+
+bool MainWindow::exportMotionTo(const QString &path, MotionFormat format, double rateHz)
+{
+    updateExportAction();
+    if (!m_exportMotionAction->isEnabled()) {
+        statusBar()->showMessage(tr("Plan the current document without errors before exporting."),
+                                 8000);
+        return false;
+    }
+    if (!m_exporter) {
+        m_exporter = new MotionExporter(this);
+        connect(m_exporter, &MotionExporter::finished, this,
+                [this](bool ok, const QString &message) {
+                    updateExportAction();
+                    if (ok)
+                        statusBar()->showMessage(message, 8000);
+                    else
+                        QMessageBox::warning(this, tr("Export failed"), message);
+                    emit motionExported(ok, message);
+                });
+    }
+    MotionExportRequest request;
+    request.project = m_document->project();
+    request.projectPath = m_document->filePath();
+    request.input = m_shown->input;
+    request.result = m_shown->result;
+    request.format = format;
+    request.rateHz = rateHz;
+    request.outputPath = path;
+    m_exporter->start(request);
+    updateExportAction();
+    statusBar()->showMessage(tr("Exporting to %1\u2026").arg(path));
+    return true;
 }
 
 } // namespace bs::widgets

@@ -2,8 +2,10 @@
 // four charts on the right; planning on a worker thread, replanning shortly after each edit.
 #pragma once
 
+#include "widgets/motion_exporter.h"
 #include "widgets/planning_runner.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 
 #include <memory>
@@ -61,10 +63,16 @@ public:
     QAction *planAction() const { return m_planAction; }
     QAction *cancelAction() const { return m_cancelAction; }
     QAction *fixAction() const { return m_fixAction; }
+    QAction *exportMotionAction() const { return m_exportMotionAction; }
+    //! Exports the shown plan (File > Export motion without the dialog); motionExported()
+    //! follows. False, with the reason in the status bar, when there is no current feasible plan.
+    bool exportMotionTo(const QString &path, MotionFormat format, double rateHz);
 
 signals:
     //! A run ended and its result is shown (not emitted for a dropped, stale result).
     void planShown();
+    //! An export started by exportMotionTo() or the dialog ended.
+    void motionExported(bool ok, const QString &message);
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -84,6 +92,8 @@ private:
     void importCsv();
     void exportPng();
     void exportCsv();
+    void exportMotion();
+    void updateExportAction();
     void editPlatform();
     void editBoundary();
     void editPreferences();
@@ -102,6 +112,9 @@ private:
     Document *m_document = nullptr;
     ViaPointModel *m_model = nullptr;
     PlanningRunner *m_runner = nullptr;
+    MotionExporter *m_exporter = nullptr;
+    static constexpr qint64 kIterateRedrawMs = 200; //!< curves of a running plan: 5 redraws/s
+    QElapsedTimer m_iterateDrawn;
     ViaPointEditor *m_editor = nullptr;
     TimePolicyPanel *m_policy = nullptr;
     PlanCharts *m_charts = nullptr;
@@ -121,8 +134,8 @@ private:
 
     QAction *m_openAction = nullptr, *m_saveAction = nullptr, *m_saveAsAction = nullptr,
             *m_importAction = nullptr, *m_exportPngAction = nullptr, *m_exportCsvAction = nullptr,
-            *m_quitAction = nullptr, *m_undoAction = nullptr, *m_redoAction = nullptr,
-            *m_platformAction = nullptr, *m_boundaryAction = nullptr,
+            *m_exportMotionAction = nullptr, *m_quitAction = nullptr, *m_undoAction = nullptr,
+            *m_redoAction = nullptr, *m_platformAction = nullptr, *m_boundaryAction = nullptr,
             *m_preferencesAction = nullptr, *m_planAction = nullptr, *m_cancelAction = nullptr,
             *m_autoReplanAction = nullptr, *m_baselineAction = nullptr,
             *m_resetZoomAction = nullptr, *m_aboutAction = nullptr, *m_fixAction = nullptr,

@@ -1,0 +1,39 @@
+// File > Export motion: format, sample rate and file, with the project's scene link shown.
+#pragma once
+
+#include "widgets/motion_exporter.h"
+
+#include <QDialog>
+
+class QComboBox;
+class QDialogButtonBox;
+class QLabel;
+class QLineEdit;
+class QSpinBox;
+
+namespace bs::widgets {
+
+class ExportDialog : public QDialog
+{
+    Q_OBJECT
+public:
+    //! `sceneText` describes the linked scene ("" when none: glTF is then not offered).
+    ExportDialog(const QString &suggestedBaseName, const QString &sceneText, QWidget *parent);
+
+    MotionFormat format() const;
+    int rateHz() const;
+    QString outputPath() const;
+
+private:
+    void browse();
+    void updateState();
+
+    QComboBox *m_format = nullptr;
+    QSpinBox *m_rate = nullptr;
+    QLineEdit *m_path = nullptr;
+    QLabel *m_scene = nullptr;
+    QDialogButtonBox *m_buttons = nullptr;
+    bool m_haveScene = false;
+};
+
+} // namespace bs::widgets
