@@ -696,10 +696,18 @@ CommandLineRequest CommandLine::parse(const QStringList &arguments)
         tr("Plan --project PROJECT and render the four charts (position, velocity, acceleration, "
            "jerk per cylinder) to OUT.png or OUT.pdf."),
         tr("OUT"));
+    // Handled by main() (window.cpp) when well formed; listed here for --help.
+    const QCommandLineOption screenshotOption(
+        u"screenshot"_s,
+        tr("Open the window on PROJECT without a display, plan it, write the window to OUT.png "
+           "and exit."),
+        tr("OUT.png"));
     parser.addOptions({planOption, jsonOption, policyOption, totalTimeOption, exportOption,
                        projectOption, rateOption, formatOption, sceneOption, verifyOption,
-                       reportOption});
-    parser.addPositionalArgument(u"PROJECT"_s, tr("A project file (.json)."), tr("[PROJECT]"));
+                       reportOption, screenshotOption});
+    parser.addPositionalArgument(
+        u"PROJECT"_s, tr("A project file (.json). With no option, the window opens on it."),
+        tr("[PROJECT]"));
 
     CommandLineRequest request;
     request.helpText = parser.helpText();
@@ -728,6 +736,8 @@ CommandLineRequest CommandLine::parse(const QStringList &arguments)
         request.action = Action::Version;
         return request;
     }
+    if (parser.isSet(screenshotOption))
+        return usageError(tr("--screenshot OUT.png takes at most a PROJECT, and no other option"));
 
     const QStringList positional = parser.positionalArguments();
     if (positional.size() > 1)
@@ -873,7 +883,8 @@ int CommandLine::run(const CommandLineRequest &request, QTextStream &out, QTextS
         err << usageErrorLine(request.error) << Qt::endl;
         return exitCode(ExitCode::BadUsage);
     case Action::OpenWindow:
-        // The window is a later issue; until then a bare invocation shows how to plan.
+        // main() opens the window before the command line runs; a caller of run() without a
+        // window gets the command line's usage.
         err << request.usageText << Qt::endl;
         return exitCode(ExitCode::BadUsage);
     case Action::Plan:

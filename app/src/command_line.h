@@ -27,7 +27,7 @@ enum class ExitCode : int
 };
 
 //! What the arguments ask for. Parsing needs no QCoreApplication instance, so that main() can
-//! choose between a headless QCoreApplication and, once the window exists, a QApplication.
+//! choose between a headless QCoreApplication and a QApplication for the window.
 struct CommandLineRequest
 {
     enum class Action
@@ -36,7 +36,7 @@ struct CommandLineRequest
         Export,     //!< --export OUT --project PROJECT: plan and write a motion file
         Verify,     //!< --verify MOTION: check a motion file independently
         Report,     //!< --report OUT.png|OUT.pdf --project PROJECT: the four charts
-        OpenWindow, //!< [PROJECT] without --plan: the window (a later issue; usage error for now)
+        OpenWindow, //!< [PROJECT] with no action: main() opens the window
         Help,       //!< --help: the full help on stdout
         Version,    //!< --version
         UsageError, //!< `error` says what is wrong with the arguments
