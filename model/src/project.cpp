@@ -38,6 +38,16 @@ QString presetPath(const QString &name)
 
 } // namespace
 
+planner::Pose poseFromRow(const Row &row)
+{
+    return {row[0],
+            row[1],
+            row[2],
+            qDegreesToRadians(row[3]),
+            qDegreesToRadians(row[4]),
+            qDegreesToRadians(row[5])};
+}
+
 QStringList presetNames()
 {
     QStringList names;
@@ -108,12 +118,7 @@ std::optional<planner::PlanInput> toPlanInput(const Project &project, const QStr
         const Row &row = project.viaPoints[i];
         planner::CylinderValues lengths = row;
         if (project.space == ViaPointSpace::Workspace) {
-            const planner::Pose pose{row[0],
-                                     row[1],
-                                     row[2],
-                                     qDegreesToRadians(row[3]),
-                                     qDegreesToRadians(row[4]),
-                                     qDegreesToRadians(row[5])};
+            const planner::Pose pose = poseFromRow(row);
             lengths = planner::legLengths(geometry, pose);
         }
         for (int j = 0; j < planner::kCylinders; ++j) {

@@ -105,12 +105,7 @@ Reach ViaPointModel::computeReach(const Row &row) const
     Reach reach;
     reach.lengths = row;
     if (project.space == ViaPointSpace::Workspace) {
-        const planner::Pose pose{row[0],
-                                 row[1],
-                                 row[2],
-                                 qDegreesToRadians(row[3]),
-                                 qDegreesToRadians(row[4]),
-                                 qDegreesToRadians(row[5])};
+        const planner::Pose pose = poseFromRow(row);
         reach.lengths = planner::legLengths(project.platform.geometry, pose);
     }
     for (int j = 0; j < planner::kCylinders; ++j) {

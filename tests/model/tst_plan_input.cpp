@@ -182,12 +182,7 @@ void PlanInputTest::unreachableViaPoint()
     project.platform.limits.strokeMin = strokeMin;
     if (message.isEmpty()) {
         // Work the expected message out with the kinematics directly.
-        const planner::Pose pose{row[0],
-                                 row[1],
-                                 row[2],
-                                 qDegreesToRadians(row[3]),
-                                 qDegreesToRadians(row[4]),
-                                 qDegreesToRadians(row[5])};
+        const planner::Pose pose = poseFromRow(row);
         const auto lengths = planner::legLengths(project.platform.geometry, pose);
         int j = 0;
         while (lengths[j] >= strokeMin && lengths[j] <= 800.0)

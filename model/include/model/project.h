@@ -70,6 +70,9 @@ struct Project
 //! The project file format this build reads and writes ("format": "balance-studio-project").
 inline constexpr int kProjectFormatVersion = 1;
 
+//! A workspace row (x, y, z [mm], roll, pitch, yaw [deg]) as the planner's pose (mm, rad).
+planner::Pose poseFromRow(const Row &row);
+
 //! A named platform preset, read from the Qt resources (":/presets/<name>.json").
 QStringList presetNames();
 std::optional<PlatformSpec> loadPreset(const QString &name, QString *error = nullptr);
