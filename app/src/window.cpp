@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QEventLoop>
+#include <QIcon>
 #include <QMessageBox>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -87,6 +88,11 @@ int runWindow(int &argc, char *argv[], const WindowRequest &request)
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication application(argc, argv);
     setNames();
+    QIcon icon;
+    for (int size : {16, 24, 32, 48, 64, 128, 256})
+        icon.addFile(QStringLiteral(":/icons/%1x%1/apps/balance-studio.png").arg(size));
+    QApplication::setWindowIcon(icon);
+    QGuiApplication::setDesktopFileName(QStringLiteral("io.github.gbalance.BalanceStudio"));
     // A screenshot must not depend on (or change) the user's saved window layout.
     QTemporaryDir settingsDir;
     if (headless)

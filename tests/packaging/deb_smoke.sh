@@ -16,7 +16,8 @@ for f in usr/bin/balance-studio usr/share/applications/io.github.gbalance.Balanc
          usr/share/metainfo/io.github.gbalance.BalanceStudio.metainfo.xml \
          usr/share/icons/hicolor/scalable/apps/balance-studio.svg \
          usr/share/icons/hicolor/48x48/apps/balance-studio.png \
-         usr/share/balance-studio/examples/paper-table3.json; do
+         usr/share/balance-studio/examples/paper-table3.json \
+         usr/share/balance-studio/scenes/surf.gltf; do
   [ -e "$root/install/$f" ] || { echo "missing in the package: $f"; exit 1; }
 done
 # Run from an unrelated folder so nothing is found relative to the source or build tree.
@@ -24,4 +25,10 @@ cd "$root"
 QT_QPA_PLATFORM=offscreen "$root/install/usr/bin/balance-studio" --plan \
   "$root/install/usr/share/balance-studio/examples/paper-table3.json" --json > "$root/plan.json"
 grep -q '"status": "ok"' "$root/plan.json" || { cat "$root/plan.json"; exit 1; }
-echo "installed balance-studio planned the installed paper example: ok"
+# ... and exports a scene-linked example in every format, each passing the independent check.
+share="$root/install/usr/share/balance-studio"
+for out in surf.motion.json surf.csv surf.glb; do
+  "$root/install/usr/bin/balance-studio" --export "$root/$out" --project "$share/examples/surf-waves.json" > /dev/null
+  "$root/install/usr/bin/balance-studio" --verify "$root/$out" > /dev/null
+done
+echo "installed balance-studio planned the paper example and exported surf-waves (motion, csv, glb): ok"
