@@ -22,10 +22,11 @@ namespace {
 
 constexpr int kCurvePoints = 1200; //!< samples per curve: finer than any pixel column
 
-QString tr(const char *text)
+//! Translation context of this file's messages (lupdate reads Q_DECLARE_TR_FUNCTIONS).
+struct ReportText
 {
-    return QCoreApplication::translate("Report", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(Report)
+};
 
 //! Colours that stay distinct in print and for common colour blindness (Okabe-Ito).
 const std::array<QColor, planner::kCylinders> kColours{QColor(0, 114, 178),  QColor(230, 159, 0),
@@ -101,7 +102,7 @@ void drawChart(QPainter &p, const QRectF &area, const Chart &chart, const std::v
                    QString::number(s, 'g', 6));
     }
     p.drawText(QRectF(plot.left(), plot.bottom() + fm.height(), plot.width(), fm.height()),
-               Qt::AlignCenter, tr("time [s]"));
+               Qt::AlignCenter, ReportText::tr("time [s]"));
     p.setPen(QPen(Qt::black, 1));
     p.drawRect(plot);
     // Limits.
@@ -132,9 +133,10 @@ void paintReport(QPainter &p, const QRectF &page, const Project &project,
     const planner::JointSpline &spline = result.spline;
     const double total = spline.totalTime();
     std::vector<double> t;
-    std::array<Chart, 4> charts{
-        Chart{tr("Position [mm]"), {}, {}}, Chart{tr("Velocity [mm/s]"), {}, {}},
-        Chart{tr("Acceleration [mm/s^2]"), {}, {}}, Chart{tr("Jerk [mm/s^3]"), {}, {}}};
+    std::array<Chart, 4> charts{Chart{ReportText::tr("Position [mm]"), {}, {}},
+                                Chart{ReportText::tr("Velocity [mm/s]"), {}, {}},
+                                Chart{ReportText::tr("Acceleration [mm/s^2]"), {}, {}},
+                                Chart{ReportText::tr("Jerk [mm/s^3]"), {}, {}}};
     for (int k = 0; k <= kCurvePoints; ++k) {
         // The jerk is piecewise constant: evaluate just inside each side of a step.
         const double time = total * k / kCurvePoints;
@@ -159,8 +161,8 @@ void paintReport(QPainter &p, const QRectF &page, const Project &project,
     const double header = fm.height() * 3.2;
     p.setPen(Qt::black);
     const QString title =
-        tr("%1: %2 policy, total time %3 s, jerk %4 mm^2/s^5 (equal intervals %5)")
-            .arg(project.name.isEmpty() ? tr("Untitled project") : project.name,
+        ReportText::tr("%1: %2 policy, total time %3 s, jerk %4 mm^2/s^5 (equal intervals %5)")
+            .arg(project.name.isEmpty() ? ReportText::tr("Untitled project") : project.name,
                  QLatin1String(planner::toString(result.policy)),
                  QString::number(result.totalTime, 'f', 3), QString::number(result.jerk, 'e', 3),
                  QString::number(result.baselineJerk, 'e', 3));
@@ -173,13 +175,13 @@ void paintReport(QPainter &p, const QRectF &page, const Project &project,
         p.setPen(QPen(kColours[std::size_t(j)], 3));
         p.drawLine(QPointF(lx, ly + fm.height() / 2), QPointF(lx + 24, ly + fm.height() / 2));
         p.setPen(Qt::black);
-        p.drawText(QPointF(lx + 30, ly + fm.ascent()), tr("cylinder %1").arg(j + 1));
+        p.drawText(QPointF(lx + 30, ly + fm.ascent()), ReportText::tr("cylinder %1").arg(j + 1));
         lx += 110;
     }
     p.setPen(QPen(QColor(200, 0, 0), 1.2, Qt::DashLine));
     p.drawLine(QPointF(lx, ly + fm.height() / 2), QPointF(lx + 24, ly + fm.height() / 2));
     p.setPen(Qt::black);
-    p.drawText(QPointF(lx + 30, ly + fm.ascent()), tr("limits"));
+    p.drawText(QPointF(lx + 30, ly + fm.ascent()), ReportText::tr("limits"));
 
     const QRectF body = page.adjusted(0, header, 0, 0);
     const double w = body.width() / 2, h = body.height() / 2;
@@ -209,7 +211,7 @@ bool renderReport(const Project &project, const planner::PlanResult &result, con
         QPainter painter(&writer);
         if (!painter.isActive()) {
             if (error)
-                *error = tr("%1: cannot render the PDF").arg(path);
+                *error = ReportText::tr("%1: cannot render the PDF").arg(path);
             return false;
         }
         paintReport(painter, QRectF(0, 0, writer.width(), writer.height()), project, result);
@@ -224,7 +226,7 @@ bool renderReport(const Project &project, const planner::PlanResult &result, con
         }
         if (!image.save(&buffer, "PNG")) {
             if (error)
-                *error = tr("%1: cannot encode the PNG").arg(path);
+                *error = ReportText::tr("%1: cannot encode the PNG").arg(path);
             return false;
         }
     }

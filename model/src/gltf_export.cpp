@@ -18,10 +18,11 @@ namespace bs {
 
 namespace {
 
-QString tr(const char *text)
+//! Translation context of this file's messages (lupdate reads Q_DECLARE_TR_FUNCTIONS).
+struct GltfText
 {
-    return QCoreApplication::translate("bs::Gltf", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(bs::Gltf)
+};
 
 //! Platform base frame (z up) to glTF (y up): (x, y, z) -> (x, z, -y).
 Eigen::Matrix3d platformToScene()
@@ -43,8 +44,9 @@ std::optional<std::vector<planner::Pose>> platformPoses(const Motion &motion, QS
             planner::forwardKinematics(motion.platform.geometry, s.position, previous);
         if (!pose) {
             if (error) {
-                *error = tr("forward kinematics: no platform pose found for the lengths at t = "
-                            "%1 s")
+                *error = GltfText::tr(
+                             "forward kinematics: no platform pose found for the lengths at t = "
+                             "%1 s")
                              .arg(s.time);
             }
             return std::nullopt;
@@ -59,11 +61,12 @@ bool exportGltf(const Motion &motion, const QString &path, QString *error)
 {
     auto failed = [&](const QString &what) {
         if (error)
-            *error = tr("%1: %2").arg(path, what);
+            *error = GltfText::tr("%1: %2").arg(path, what);
         return false;
     };
     if (!motion.scene)
-        return failed(tr("glTF export needs a scene: link one in the project or give --scene"));
+        return failed(
+            GltfText::tr("glTF export needs a scene: link one in the project or give --scene"));
     const MotionScene &link = *motion.scene;
     QString problem;
     const auto poses = platformPoses(motion, &problem);
@@ -74,21 +77,23 @@ bool exportGltf(const Motion &motion, const QString &path, QString *error)
     try {
         Assimp::Importer importer;
         if (!importer.ReadFile(QFile::encodeName(link.path).toStdString(), 0))
-            return failed(tr("cannot read the scene %1: %2")
+            return failed(GltfText::tr("cannot read the scene %1: %2")
                               .arg(link.path, QString::fromUtf8(importer.GetErrorString())));
         // The scene is ours from here on; `delete` frees it and everything it owns.
         std::unique_ptr<aiScene> scene(importer.GetOrphanedScene());
         if (!scene || !scene->mRootNode)
-            return failed(tr("the scene %1 has no nodes").arg(link.path));
+            return failed(GltfText::tr("the scene %1 has no nodes").arg(link.path));
         if (scene->mNumMeshes == 0)
-            return failed(tr("the scene %1 has no meshes to export").arg(link.path));
+            return failed(GltfText::tr("the scene %1 has no meshes to export").arg(link.path));
         const QByteArray nodeName = link.platformNode.toUtf8();
         aiNode *node = scene->mRootNode->FindNode(nodeName.constData());
         if (!node)
-            return failed(tr("the scene has no node named \"%1\"").arg(link.platformNode));
+            return failed(
+                GltfText::tr("the scene has no node named \"%1\"").arg(link.platformNode));
         if (node == scene->mRootNode)
-            return failed(tr("the platform node \"%1\" is the scene's root; pick a node below it")
-                              .arg(link.platformNode));
+            return failed(
+                GltfText::tr("the platform node \"%1\" is the scene's root; pick a node below it")
+                    .arg(link.platformNode));
 
         aiVector3D restScale, restPosition;
         aiQuaternion restRotation;
@@ -138,15 +143,15 @@ bool exportGltf(const Motion &motion, const QString &path, QString *error)
         Assimp::Exporter exporter;
         const aiExportDataBlob *blob = exporter.ExportToBlob(scene.get(), "glb2");
         if (!blob || !blob->data || blob->size == 0)
-            return failed(tr("Assimp cannot write the glTF: %1")
+            return failed(GltfText::tr("Assimp cannot write the glTF: %1")
                               .arg(QString::fromUtf8(exporter.GetErrorString())));
         if (blob->next)
-            return failed(tr("Assimp wrote more than one file for a GLB"));
+            return failed(GltfText::tr("Assimp wrote more than one file for a GLB"));
         glb = QByteArray(static_cast<const char *>(blob->data), qsizetype(blob->size));
     } catch (const std::exception &e) {
-        return failed(tr("Assimp failed: %1").arg(QString::fromUtf8(e.what())));
+        return failed(GltfText::tr("Assimp failed: %1").arg(QString::fromUtf8(e.what())));
     } catch (...) {
-        return failed(tr("Assimp failed"));
+        return failed(GltfText::tr("Assimp failed"));
     }
     return writeFileAtomically(path, glb, error);
 }

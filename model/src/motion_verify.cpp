@@ -42,10 +42,11 @@ constexpr double kIdentityRelTol = 1e-8;
 
 using Values = std::array<double, kCylinders>;
 
-QString tr(const char *text)
+//! Translation context of this file's messages (lupdate reads Q_DECLARE_TR_FUNCTIONS).
+struct MotionVerifyText
 {
-    return QCoreApplication::translate("bs::MotionVerify", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(bs::MotionVerify)
+};
 
 QString num(double value)
 {
@@ -91,12 +92,12 @@ public:
     {
         QFile file(m_path);
         if (!file.open(QIODevice::ReadOnly))
-            return fail(tr("cannot open the file: %1").arg(file.errorString()));
+            return fail(MotionVerifyText::tr("cannot open the file: %1").arg(file.errorString()));
         if (file.size() > kMaxMotionBytes)
-            return fail(tr("the file is too large (%1 bytes)").arg(file.size()));
+            return fail(MotionVerifyText::tr("the file is too large (%1 bytes)").arg(file.size()));
         const QByteArray bytes = file.readAll();
         if (file.error() != QFileDevice::NoError)
-            return fail(tr("cannot read the file: %1").arg(file.errorString()));
+            return fail(MotionVerifyText::tr("cannot read the file: %1").arg(file.errorString()));
         if (bytes.startsWith("# format: ")) {
             m_check.kind = QStringLiteral("csv");
             return verifyCsv(bytes);
@@ -105,7 +106,8 @@ public:
             QJsonParseError error;
             const QJsonDocument doc = QJsonDocument::fromJson(bytes, &error);
             if (error.error != QJsonParseError::NoError) {
-                return fail(tr("not valid JSON at offset %1 (%2): a truncated or damaged file")
+                return fail(MotionVerifyText::tr(
+                                "not valid JSON at offset %1 (%2): a truncated or damaged file")
                                 .arg(error.offset)
                                 .arg(error.errorString()));
             }
@@ -117,8 +119,9 @@ public:
         }
         if (bytes.startsWith("glTF"))
             return verifyGltf();
-        return fail(tr("not a Balance Studio motion file (expected a %1 JSON file, a %2 file or "
-                       "an exported glTF)")
+        return fail(MotionVerifyText::tr(
+                        "not a Balance Studio motion file (expected a %1 JSON file, a %2 file or "
+                        "an exported glTF)")
                         .arg(QLatin1String(kFormat), QLatin1String(kCsvFormat)));
     }
 
@@ -126,7 +129,7 @@ private:
     MotionCheck fail(const QString &what, std::optional<MotionViolation> violation = {})
     {
         m_check.ok = false;
-        m_check.message = tr("%1: %2").arg(m_path, what).simplified();
+        m_check.message = MotionVerifyText::tr("%1: %2").arg(m_path, what).simplified();
         m_check.violation = std::move(violation);
         return m_check;
     }
@@ -138,13 +141,14 @@ private:
     {
         QString at = where;
         if (std::isfinite(time))
-            at += tr(" at t = %1 s").arg(QString::number(time, 'f', 6));
+            at += MotionVerifyText::tr(" at t = %1 s").arg(QString::number(time, 'f', 6));
         if (cylinder > 0)
-            at += tr(", cylinder %1").arg(cylinder);
+            at += MotionVerifyText::tr(", cylinder %1").arg(cylinder);
         auto withUnit = [&unit](double x) {
             return unit.isEmpty() ? num(x) : QStringLiteral("%1 %2").arg(num(x), unit);
         };
-        return fail(tr("%1: %2 %3 %4 %5").arg(at, quantity, withUnit(value), rule, withUnit(limit)),
+        return fail(MotionVerifyText::tr("%1: %2 %3 %4 %5")
+                        .arg(at, quantity, withUnit(value), rule, withUnit(limit)),
                     MotionViolation{time, cylinder, quantity, value, limit, unit});
     }
 
@@ -171,7 +175,7 @@ private:
 
     QString badField(const QString &field, const QString &what)
     {
-        return tr("%1: %2").arg(field, what);
+        return MotionVerifyText::tr("%1: %2").arg(field, what);
     }
 
     // ---- the JSON motion file -----------------------------------------------------------
@@ -180,7 +184,7 @@ private:
     {
         if (root.value(QLatin1String("format")).toString() != QLatin1String(kFormat)) {
             return fail(badField(QStringLiteral("format"),
-                                 tr("must be \"%1\", got %2")
+                                 MotionVerifyText::tr("must be \"%1\", got %2")
                                      .arg(QLatin1String(kFormat),
                                           root.contains(QLatin1String("format"))
                                               ? QString::fromUtf8(
@@ -190,22 +194,22 @@ private:
                                                     .mid(1)
                                                     .chopped(1)
                                                     .left(60)
-                                              : tr("nothing"))),
+                                              : MotionVerifyText::tr("nothing"))),
                         MotionViolation{NAN, 0, QStringLiteral("format"), NAN, NAN, {}});
         }
         const QJsonValue version = root.value(QLatin1String("version"));
         if (!version.isDouble() || version.toDouble() != kVersion) {
-            return fail(
-                badField(QStringLiteral("version"),
-                         tr("this verifier reads version %1, got %2")
-                             .arg(kVersion)
-                             .arg(version.isDouble() ? num(version.toDouble()) : tr("no number"))),
-                MotionViolation{NAN,
-                                0,
-                                QStringLiteral("version"),
-                                version.toDouble(NAN),
-                                double(kVersion),
-                                {}});
+            return fail(badField(QStringLiteral("version"),
+                                 MotionVerifyText::tr("this verifier reads version %1, got %2")
+                                     .arg(kVersion)
+                                     .arg(version.isDouble() ? num(version.toDouble())
+                                                             : MotionVerifyText::tr("no number"))),
+                        MotionViolation{NAN,
+                                        0,
+                                        QStringLiteral("version"),
+                                        version.toDouble(NAN),
+                                        double(kVersion),
+                                        {}});
         }
 
         // Limits the motion was planned for.
@@ -214,17 +218,18 @@ private:
         if (stroke.size() != 2 || !number(stroke[0], m_limits.strokeMin) ||
             !number(stroke[1], m_limits.strokeMax) || !(m_limits.strokeMin < m_limits.strokeMax))
             return fail(badField(QStringLiteral("platform.stroke_mm"),
-                                 tr("must be [min, max] with min < max")));
+                                 MotionVerifyText::tr("must be [min, max] with min < max")));
         if (!values(platform.value(QLatin1String("velocity_limit_mm_s")), m_limits.velocity))
             return fail(badField(QStringLiteral("platform.velocity_limit_mm_s"),
-                                 tr("must be a list of 6 numbers")));
+                                 MotionVerifyText::tr("must be a list of 6 numbers")));
         if (!values(platform.value(QLatin1String("acceleration_limit_mm_s2")),
                     m_limits.acceleration))
             return fail(badField(QStringLiteral("platform.acceleration_limit_mm_s2"),
-                                 tr("must be a list of 6 numbers")));
+                                 MotionVerifyText::tr("must be a list of 6 numbers")));
         for (int j = 0; j < kCylinders; ++j)
             if (!(m_limits.velocity[j] > 0.0) || !(m_limits.acceleration[j] > 0.0))
-                return fail(badField(QStringLiteral("platform"), tr("limits must be positive")));
+                return fail(badField(QStringLiteral("platform"),
+                                     MotionVerifyText::tr("limits must be positive")));
 
         const QJsonObject boundary = root.value(QLatin1String("boundary")).toObject();
         Values startV{}, endV{}, startA{}, endA{};
@@ -236,10 +241,11 @@ private:
         for (const auto &[key, target] : boundaryKeys)
             if (!values(boundary.value(QLatin1String(key)), *target))
                 return fail(badField(QStringLiteral("boundary.") + QLatin1String(key),
-                                     tr("must be a list of 6 numbers")));
+                                     MotionVerifyText::tr("must be a list of 6 numbers")));
 
         if (!number(root.value(QLatin1String("total_time_s")), m_total) || !(m_total > 0.0))
-            return fail(badField(QStringLiteral("total_time_s"), tr("must be a positive number")));
+            return fail(badField(QStringLiteral("total_time_s"),
+                                 MotionVerifyText::tr("must be a positive number")));
         m_check.totalTime = m_total;
 
         // Knots and pieces.
@@ -250,11 +256,13 @@ private:
             const QJsonObject knot = knotArray[k].toObject();
             double t = 0.0;
             if (!number(knot.value(QLatin1String("time_s")), t))
-                return fail(badField(tr("knots, knot %1").arg(k + 1), tr("time_s is missing")));
+                return fail(badField(MotionVerifyText::tr("knots, knot %1").arg(k + 1),
+                                     MotionVerifyText::tr("time_s is missing")));
             if (!knots.empty() && !(t > knots.back()))
-                return violated(tr("knots, knot %1").arg(k + 1), t, 0, QStringLiteral("time"),
-                                tr("is not after the previous knot"), t, knots.back(),
-                                QStringLiteral("s"));
+                return violated(MotionVerifyText::tr("knots, knot %1").arg(k + 1), t, 0,
+                                QStringLiteral("time"),
+                                MotionVerifyText::tr("is not after the previous knot"), t,
+                                knots.back(), QStringLiteral("s"));
             knots.push_back(t);
             if (!knot.value(QLatin1String("virtual")).toBool())
                 realKnots.push_back(int(k));
@@ -262,39 +270,45 @@ private:
         const std::size_t pieceCount = knots.empty() ? 0 : knots.size() - 1;
         if (pieceCount < 3 || realKnots.size() + 2 != knots.size())
             return fail(
-                badField(QStringLiteral("knots"), tr("need the real knots and two virtual knots")));
+                badField(QStringLiteral("knots"),
+                         MotionVerifyText::tr("need the real knots and two virtual knots")));
         if (knots.front() != 0.0)
             return violated(QStringLiteral("knots"), knots.front(), 0, QStringLiteral("time"),
-                            tr("must start at"), knots.front(), 0.0, QStringLiteral("s"));
+                            MotionVerifyText::tr("must start at"), knots.front(), 0.0,
+                            QStringLiteral("s"));
         if (std::abs(knots.back() - m_total) > 1e-9 * std::max(1.0, m_total))
             return violated(QStringLiteral("knots"), knots.back(), 0, QStringLiteral("time"),
-                            tr("must end at total_time_s"), knots.back(), m_total,
+                            MotionVerifyText::tr("must end at total_time_s"), knots.back(), m_total,
                             QStringLiteral("s"));
         const QJsonArray viaArray = root.value(QLatin1String("via_points_mm")).toArray();
         if (std::size_t(viaArray.size()) != realKnots.size())
-            return fail(badField(
-                QStringLiteral("via_points_mm"),
-                tr("%1 rows for %2 real knots").arg(viaArray.size()).arg(realKnots.size())));
+            return fail(badField(QStringLiteral("via_points_mm"),
+                                 MotionVerifyText::tr("%1 rows for %2 real knots")
+                                     .arg(viaArray.size())
+                                     .arg(realKnots.size())));
         std::vector<Values> via(realKnots.size());
         for (std::size_t i = 0; i < via.size(); ++i)
             if (!values(viaArray[qsizetype(i)], via[i]))
-                return fail(badField(tr("via_points_mm, via point %1").arg(i + 1),
-                                     tr("must be a list of 6 numbers")));
+                return fail(badField(MotionVerifyText::tr("via_points_mm, via point %1").arg(i + 1),
+                                     MotionVerifyText::tr("must be a list of 6 numbers")));
 
         const QJsonArray cylinders = root.value(QLatin1String("pieces"))
                                          .toObject()
                                          .value(QLatin1String("cylinders"))
                                          .toArray();
         if (cylinders.size() != kCylinders)
-            return fail(badField(QStringLiteral("pieces.cylinders"), tr("must hold 6 cylinders")));
+            return fail(badField(QStringLiteral("pieces.cylinders"),
+                                 MotionVerifyText::tr("must hold 6 cylinders")));
         m_knots = knots;
         m_pieces.assign(kCylinders, {});
         for (int j = 0; j < kCylinders; ++j) {
             const QJsonArray pieces = cylinders[j].toArray();
             if (std::size_t(pieces.size()) != pieceCount)
                 return fail(
-                    badField(tr("pieces.cylinders, cylinder %1").arg(j + 1),
-                             tr("%1 pieces for %2 knots").arg(pieces.size()).arg(knots.size())));
+                    badField(MotionVerifyText::tr("pieces.cylinders, cylinder %1").arg(j + 1),
+                             MotionVerifyText::tr("%1 pieces for %2 knots")
+                                 .arg(pieces.size())
+                                 .arg(knots.size())));
             for (qsizetype i = 0; i < pieces.size(); ++i) {
                 const QJsonArray c = pieces[i].toArray();
                 std::array<double, 4> abcd{};
@@ -302,9 +316,11 @@ private:
                 for (int k = 0; ok && k < 4; ++k)
                     ok = number(c[k], abcd[std::size_t(k)]);
                 if (!ok)
-                    return fail(badField(
-                        tr("pieces.cylinders, cylinder %1, piece %2").arg(j + 1).arg(i + 1),
-                        tr("must be 4 numbers [a, b, c, d]")));
+                    return fail(
+                        badField(MotionVerifyText::tr("pieces.cylinders, cylinder %1, piece %2")
+                                     .arg(j + 1)
+                                     .arg(i + 1),
+                                 MotionVerifyText::tr("must be 4 numbers [a, b, c, d]")));
                 m_pieces[std::size_t(j)].push_back(abcd);
             }
         }
@@ -314,14 +330,14 @@ private:
         if (!number(samples.value(QLatin1String("rate_hz")), m_rate) || m_rate < 10.0 ||
             m_rate > 1000.0)
             return fail(badField(QStringLiteral("samples.rate_hz"),
-                                 tr("must be a number from 10 to 1000")));
+                                 MotionVerifyText::tr("must be a number from 10 to 1000")));
         m_check.rateHz = m_rate;
         const QJsonArray data = samples.value(QLatin1String("data")).toArray();
         double declaredCount = 0.0;
         if (!number(samples.value(QLatin1String("count")), declaredCount) ||
             declaredCount != double(data.size()))
             return fail(badField(QStringLiteral("samples.data"),
-                                 tr("%1 samples, but samples.count says %2")
+                                 MotionVerifyText::tr("%1 samples, but samples.count says %2")
                                      .arg(data.size())
                                      .arg(samples.value(QLatin1String("count")).toDouble(NAN))),
                         MotionViolation{NAN,
@@ -336,15 +352,17 @@ private:
         for (qsizetype k = 0; k < data.size(); ++k) {
             const QJsonArray row = data[k].toArray();
             if (row.size() != 1 + 3 * kCylinders)
-                return fail(badField(tr("samples.data, sample %1").arg(k + 1),
-                                     tr("must be 19 numbers (t, 6 lengths, 6 velocities, 6 "
-                                        "accelerations)")));
+                return fail(badField(
+                    MotionVerifyText::tr("samples.data, sample %1").arg(k + 1),
+                    MotionVerifyText::tr("must be 19 numbers (t, 6 lengths, 6 velocities, 6 "
+                                         "accelerations)")));
             std::array<double, 1 + 3 * kCylinders> v{};
             QByteArray line;
             for (int c = 0; c < row.size(); ++c) {
                 if (!number(row[c], v[std::size_t(c)]))
-                    return fail(badField(tr("samples.data, sample %1").arg(k + 1),
-                                         tr("value %1 is not a finite number").arg(c + 1)));
+                    return fail(badField(
+                        MotionVerifyText::tr("samples.data, sample %1").arg(k + 1),
+                        MotionVerifyText::tr("value %1 is not a finite number").arg(c + 1)));
                 if (c > 0)
                     line += ',';
                 line += canonical(v[std::size_t(c)]);
@@ -364,9 +382,11 @@ private:
         const QString declaredHash = samples.value(QLatin1String("sha256")).toString();
         if (declaredHash != m_check.samplesSha256)
             return fail(badField(QStringLiteral("samples.sha256"),
-                                 tr("the samples do not match their checksum (the file says %1, "
-                                    "the samples give %2): the file is damaged or was edited")
-                                     .arg(declaredHash.isEmpty() ? tr("nothing") : declaredHash,
+                                 MotionVerifyText::tr(
+                                     "the samples do not match their checksum (the file says %1, "
+                                     "the samples give %2): the file is damaged or was edited")
+                                     .arg(declaredHash.isEmpty() ? MotionVerifyText::tr("nothing")
+                                                                 : declaredHash,
                                           m_check.samplesSha256)),
                         MotionViolation{NAN, 0, QStringLiteral("checksum"), NAN, NAN, {}});
 
@@ -393,13 +413,13 @@ private:
                       m_limits.acceleration[j]}}};
             for (const auto &[name, value, declared, sample, scale] : ends) {
                 if (std::abs(value - declared) > kSampleRounding + kIdentityRelTol * scale)
-                    return violated(QStringLiteral("samples"), sample->time, j + 1,
-                                    QLatin1String(name), tr("differs from the declared"), value,
-                                    declared,
-                                    QLatin1String(std::string_view(name).find("velocity") !=
-                                                          std::string_view::npos
-                                                      ? "mm/s"
-                                                      : "mm/s^2"));
+                    return violated(
+                        QStringLiteral("samples"), sample->time, j + 1, QLatin1String(name),
+                        MotionVerifyText::tr("differs from the declared"), value, declared,
+                        QLatin1String(std::string_view(name).find("velocity") !=
+                                              std::string_view::npos
+                                          ? "mm/s"
+                                          : "mm/s^2"));
             }
         }
 
@@ -448,13 +468,15 @@ private:
                         continue;
                     const double x = p(s);
                     if (x < m_limits.strokeMin - posTol)
-                        return violated(tr("pieces"), t0 + s, j + 1, QStringLiteral("length"),
-                                        tr("is below the stroke minimum"), x, m_limits.strokeMin,
-                                        QStringLiteral("mm"));
+                        return violated(MotionVerifyText::tr("pieces"), t0 + s, j + 1,
+                                        QStringLiteral("length"),
+                                        MotionVerifyText::tr("is below the stroke minimum"), x,
+                                        m_limits.strokeMin, QStringLiteral("mm"));
                     if (x > m_limits.strokeMax + posTol)
-                        return violated(tr("pieces"), t0 + s, j + 1, QStringLiteral("length"),
-                                        tr("is above the stroke maximum"), x, m_limits.strokeMax,
-                                        QStringLiteral("mm"));
+                        return violated(MotionVerifyText::tr("pieces"), t0 + s, j + 1,
+                                        QStringLiteral("length"),
+                                        MotionVerifyText::tr("is above the stroke maximum"), x,
+                                        m_limits.strokeMax, QStringLiteral("mm"));
                 }
                 // Velocity is quadratic: ends and vertex (eq. (17)-(18)).
                 std::vector<double> vPoints{0.0, h};
@@ -464,14 +486,17 @@ private:
                     if (!(s >= 0.0 && s <= h))
                         continue;
                     if (std::abs(v(s)) > vc * (1.0 + kMotionLimitRelTol))
-                        return violated(tr("pieces"), t0 + s, j + 1, QStringLiteral("velocity"),
-                                        tr("exceeds the limit"), v(s), vc, QStringLiteral("mm/s"));
+                        return violated(MotionVerifyText::tr("pieces"), t0 + s, j + 1,
+                                        QStringLiteral("velocity"),
+                                        MotionVerifyText::tr("exceeds the limit"), v(s), vc,
+                                        QStringLiteral("mm/s"));
                 }
                 // Acceleration is linear: its ends (eq. (19)).
                 for (double s : {0.0, h}) {
                     if (std::abs(acc(s)) > ac * (1.0 + kMotionLimitRelTol))
-                        return violated(tr("pieces"), t0 + s, j + 1, QStringLiteral("acceleration"),
-                                        tr("exceeds the limit"), acc(s), ac,
+                        return violated(MotionVerifyText::tr("pieces"), t0 + s, j + 1,
+                                        QStringLiteral("acceleration"),
+                                        MotionVerifyText::tr("exceeds the limit"), acc(s), ac,
                                         QStringLiteral("mm/s^2"));
                 }
                 // C2 continuity with the next piece.
@@ -479,20 +504,23 @@ private:
                     const auto [a2, b2, c2, d2] = pieces[i + 1];
                     (void)a2;
                     if (std::abs(p(h) - d2) > posTol)
-                        return violated(tr("pieces"), m_knots[i + 1], j + 1,
-                                        QStringLiteral("length continuity"),
-                                        tr("jumps: piece end vs next piece start"), p(h), d2,
-                                        QStringLiteral("mm"));
+                        return violated(
+                            MotionVerifyText::tr("pieces"), m_knots[i + 1], j + 1,
+                            QStringLiteral("length continuity"),
+                            MotionVerifyText::tr("jumps: piece end vs next piece start"), p(h), d2,
+                            QStringLiteral("mm"));
                     if (std::abs(v(h) - c2) > vTol)
-                        return violated(tr("pieces"), m_knots[i + 1], j + 1,
-                                        QStringLiteral("velocity continuity"),
-                                        tr("jumps: piece end vs next piece start"), v(h), c2,
-                                        QStringLiteral("mm/s"));
+                        return violated(
+                            MotionVerifyText::tr("pieces"), m_knots[i + 1], j + 1,
+                            QStringLiteral("velocity continuity"),
+                            MotionVerifyText::tr("jumps: piece end vs next piece start"), v(h), c2,
+                            QStringLiteral("mm/s"));
                     if (std::abs(acc(h) - 2.0 * b2) > aTol)
-                        return violated(tr("pieces"), m_knots[i + 1], j + 1,
-                                        QStringLiteral("acceleration continuity"),
-                                        tr("jumps: piece end vs next piece start"), acc(h),
-                                        2.0 * b2, QStringLiteral("mm/s^2"));
+                        return violated(
+                            MotionVerifyText::tr("pieces"), m_knots[i + 1], j + 1,
+                            QStringLiteral("acceleration continuity"),
+                            MotionVerifyText::tr("jumps: piece end vs next piece start"), acc(h),
+                            2.0 * b2, QStringLiteral("mm/s^2"));
                 }
             }
             // Interpolation of the via points.
@@ -504,9 +532,10 @@ private:
                     return ((a * h + b) * h + c) * h + d;
                 }();
                 if (std::abs(x - via[r][j]) > posTol)
-                    return violated(tr("pieces, via point %1").arg(r + 1), m_knots[k], j + 1,
-                                    QStringLiteral("length"), tr("misses the via point"), x,
-                                    via[r][j], QStringLiteral("mm"));
+                    return violated(MotionVerifyText::tr("pieces, via point %1").arg(r + 1),
+                                    m_knots[k], j + 1, QStringLiteral("length"),
+                                    MotionVerifyText::tr("misses the via point"), x, via[r][j],
+                                    QStringLiteral("mm"));
             }
             // Boundary values (eq. (10)).
             const auto [a0, b0, c0, d0] = pieces.front();
@@ -525,9 +554,9 @@ private:
                        "mm/s^2"}}};
             for (const auto &[name, t, value, declared, tol, unit] : ends) {
                 if (std::abs(value - declared) > tol)
-                    return violated(tr("pieces"), t, j + 1, QLatin1String(name),
-                                    tr("differs from the declared"), value, declared,
-                                    QLatin1String(unit));
+                    return violated(MotionVerifyText::tr("pieces"), t, j + 1, QLatin1String(name),
+                                    MotionVerifyText::tr("differs from the declared"), value,
+                                    declared, QLatin1String(unit));
             }
         }
         return std::nullopt;
@@ -547,27 +576,29 @@ private:
         const auto grid = static_cast<qint64>(std::max(1.0, std::ceil(m_total * m_rate - 0.5)));
         const qint64 expected = grid + 1;
         if (qint64(m_samples.size()) != expected)
-            return violated(
-                QStringLiteral("samples"), NAN, 0, QStringLiteral("sample count"),
-                tr("differs from what %1 Hz over %2 s needs").arg(num(m_rate), num(m_total)),
-                double(m_samples.size()), double(expected), QString());
+            return violated(QStringLiteral("samples"), NAN, 0, QStringLiteral("sample count"),
+                            MotionVerifyText::tr("differs from what %1 Hz over %2 s needs")
+                                .arg(num(m_rate), num(m_total)),
+                            double(m_samples.size()), double(expected), QString());
         const double timeTol = kSampleRounding + 1e-12 * m_total;
         for (std::size_t k = 0; k < m_samples.size(); ++k) {
             const double t = m_samples[k].time, nominal = nominalTime(k);
             if (std::abs(t - nominal) > timeTol)
-                return violated(tr("samples, sample %1").arg(k + 1), t, 0, QStringLiteral("time"),
-                                k == 0 ? tr("must start at")
-                                : k + 1 == m_samples.size()
-                                    ? tr("must end at the total time")
-                                    : tr("does not rise at %1 Hz: expected").arg(num(m_rate)),
-                                t, nominal, QStringLiteral("s"));
+                return violated(
+                    MotionVerifyText::tr("samples, sample %1").arg(k + 1), t, 0,
+                    QStringLiteral("time"),
+                    k == 0 ? MotionVerifyText::tr("must start at")
+                    : k + 1 == m_samples.size()
+                        ? MotionVerifyText::tr("must end at the total time")
+                        : MotionVerifyText::tr("does not rise at %1 Hz: expected").arg(num(m_rate)),
+                    t, nominal, QStringLiteral("s"));
         }
         if (m_samples.size() > 2) {
             const double lastStep = m_total - nominalTime(m_samples.size() - 2);
             if (lastStep < 0.5 * period - 1e-9 || lastStep > 1.5 * period + 1e-9)
                 return violated(QStringLiteral("samples"), m_total, 0, QStringLiteral("time"),
-                                tr("last step is not within 0.5-1.5 periods"), lastStep, period,
-                                QStringLiteral("s"));
+                                MotionVerifyText::tr("last step is not within 0.5-1.5 periods"),
+                                lastStep, period, QStringLiteral("s"));
         }
         return std::nullopt;
     }
@@ -582,23 +613,27 @@ private:
                 const double x = s.length[j];
                 if (x < m_limits.strokeMin - tol)
                     return violated(QStringLiteral("samples"), s.time, j + 1,
-                                    QStringLiteral("length"), tr("is below the stroke minimum"), x,
+                                    QStringLiteral("length"),
+                                    MotionVerifyText::tr("is below the stroke minimum"), x,
                                     m_limits.strokeMin, QStringLiteral("mm"));
                 if (x > m_limits.strokeMax + tol)
                     return violated(QStringLiteral("samples"), s.time, j + 1,
-                                    QStringLiteral("length"), tr("is above the stroke maximum"), x,
+                                    QStringLiteral("length"),
+                                    MotionVerifyText::tr("is above the stroke maximum"), x,
                                     m_limits.strokeMax, QStringLiteral("mm"));
                 if (!derivatives)
                     continue;
                 const double vc = m_limits.velocity[j], ac = m_limits.acceleration[j];
                 if (std::abs(s.velocity[j]) > vc * (1.0 + kMotionLimitRelTol) + kSampleRounding)
                     return violated(QStringLiteral("samples"), s.time, j + 1,
-                                    QStringLiteral("velocity"), tr("exceeds the limit"),
-                                    s.velocity[j], vc, QStringLiteral("mm/s"));
+                                    QStringLiteral("velocity"),
+                                    MotionVerifyText::tr("exceeds the limit"), s.velocity[j], vc,
+                                    QStringLiteral("mm/s"));
                 if (std::abs(s.acceleration[j]) > ac * (1.0 + kMotionLimitRelTol) + kSampleRounding)
                     return violated(QStringLiteral("samples"), s.time, j + 1,
-                                    QStringLiteral("acceleration"), tr("exceeds the limit"),
-                                    s.acceleration[j], ac, QStringLiteral("mm/s^2"));
+                                    QStringLiteral("acceleration"),
+                                    MotionVerifyText::tr("exceeds the limit"), s.acceleration[j],
+                                    ac, QStringLiteral("mm/s^2"));
             }
         }
         return std::nullopt;
@@ -627,10 +662,10 @@ private:
                     const double tol = kSampleRounding * (1.0 + 1e-6) +
                                        1e-9 * std::max(1.0, std::abs(expected[q]));
                     if (std::abs(found[q] - expected[q]) > tol)
-                        return violated(tr("samples, sample %1").arg(k + 1), t, j + 1,
-                                        QLatin1String(names[q]),
-                                        tr("differs from its piece, which gives"), found[q],
-                                        expected[q], QLatin1String(units[q]));
+                        return violated(MotionVerifyText::tr("samples, sample %1").arg(k + 1), t,
+                                        j + 1, QLatin1String(names[q]),
+                                        MotionVerifyText::tr("differs from its piece, which gives"),
+                                        found[q], expected[q], QLatin1String(units[q]));
                 }
             }
         }
@@ -654,10 +689,11 @@ private:
                 const double v = (m_samples[k + 1].length[j] - m_samples[k].length[j]) / h1;
                 const double vc = m_limits.velocity[j];
                 if (std::abs(v) > vc * (1.0 + kMotionLimitRelTol) + vTol)
-                    return violated(tr("samples %1-%2").arg(k + 1).arg(k + 2), t0, j + 1,
-                                    QStringLiteral("velocity"),
-                                    tr("(finite difference of the lengths) exceeds the limit"), v,
-                                    vc, QStringLiteral("mm/s"));
+                    return violated(MotionVerifyText::tr("samples %1-%2").arg(k + 1).arg(k + 2), t0,
+                                    j + 1, QStringLiteral("velocity"),
+                                    MotionVerifyText::tr(
+                                        "(finite difference of the lengths) exceeds the limit"),
+                                    v, vc, QStringLiteral("mm/s"));
             }
             if (k + 2 >= m_samples.size())
                 continue;
@@ -671,10 +707,11 @@ private:
                 const double a = 2.0 * ((x2 - x1) / h2 - (x1 - x0) / h1) / (h1 + h2);
                 const double ac = m_limits.acceleration[j];
                 if (std::abs(a) > ac * (1.0 + kMotionLimitRelTol) + aTol)
-                    return violated(tr("samples %1-%2").arg(k + 1).arg(k + 3), t1, j + 1,
-                                    QStringLiteral("acceleration"),
-                                    tr("(finite difference of the lengths) exceeds the limit"), a,
-                                    ac, QStringLiteral("mm/s^2"));
+                    return violated(MotionVerifyText::tr("samples %1-%2").arg(k + 1).arg(k + 3), t1,
+                                    j + 1, QStringLiteral("acceleration"),
+                                    MotionVerifyText::tr(
+                                        "(finite difference of the lengths) exceeds the limit"),
+                                    a, ac, QStringLiteral("mm/s^2"));
             }
         }
         return std::nullopt;
@@ -694,23 +731,27 @@ private:
         if (!QFileInfo(path).isFile())
             return sceneFail(
                 QStringLiteral("scene.file"),
-                tr("the scene file \"%1\" does not exist (looked for %2)").arg(file, path));
+                MotionVerifyText::tr("the scene file \"%1\" does not exist (looked for %2)")
+                    .arg(file, path));
         QString error;
         const auto scene = loadSceneInfo(path, &error);
         if (!scene)
             return sceneFail(QStringLiteral("scene.file"), error);
         if (scene->sha256 != sha256)
             return sceneFail(QStringLiteral("scene.sha256"),
-                             tr("the scene file \"%1\" has changed (SHA-256 now %2, the motion "
-                                "file says %3)")
+                             MotionVerifyText::tr(
+                                 "the scene file \"%1\" has changed (SHA-256 now %2, the motion "
+                                 "file says %3)")
                                  .arg(file, scene->sha256, sha256));
         if (!scene->nodeNames.contains(platformNode))
-            return sceneFail(QStringLiteral("scene.platform_node"),
-                             tr("the scene has no node named \"%1\"").arg(platformNode));
+            return sceneFail(
+                QStringLiteral("scene.platform_node"),
+                MotionVerifyText::tr("the scene has no node named \"%1\"").arg(platformNode));
         for (const QString &node : cueNodes)
             if (!node.isEmpty() && !scene->nodeNames.contains(node))
-                return sceneFail(QStringLiteral("scene.cues"),
-                                 tr("the scene has no node named \"%1\"").arg(node));
+                return sceneFail(
+                    QStringLiteral("scene.cues"),
+                    MotionVerifyText::tr("the scene has no node named \"%1\"").arg(node));
         if (out)
             *out = *scene;
         return std::nullopt;
@@ -723,8 +764,9 @@ private:
         const QString sha = scene.value(QLatin1String("sha256")).toString();
         const QString node = scene.value(QLatin1String("platform_node")).toString();
         if (file.isEmpty() || sha.isEmpty() || node.isEmpty())
-            return fail(badField(QStringLiteral("scene"),
-                                 tr("file, sha256 and platform_node are required")));
+            return fail(
+                badField(QStringLiteral("scene"),
+                         MotionVerifyText::tr("file, sha256 and platform_node are required")));
         QStringList cueNodes;
         const QJsonArray cues = scene.value(QLatin1String("cues")).toArray();
         for (qsizetype i = 0; i < cues.size(); ++i) {
@@ -733,14 +775,16 @@ private:
             double t = 0.0;
             if (via < 1 || std::size_t(via) > realKnots.size() ||
                 !number(cue.value(QLatin1String("time_s")), t))
-                return fail(badField(
-                    tr("scene.cues, cue %1").arg(i + 1),
-                    tr("needs a via_point from 1 to %1 and a time_s").arg(realKnots.size())));
+                return fail(
+                    badField(MotionVerifyText::tr("scene.cues, cue %1").arg(i + 1),
+                             MotionVerifyText::tr("needs a via_point from 1 to %1 and a time_s")
+                                 .arg(realKnots.size())));
             const double knotTime = m_knots[std::size_t(realKnots[std::size_t(via - 1)])];
             if (std::abs(t - knotTime) > 1e-9 * std::max(1.0, m_total))
-                return violated(tr("scene.cues, cue %1").arg(i + 1), t, 0, QStringLiteral("time"),
-                                tr("is not the time of via point %1:").arg(via), t, knotTime,
-                                QStringLiteral("s"));
+                return violated(MotionVerifyText::tr("scene.cues, cue %1").arg(i + 1), t, 0,
+                                QStringLiteral("time"),
+                                MotionVerifyText::tr("is not the time of via point %1:").arg(via),
+                                t, knotTime, QStringLiteral("s"));
             cueNodes << cue.value(QLatin1String("node")).toString();
         }
         return checkSceneFile(file, sha, node, cueNodes);
@@ -755,7 +799,7 @@ private:
         while (pos < bytes.size() && bytes.at(pos) == '#') {
             qsizetype end = bytes.indexOf('\n', pos);
             if (end < 0)
-                return fail(tr("the header is truncated"));
+                return fail(MotionVerifyText::tr("the header is truncated"));
             const QByteArray line = bytes.mid(pos + 1, end - pos - 1).trimmed();
             const qsizetype colon = line.indexOf(':');
             if (colon > 0 && line.left(colon).trimmed() != "cue")
@@ -764,11 +808,12 @@ private:
         }
         const QByteArray data = bytes.mid(pos);
         if (header.value("format") != kCsvFormat)
-            return fail(badField(QStringLiteral("format"),
-                                 tr("must be \"%1\"").arg(QLatin1String(kCsvFormat))));
+            return fail(
+                badField(QStringLiteral("format"),
+                         MotionVerifyText::tr("must be \"%1\"").arg(QLatin1String(kCsvFormat))));
         if (header.value("version") != QByteArray::number(kVersion))
             return fail(badField(QStringLiteral("version"),
-                                 tr("this verifier reads version %1, got \"%2\"")
+                                 MotionVerifyText::tr("this verifier reads version %1, got \"%2\"")
                                      .arg(kVersion)
                                      .arg(QString::fromUtf8(header.value("version")))));
         auto headerNumbers = [&](const char *key, int count, std::vector<double> &out) {
@@ -787,7 +832,8 @@ private:
         std::vector<double> v;
         for (const char *key : {"rate_hz", "total_time_s", "samples"})
             if (!headerNumbers(key, 1, v))
-                return fail(badField(QLatin1String(key), tr("a header number is missing")));
+                return fail(badField(QLatin1String(key),
+                                     MotionVerifyText::tr("a header number is missing")));
         headerNumbers("rate_hz", 1, v);
         m_rate = v[0];
         headerNumbers("total_time_s", 1, v);
@@ -795,20 +841,23 @@ private:
         headerNumbers("samples", 1, v);
         const double declaredCount = v[0];
         if (!(m_rate >= 10.0 && m_rate <= 1000.0) || !(m_total > 0.0))
-            return fail(badField(QStringLiteral("rate_hz"),
-                                 tr("must be 10-1000 Hz with a positive total time")));
+            return fail(
+                badField(QStringLiteral("rate_hz"),
+                         MotionVerifyText::tr("must be 10-1000 Hz with a positive total time")));
         m_check.rateHz = m_rate;
         m_check.totalTime = m_total;
         if (!headerNumbers("stroke_mm", 2, v) || !(v[0] < v[1]))
-            return fail(badField(QStringLiteral("stroke_mm"), tr("must be min,max")));
+            return fail(
+                badField(QStringLiteral("stroke_mm"), MotionVerifyText::tr("must be min,max")));
         m_limits.strokeMin = v[0];
         m_limits.strokeMax = v[1];
         if (!headerNumbers("velocity_limit_mm_s", kCylinders, v))
-            return fail(badField(QStringLiteral("velocity_limit_mm_s"), tr("must be 6 numbers")));
+            return fail(badField(QStringLiteral("velocity_limit_mm_s"),
+                                 MotionVerifyText::tr("must be 6 numbers")));
         std::copy(v.begin(), v.end(), m_limits.velocity.begin());
         if (!headerNumbers("acceleration_limit_mm_s2", kCylinders, v))
-            return fail(
-                badField(QStringLiteral("acceleration_limit_mm_s2"), tr("must be 6 numbers")));
+            return fail(badField(QStringLiteral("acceleration_limit_mm_s2"),
+                                 MotionVerifyText::tr("must be 6 numbers")));
         std::copy(v.begin(), v.end(), m_limits.acceleration.begin());
 
         const QString declaredHash = QString::fromLatin1(header.value("sha256"));
@@ -816,9 +865,11 @@ private:
             QString::fromLatin1(QCryptographicHash::hash(data, QCryptographicHash::Sha256).toHex());
         if (declaredHash != m_check.samplesSha256)
             return fail(badField(QStringLiteral("sha256"),
-                                 tr("the samples do not match their checksum (the file says %1, "
-                                    "the samples give %2): the file is damaged or was edited")
-                                     .arg(declaredHash.isEmpty() ? tr("nothing") : declaredHash,
+                                 MotionVerifyText::tr(
+                                     "the samples do not match their checksum (the file says %1, "
+                                     "the samples give %2): the file is damaged or was edited")
+                                     .arg(declaredHash.isEmpty() ? MotionVerifyText::tr("nothing")
+                                                                 : declaredHash,
                                           m_check.samplesSha256)),
                         MotionViolation{NAN, 0, QStringLiteral("checksum"), NAN, NAN, {}});
         m_samples.clear();
@@ -838,14 +889,17 @@ private:
                     s.length[c - 1] = x;
             }
             if (!ok)
-                return fail(tr("line %1 of the samples: must be 7 numbers (t, L1..L6)").arg(r + 1));
+                return fail(
+                    MotionVerifyText::tr("line %1 of the samples: must be 7 numbers (t, L1..L6)")
+                        .arg(r + 1));
             m_samples.push_back(s);
         }
         m_check.samples = qint64(m_samples.size());
         if (double(m_samples.size()) != declaredCount)
-            return fail(badField(QStringLiteral("samples"), tr("%1 samples, but the header says %2")
-                                                                .arg(m_samples.size())
-                                                                .arg(num(declaredCount))));
+            return fail(badField(QStringLiteral("samples"),
+                                 MotionVerifyText::tr("%1 samples, but the header says %2")
+                                     .arg(m_samples.size())
+                                     .arg(num(declaredCount))));
         if (auto r = checkSampleTimes())
             return *r;
         if (auto r = checkSampleValues(false))
@@ -874,20 +928,22 @@ private:
             Assimp::Importer importer;
             const aiScene *scene = importer.ReadFile(QFile::encodeName(m_path).toStdString(), 0);
             if (!scene || !scene->mRootNode)
-                return fail(tr("cannot read the glTF: %1")
+                return fail(MotionVerifyText::tr("cannot read the glTF: %1")
                                 .arg(QString::fromUtf8(importer.GetErrorString())));
             if (scene->mNumAnimations < 1 || scene->mAnimations[0]->mNumChannels < 1)
-                return fail(tr("the glTF has no animation"));
+                return fail(MotionVerifyText::tr("the glTF has no animation"));
             const aiAnimation *animation = scene->mAnimations[0];
             const aiNodeAnim *channel = animation->mChannels[0];
             if (!scene->mRootNode->FindNode(channel->mNodeName))
-                return fail(tr("the animation moves a node the scene does not have: \"%1\"")
+                return fail(MotionVerifyText::tr(
+                                "the animation moves a node the scene does not have: \"%1\"")
                                 .arg(QString::fromUtf8(channel->mNodeName.C_Str())));
             const unsigned count = channel->mNumPositionKeys;
             if (count < 2 || channel->mNumRotationKeys != count ||
                 (channel->mNumScalingKeys != 0 && channel->mNumScalingKeys != count))
-                return fail(tr("the animation's translation, rotation and scale keys differ in "
-                               "number (%1, %2, %3)")
+                return fail(MotionVerifyText::tr(
+                                "the animation's translation, rotation and scale keys differ in "
+                                "number (%1, %2, %3)")
                                 .arg(channel->mNumPositionKeys)
                                 .arg(channel->mNumRotationKeys)
                                 .arg(channel->mNumScalingKeys));
@@ -907,8 +963,9 @@ private:
                 const double r = channel->mRotationKeys[k].mTime / ticks;
                 const double expected = k + 1 == count ? m_total : k * period;
                 if (std::abs(t - expected) > tol || std::abs(r - t) > tol)
-                    return violated(tr("animation, key %1").arg(k + 1), t, 0,
-                                    QStringLiteral("time"), tr("does not rise at a fixed rate:"), t,
+                    return violated(MotionVerifyText::tr("animation, key %1").arg(k + 1), t, 0,
+                                    QStringLiteral("time"),
+                                    MotionVerifyText::tr("does not rise at a fixed rate:"), t,
                                     expected, QStringLiteral("s"));
                 const aiQuaternion &q = channel->mRotationKeys[k].mValue;
                 const double norm = std::sqrt(double(q.w) * q.w + double(q.x) * q.x +
@@ -916,26 +973,28 @@ private:
                 const aiVector3D &p = channel->mPositionKeys[k].mValue;
                 if (std::abs(norm - 1.0) > 1e-4 || !std::isfinite(p.x) || !std::isfinite(p.y) ||
                     !std::isfinite(p.z))
-                    return violated(tr("animation, key %1").arg(k + 1), t, 0,
-                                    QStringLiteral("rotation"), tr("is not a unit quaternion:"),
-                                    norm, 1.0, QString());
+                    return violated(MotionVerifyText::tr("animation, key %1").arg(k + 1), t, 0,
+                                    QStringLiteral("rotation"),
+                                    MotionVerifyText::tr("is not a unit quaternion:"), norm, 1.0,
+                                    QString());
             }
             if (count > 2) {
                 const double lastStep = m_total - channel->mPositionKeys[count - 2].mTime / ticks;
                 if (lastStep < 0.5 * period - tol || lastStep > 1.5 * period + tol)
                     return violated(QStringLiteral("animation"), m_total, 0, QStringLiteral("time"),
-                                    tr("last step is not within 0.5-1.5 periods"), lastStep, period,
-                                    QStringLiteral("s"));
+                                    MotionVerifyText::tr("last step is not within 0.5-1.5 periods"),
+                                    lastStep, period, QStringLiteral("s"));
             }
             const double duration = animation->mDuration / ticks;
             if (std::abs(duration - m_total) > tol)
                 return violated(QStringLiteral("animation"), m_total, 0, QStringLiteral("duration"),
-                                tr("differs from the last key:"), duration, m_total,
-                                QStringLiteral("s"));
+                                MotionVerifyText::tr("differs from the last key:"), duration,
+                                m_total, QStringLiteral("s"));
         } catch (const std::exception &e) {
-            return fail(tr("cannot read the glTF: %1").arg(QString::fromUtf8(e.what())));
+            return fail(
+                MotionVerifyText::tr("cannot read the glTF: %1").arg(QString::fromUtf8(e.what())));
         } catch (...) {
-            return fail(tr("cannot read the glTF"));
+            return fail(MotionVerifyText::tr("cannot read the glTF"));
         }
         m_check.ok = true;
         return m_check;

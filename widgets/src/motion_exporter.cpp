@@ -9,11 +9,16 @@
 
 namespace bs::widgets {
 
+namespace {
+//! Translation context of the export's messages (lupdate reads Q_DECLARE_TR_FUNCTIONS).
+struct ExportText
+{
+    Q_DECLARE_TR_FUNCTIONS(bs::widgets::Export)
+};
+} // namespace
+
 bool exportMotion(const MotionExportRequest &request, QString *message)
 {
-    auto tr = [](const char *text) {
-        return QCoreApplication::translate("bs::widgets::Export", text);
-    };
     QString error;
     std::optional<MotionScene> scene;
     if (!resolveMotionScene(request.project, request.projectPath, QString(), scene, &error)) {
@@ -21,7 +26,7 @@ bool exportMotion(const MotionExportRequest &request, QString *message)
         return false;
     }
     if (request.format == MotionFormat::Gltf && !scene) {
-        *message = tr("A glTF export needs a scene: this project links none.");
+        *message = ExportText::tr("A glTF export needs a scene: this project links none.");
         return false;
     }
     const QString source =
