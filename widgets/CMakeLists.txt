@@ -23,6 +23,8 @@ add_library(widgets STATIC
   src/platform_dialog.cpp
   src/preferences_dialog.cpp
   src/preferences_dialog.h
+  src/scene_dialog.cpp
+  src/scene_dialog.h
   src/summary_strip.cpp
   src/time_policy_panel.cpp
   src/via_point_editor.cpp

@@ -205,4 +205,22 @@ void SetBoundaryCommand::undo()
     m_document->applyBoundary(m_before);
 }
 
+SetSceneCommand::SetSceneCommand(Document *document, std::optional<SceneLink> before,
+                                 std::optional<SceneLink> after, const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_before(std::move(before))
+    , m_after(std::move(after))
+{}
+
+void SetSceneCommand::redo()
+{
+    m_document->applyScene(m_after);
+}
+
+void SetSceneCommand::undo()
+{
+    m_document->applyScene(m_before);
+}
+
 } // namespace bs

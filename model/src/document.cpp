@@ -132,6 +132,7 @@ void Document::reset(Project project, const QString &filePath)
     emit platformChanged();
     emit timePolicyChanged();
     emit boundaryChanged();
+    emit sceneChanged();
     if (pathChanged)
         emit filePathChanged(m_filePath);
     emit cleanChanged(true);
@@ -417,6 +418,18 @@ void Document::setBoundary(const planner::Boundary &boundary)
         QCoreApplication::translate("bs::Document", "Change the start and end conditions")));
 }
 
+void Document::setScene(const std::optional<SceneLink> &scene)
+{
+    if (scene == m_project.scene)
+        return;
+    const QString text =
+        !scene ? QCoreApplication::translate("bs::Document", "Remove the VR scene link")
+        : !m_project.scene
+            ? QCoreApplication::translate("bs::Document", "Link the VR scene")
+            : QCoreApplication::translate("bs::Document", "Change the VR scene link");
+    m_undoStack->push(new SetSceneCommand(this, m_project.scene, scene, text));
+}
+
 void Document::touch()
 {
     ++m_generation;
@@ -497,6 +510,13 @@ void Document::applyBoundary(const planner::Boundary &boundary)
 {
     m_project.boundary = boundary;
     emit boundaryChanged();
+    touch();
+}
+
+void Document::applyScene(const std::optional<SceneLink> &scene)
+{
+    m_project.scene = scene;
+    emit sceneChanged();
     touch();
 }
 

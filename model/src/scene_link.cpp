@@ -10,6 +10,7 @@
 #include <assimp/scene.h>
 
 #include <exception>
+#include <string>
 
 namespace bs {
 
@@ -50,6 +51,20 @@ std::optional<QString> fileSha256(const QString &path, QString *error)
         return std::nullopt;
     }
     return QString::fromLatin1(hash.result().toHex());
+}
+
+QStringList sceneFilePatterns()
+{
+    std::string list;
+    Assimp::Importer().GetExtensionList(list); // "*.3ds;*.obj;..."
+    QStringList patterns;
+    const QStringList parts =
+        QString::fromStdString(list).split(QLatin1Char(';'), Qt::SkipEmptyParts);
+    for (const QString &part : parts)
+        patterns.append(part.trimmed().toLower());
+    patterns.removeAll(QString());
+    patterns.removeDuplicates();
+    return patterns;
 }
 
 std::optional<SceneInfo> loadSceneInfo(const QString &path, QString *error)

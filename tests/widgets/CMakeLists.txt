@@ -4,3 +4,5 @@ bs_add_test(tst_document SOURCES tst_document.cpp LIBS bs::model)
 target_include_directories(tst_document PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
 bs_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS bs::widgets)
 target_include_directories(tst_main_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
+# The dialogs are private to widgets; the window test drives the scene dialog directly.
+target_include_directories(tst_main_window PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)

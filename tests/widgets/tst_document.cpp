@@ -41,6 +41,7 @@ private slots:
     void headersCarryUnits();
     void saveAndReopenGiveTheSameDocument();
     void generationFollowsEveryChange();
+    void sceneLinkIsOneUndoStep();
 
 private:
     Document m_doc;
@@ -343,6 +344,50 @@ void TestDocument::generationFollowsEveryChange()
     QVERIFY(m_doc.generation() > g1); // undo is a change too: an older plan must not come back
     QVERIFY(m_model->setData(m_model->index(0, 0), 657.0)); // no-op
     QCOMPARE(m_doc.generation(), g1 + 1);
+}
+
+void TestDocument::sceneLinkIsOneUndoStep()
+{
+    QUndoStack *undo = m_doc.undoStack();
+    const std::optional<SceneLink> original = m_doc.project().scene;
+    QVERIFY(original);
+    QSignalSpy sceneChanged(&m_doc, &Document::sceneChanged);
+    QSignalSpy changed(&m_doc, &Document::changed);
+
+    // No-op: the same link, and on a document without one, no link.
+    m_doc.setScene(original);
+    QCOMPARE(undo->count(), 0);
+    QCOMPARE(changed.count(), 0);
+    QVERIFY(m_doc.isClean());
+
+    SceneLink edited = *original;
+    edited.platformNode = QStringLiteral("wave_crest");
+    edited.cues.push_back({QStringLiteral("splash"), 3, QString()});
+    const quint64 g0 = m_doc.generation();
+    m_doc.setScene(edited);
+    QCOMPARE(undo->count(), 1);
+    QCOMPARE(m_doc.project().scene, std::optional<SceneLink>(edited));
+    QVERIFY(m_doc.generation() > g0);
+    QCOMPARE(sceneChanged.count(), 1);
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(!m_doc.isClean());
+
+    undo->undo();
+    QCOMPARE(m_doc.project().scene, original);
+    QVERIFY(m_doc.isClean());
+    undo->redo();
+    QCOMPARE(m_doc.project().scene, std::optional<SceneLink>(edited));
+    QCOMPARE(sceneChanged.count(), 3);
+
+    m_doc.setScene(std::nullopt); // unlink
+    QCOMPARE(undo->count(), 2);
+    QVERIFY(!m_doc.project().scene);
+    m_doc.setScene(std::nullopt);
+    QCOMPARE(undo->count(), 2);
+    undo->undo();
+    undo->undo();
+    QCOMPARE(m_doc.project().scene, original);
+    QVERIFY(m_doc.isClean());
 }
 
 QTEST_MAIN(TestDocument)

@@ -4,8 +4,10 @@
 // decimated at 1000 via points. No test sleeps: QSignalSpy::wait and QTRY_*.
 #include "model/document.h"
 #include "model/motion_verify.h"
+#include "model/scene_link.h"
 #include "model/via_point_model.h"
 #include "random_script.h"
+#include "scene_dialog.h"
 #include "widgets/main_window.h"
 #include "widgets/plan_charts.h"
 #include "widgets/summary_strip.h"
@@ -33,6 +35,7 @@ using namespace bs::widgets;
 namespace {
 
 const QString kPaper = QStringLiteral(BS_SOURCE_DIR "/assets/examples/paper-table3.json");
+const QString kSurf = QStringLiteral(BS_SOURCE_DIR "/assets/scenes/surf.gltf");
 constexpr int kPlanTimeoutMs = 30000;
 
 //! A joint-space project of `viaPoints` random via points (a recording), fixed T at 0.6 s each.
@@ -72,6 +75,8 @@ private slots:
     void chartsStayDecimatedAndExport();
     void legendAndBaselineToggle();
     void exportWritesVerifiedMotionFiles();
+    void sceneDialogLinksTheSceneAndUndoRestoresIt();
+    void sceneThatCannotBeReadIsAnErrorInPlace();
 
 private:
     std::unique_ptr<MainWindow> m_window;
@@ -421,6 +426,113 @@ void TestMainWindow::exportWritesVerifiedMotionFiles()
     QVERIFY(!m_window->exportMotionTo(dir.filePath(QStringLiteral("stale.json")),
                                       MotionFormat::Motion, 100.0));
     QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("stale.json"))));
+}
+
+void TestMainWindow::sceneDialogLinksTheSceneAndUndoRestoresIt()
+{
+    Document *document = m_window->document();
+    QUndoStack *undo = document->undoStack();
+    const std::optional<SceneLink> original = document->project().scene;
+    QVERIFY(original);
+    QCOMPARE(m_window->sceneSummaryText(),
+             QStringLiteral("Scene: surf.gltf, platform node surfboard, cues: 2"));
+
+    // The dialog starts from the document's link; Remove scene link + OK unlinks it.
+    {
+        SceneDialog dialog(document, m_window.get());
+        QCOMPARE(dialog.scenePath(), QFileInfo(kSurf).absoluteFilePath());
+        QCOMPARE(dialog.platformNode(), QStringLiteral("surfboard"));
+        QVERIFY(dialog.nodeNames().contains(QStringLiteral("wave_crest")));
+        QCOMPARE(dialog.cueCount(), 2);
+        QCOMPARE(dialog.cue(1).node, QStringLiteral("wave_crest"));
+        QVERIFY2(dialog.hashStatusText().startsWith(QStringLiteral("Matches")),
+                 qPrintable(dialog.hashStatusText()));
+        QVERIFY(dialog.errorText().isEmpty());
+        dialog.removeSceneLink();
+        dialog.accept();
+        QCOMPARE(dialog.result(), int(QDialog::Accepted));
+    }
+    QVERIFY(!document->project().scene);
+    QCOMPARE(undo->count(), 1);
+    QCOMPARE(m_window->sceneSummaryText(), QStringLiteral("No VR scene linked"));
+
+    // Edit > VR scene: link surf.gltf again, platform node "surfboard", one cue.
+    bool driven = false;
+    QTimer::singleShot(0, m_window.get(), [&] {
+        auto *dialog = m_window->findChild<SceneDialog *>();
+        if (!dialog)
+            return;
+        if (dialog->setScenePath(kSurf) && dialog->setPlatformNode(QStringLiteral("surfboard")) &&
+            !dialog->setPlatformNode(QStringLiteral("no such node"))) {
+            dialog->addCue({QStringLiteral("wave passes"), 3, QStringLiteral("wave_crest")});
+            driven = dialog->hashStatusText().startsWith(QStringLiteral("New link"));
+            dialog->accept();
+        }
+        if (dialog->isVisible())
+            dialog->reject();
+    });
+    m_window->sceneAction()->trigger();
+    QVERIFY(driven);
+    QVERIFY(!m_window->findChild<SceneDialog *>()); // closed and gone
+    QCOMPARE(undo->count(), 2);
+    const std::optional<SceneLink> &linked = document->project().scene;
+    QVERIFY(linked);
+    QCOMPARE(linked->file, QStringLiteral("../scenes/surf.gltf")); // relative to the project
+    QCOMPARE(linked->platformNode, QStringLiteral("surfboard"));
+    QString error;
+    QCOMPARE(linked->sha256, fileSha256(kSurf, &error).value_or(QString()));
+    QCOMPARE(linked->cues.size(), std::size_t(1));
+    QCOMPARE(linked->cues[0].name, QStringLiteral("wave passes"));
+    QCOMPARE(linked->cues[0].viaPoint, 3);
+    QCOMPARE(linked->cues[0].node, QStringLiteral("wave_crest"));
+    QVERIFY2(checkSceneLink(*linked, document->filePath(), &error), qPrintable(error));
+    QCOMPARE(m_window->sceneSummaryText(),
+             QStringLiteral("Scene: surf.gltf, platform node surfboard, cues: 1"));
+
+    undo->undo();
+    QVERIFY(!document->project().scene);
+    undo->undo();
+    QCOMPARE(document->project().scene, original);
+    QVERIFY(document->isClean());
+    undo->redo();
+    undo->redo();
+    QCOMPARE(document->project().scene->cues.size(), std::size_t(1));
+
+    // An unsaved project stores the scene's absolute path.
+    document->reset(*Document::newProject(QStringLiteral("g-balance"), &error));
+    SceneDialog dialog(document, m_window.get());
+    QVERIFY(dialog.setScenePath(kSurf));
+    QVERIFY(dialog.setPlatformNode(QStringLiteral("surfboard")));
+    dialog.accept();
+    QVERIFY(document->project().scene);
+    QCOMPARE(document->project().scene->file, QFileInfo(kSurf).absoluteFilePath());
+}
+
+void TestMainWindow::sceneThatCannotBeReadIsAnErrorInPlace()
+{
+    Document *document = m_window->document();
+    const std::optional<SceneLink> original = document->project().scene;
+    const quint64 generation = document->generation();
+    QTemporaryDir dir;
+    const QString garbage = dir.filePath(QStringLiteral("not-a-scene.gltf"));
+    {
+        QFile file(garbage);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("this is not a scene\n");
+    }
+    for (const QString &path : {garbage, kPaper, dir.filePath(QStringLiteral("missing.glb"))}) {
+        SceneDialog dialog(document, m_window.get());
+        QVERIFY2(!dialog.setScenePath(path), qPrintable(path));
+        QVERIFY2(dialog.errorText().contains(path), qPrintable(dialog.errorText()));
+        QVERIFY(dialog.nodeNames().isEmpty());
+        QVERIFY(!dialog.sceneLink());
+        dialog.accept(); // refused: stays open with the error
+        QCOMPARE(dialog.result(), int(QDialog::Rejected));
+        QVERIFY(!dialog.errorText().isEmpty());
+    }
+    QCOMPARE(document->project().scene, original);
+    QCOMPARE(document->undoStack()->count(), 0);
+    QCOMPARE(document->generation(), generation);
 }
 
 QTEST_MAIN(TestMainWindow)

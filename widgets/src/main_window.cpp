@@ -5,6 +5,7 @@
 #include "model/document.h"
 #include "model/via_point_model.h"
 #include "preferences_dialog.h"
+#include "scene_dialog.h"
 #include "widgets/plan_charts.h"
 #include "widgets/platform_dialog.h"
 #include "widgets/summary_strip.h"
@@ -78,6 +79,7 @@ MainWindow::MainWindow(QWidget *parent)
             [this](bool clean) { setWindowModified(!clean); });
     connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::platformChanged, this, &MainWindow::updatePlatformSummary);
+    connect(m_document, &Document::sceneChanged, this, &MainWindow::updateSceneSummary);
     connect(m_model, &ViaPointModel::reachChanged, this, &MainWindow::updatePlatformSummary);
     connect(m_runner, &PlanningRunner::progress, this, &MainWindow::onProgress);
     connect(m_runner, &PlanningRunner::finished, this, &MainWindow::onFinished);
@@ -132,6 +134,9 @@ void MainWindow::buildActions()
     m_redoAction->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
     m_platformAction = make(tr("&Platform\u2026"));
     m_boundaryAction = make(tr("&Start and end conditions\u2026"));
+    m_sceneAction = make(tr("VR &scene\u2026"));
+    m_sceneAction->setToolTip(
+        tr("Link the VR scene, choose its platform node and tie cues to via points"));
     m_preferencesAction = make(tr("Pre&ferences\u2026"), QKeySequence(Qt::CTRL | Qt::Key_Comma));
     m_planAction = make(tr("&Plan"), QKeySequence(Qt::Key_F5), QStyle::SP_MediaPlay);
     m_planAction->setToolTip(tr("Plan the motion (F5)"));
@@ -159,6 +164,7 @@ void MainWindow::buildActions()
     connect(m_quitAction, &QAction::triggered, this, &QWidget::close);
     connect(m_platformAction, &QAction::triggered, this, &MainWindow::editPlatform);
     connect(m_boundaryAction, &QAction::triggered, this, &MainWindow::editBoundary);
+    connect(m_sceneAction, &QAction::triggered, this, &MainWindow::editScene);
     connect(m_preferencesAction, &QAction::triggered, this, &MainWindow::editPreferences);
     connect(m_planAction, &QAction::triggered, this, &MainWindow::plan);
     connect(m_cancelAction, &QAction::triggered, this, &MainWindow::cancelPlan);
@@ -194,7 +200,14 @@ void MainWindow::buildLayout()
     auto *platformLayout = new QHBoxLayout(platformBox);
     m_platformSummary = new QLabel;
     m_platformSummary->setWordWrap(true);
-    platformLayout->addWidget(m_platformSummary, 1);
+    m_sceneSummary = new QLabel;
+    m_sceneSummary->setObjectName(QStringLiteral("sceneSummary"));
+    m_sceneSummary->setWordWrap(true);
+    m_sceneSummary->setTextFormat(Qt::PlainText);
+    auto *platformText = new QVBoxLayout;
+    platformText->addWidget(m_platformSummary);
+    platformText->addWidget(m_sceneSummary);
+    platformLayout->addLayout(platformText, 1);
     auto *editPlatformButton = new QPushButton(tr("&Edit\u2026"));
     connect(editPlatformButton, &QPushButton::clicked, this, &MainWindow::editPlatform);
     platformLayout->addWidget(editPlatformButton, 0, Qt::AlignTop);
@@ -300,6 +313,7 @@ void MainWindow::buildMenus()
     edit->addSeparator();
     edit->addAction(m_platformAction);
     edit->addAction(m_boundaryAction);
+    edit->addAction(m_sceneAction);
     edit->addSeparator();
     edit->addAction(m_preferencesAction);
 
@@ -520,6 +534,12 @@ void MainWindow::editBoundary()
         m_document->setBoundary(dialog.boundary());
 }
 
+void MainWindow::editScene()
+{
+    SceneDialog dialog(m_document, this);
+    dialog.exec(); // on OK the dialog stores the link (one undo step)
+}
+
 void MainWindow::editPreferences()
 {
     PreferencesDialog dialog(*m_preferences, this);
@@ -599,6 +619,25 @@ void MainWindow::updateTitle()
 {
     setWindowTitle(tr("%1[*] \u2014 Balance Studio").arg(m_document->displayName()));
     setWindowModified(!m_document->isClean());
+}
+
+QString MainWindow::sceneSummaryText() const
+{
+    return m_sceneSummary->text();
+}
+
+void MainWindow::updateSceneSummary()
+{
+    const std::optional<SceneLink> &scene = m_document->project().scene;
+    if (!scene) {
+        m_sceneSummary->setText(tr("No VR scene linked"));
+        return;
+    }
+    const QString file = QFileInfo(scene->file).fileName();
+    QString text = tr("Scene: %1, platform node %2").arg(file, scene->platformNode);
+    if (!scene->cues.empty())
+        text += tr(", cues: %1").arg(scene->cues.size());
+    m_sceneSummary->setText(text);
 }
 
 void MainWindow::updatePlatformSummary()

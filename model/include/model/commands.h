@@ -7,6 +7,7 @@
 
 #include <QUndoCommand>
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -151,6 +152,20 @@ public:
 private:
     Document *m_document;
     planner::Boundary m_before, m_after;
+};
+
+//! The VR scene link as a whole: linked, changed (file, platform node, cues) or removed.
+class SetSceneCommand : public QUndoCommand
+{
+public:
+    SetSceneCommand(Document *document, std::optional<SceneLink> before,
+                    std::optional<SceneLink> after, const QString &text);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document *m_document;
+    std::optional<SceneLink> m_before, m_after;
 };
 
 } // namespace bs

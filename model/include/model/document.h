@@ -92,6 +92,8 @@ public:
     void setVirtualKnots(planner::VirtualKnots knots);
     void setPlatform(const PlatformSpec &platform, EditKey key = EditKey::None);
     void setBoundary(const planner::Boundary &boundary);
+    //! Links the VR scene (file, platform node, hash, cues), or unlinks it with nullopt.
+    void setScene(const std::optional<SceneLink> &scene);
 
     // Primitives for the commands in commands.h; nothing else calls them.
     void applyCell(int row, int column, double value);
@@ -104,6 +106,7 @@ public:
     void applyVirtualKnots(planner::VirtualKnots knots);
     void applyPlatform(const PlatformSpec &platform);
     void applyBoundary(const planner::Boundary &boundary);
+    void applyScene(const std::optional<SceneLink> &scene);
 
 signals:
     //! After every change of the project, with generation() already bumped.
@@ -122,6 +125,7 @@ signals:
     void platformChanged();
     void timePolicyChanged();
     void boundaryChanged();
+    void sceneChanged();
     void filePathChanged(const QString &path);
     void cleanChanged(bool clean);
 

@@ -22,6 +22,9 @@ struct SceneInfo
 //! Lower-case hex SHA-256 of a file, or nullopt with `error` naming the path and the reason.
 std::optional<QString> fileSha256(const QString &path, QString *error);
 
+//! The file name patterns of every format this build of Assimp reads ("*.gltf", "*.glb", ...).
+QStringList sceneFilePatterns();
+
 //! Loads a scene (glTF/GLB, FBX, OBJ: whatever Assimp reads) and lists its nodes. A file Assimp
 //! cannot read is an error "<path>: cannot read the scene: <Assimp's reason>", never a crash.
 std::optional<SceneInfo> loadSceneInfo(const QString &path, QString *error);

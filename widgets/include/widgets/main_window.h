@@ -64,6 +64,10 @@ public:
     QAction *cancelAction() const { return m_cancelAction; }
     QAction *fixAction() const { return m_fixAction; }
     QAction *exportMotionAction() const { return m_exportMotionAction; }
+    //! Edit > VR scene (opens the SceneDialog).
+    QAction *sceneAction() const { return m_sceneAction; }
+    //! The line under the platform summary naming the linked scene.
+    QString sceneSummaryText() const;
     //! Exports the shown plan (File > Export motion without the dialog); motionExported()
     //! follows. False, with the reason in the status bar, when there is no current feasible plan.
     bool exportMotionTo(const QString &path, MotionFormat format, double rateHz);
@@ -96,6 +100,7 @@ private:
     void updateExportAction();
     void editPlatform();
     void editBoundary();
+    void editScene();
     void editPreferences();
     void about();
 
@@ -103,6 +108,7 @@ private:
     void rebuildRecentMenu();
     void updateTitle();
     void updatePlatformSummary();
+    void updateSceneSummary();
     void onDocumentChanged();
     void onProgress(const PlanProgress &progress);
     void onFinished(const PlanOutcome &outcome);
@@ -121,6 +127,7 @@ private:
     SummaryStrip *m_summary = nullptr;
     QLabel *m_platformSummary = nullptr;
     QLabel *m_reachSummary = nullptr;
+    QLabel *m_sceneSummary = nullptr;
     QWidget *m_issue = nullptr;
     QLabel *m_issueText = nullptr;
     QPushButton *m_issueButton = nullptr;
@@ -139,7 +146,7 @@ private:
             *m_preferencesAction = nullptr, *m_planAction = nullptr, *m_cancelAction = nullptr,
             *m_autoReplanAction = nullptr, *m_baselineAction = nullptr,
             *m_resetZoomAction = nullptr, *m_aboutAction = nullptr, *m_fixAction = nullptr,
-            *m_historyAction = nullptr;
+            *m_historyAction = nullptr, *m_sceneAction = nullptr;
 
     std::optional<PlanOutcome> m_shown;
     std::unique_ptr<Preferences> m_preferences;
