@@ -53,8 +53,45 @@ struct PlanResult
 double minimumTotalTime(const std::vector<CylinderValues> &viaPoints, const Limits &limits,
                         int *cylinder = nullptr);
 
-//! Empty when the input can be planned, else one line naming the field, via point (1-based),
-//! cylinder (1-based) and value.
+//! Why an input cannot be planned, as data, so that the program's edge can word it in the
+//! user's language (model/project.h describeInputError); `message` is the English wording.
+struct InputError
+{
+    enum Code
+    {
+        None,
+        TooFewViaPoints,       //!< value = number of via points
+        StrokeOrder,           //!< value = stroke min, limit = stroke max [mm]
+        VelocityLimit,         //!< cylinder, value [mm/s]
+        AccelerationLimit,     //!< cylinder, value [mm/s^2]
+        MinSpeed,              //!< cylinder, value [mm/s]
+        StartVelocity,         //!< cylinder, value, limit [mm/s]
+        EndVelocity,           //!< cylinder, value, limit [mm/s]
+        StartAcceleration,     //!< cylinder, value, limit [mm/s^2]
+        EndAcceleration,       //!< cylinder, value, limit [mm/s^2]
+        ViaPointNotFinite,     //!< viaPoint
+        ViaPointOutsideStroke, //!< viaPoint, cylinder, value = length, limit = min, other = max
+        TotalTimeNotPositive,  //!< value [s]
+        TotalTimeBelowMinimum, //!< value = T, limit = T_min [s], cylinder sets T_min
+        NegativeWeights,       //!< value = time weight, limit = jerk weight
+        BothWeightsZero,
+        TimeWeightZero,
+        NoMotion,
+        Dwell, //!< viaPoint and viaPoint + 1 are the same
+    };
+    Code code = None;
+    int viaPoint = 0; //!< counted from 1 (0: none)
+    int cylinder = 0; //!< counted from 1 (0: none)
+    double value = 0.0, limit = 0.0, other = 0.0;
+    std::string message; //!< one English line naming the field, via point, cylinder and value
+
+    explicit operator bool() const { return code != None; }
+};
+
+//! Checks the input before planning.
+InputError checkInput(const PlanInput &input);
+
+//! checkInput(input).message: empty when the input can be planned.
 std::string validateInput(const PlanInput &input);
 
 //! Plans the motion. Never throws; errors and infeasibility come back in the status.
