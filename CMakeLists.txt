@@ -30,6 +30,7 @@ find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
 # The window (widgets/, app/): Qt Widgets and Qt Charts.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts)
+find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
 # Scene files (glTF, FBX, OBJ, ...) are read and the glTF animation written through Assimp.
 find_package(assimp 5.2 REQUIRED CONFIG)
 qt_standard_project_setup()
@@ -68,5 +69,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Loaded at run time, so invisible to dpkg-shlibdeps: Qt's platform plugins (xcb, wayland).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
+# Qt's own strings in Chinese, and a font that has the characters.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n, fonts-noto-cjk")
 set(CPACK_GENERATOR DEB)
 include(CPack)

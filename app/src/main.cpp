@@ -1,5 +1,6 @@
 // balance-studio: main() only makes the application object; the command line is CommandLine.
 #include "command_line.h"
+#include "translations.h"
 #include "window.h"
 
 #include <QCoreApplication>
@@ -51,6 +52,7 @@ int main(int argc, char *argv[])
                : std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(u"balance-studio"_s);
     QCoreApplication::setApplicationVersion(QStringLiteral(BS_VERSION));
+    bs::app::installTranslations(bs::app::uiLocale(false)); // the command line follows LANG
     QTextStream out(stdout);
     QTextStream err(stderr);
     return bs::app::CommandLine::run(QCoreApplication::arguments(), out, err);

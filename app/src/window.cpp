@@ -1,6 +1,7 @@
 #include "window.h"
 
 #include "command_line.h"
+#include "translations.h"
 #include "widgets/main_window.h"
 
 #include <QApplication>
@@ -97,6 +98,8 @@ int runWindow(int &argc, char *argv[], const WindowRequest &request)
     QTemporaryDir settingsDir;
     if (headless)
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+    // After the settings path: a screenshot follows the system locale (LANG), not saved choices.
+    installTranslations(uiLocale(!headless));
 
     widgets::MainWindow window;
     if (!request.projectPath.isEmpty()) {

@@ -62,7 +62,8 @@ ExportDialog::ExportDialog(const QString &suggestedBaseName, const QString &scen
     auto *form = new QFormLayout(this);
     form->addRow(tr("&Format:"), m_format);
     form->addRow(tr("Sample &rate:"), m_rate);
-    auto *fileLabel = new QLabel(tr("&File:"), this); // a row holding a layout gets no buddy
+    // A row holding a layout gets no buddy; "Save &to" keeps clear of "&Format".
+    auto *fileLabel = new QLabel(tr("Save &to:"), this);
     fileLabel->setBuddy(m_path);
     form->addRow(fileLabel, pathRow);
     form->addRow(tr("Scene:"), m_scene);

@@ -1,11 +1,15 @@
 #include "preferences_dialog.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QLabel>
 #include <QSettings>
 #include <QSpinBox>
+
+#include <algorithm>
 
 namespace bs::widgets {
 
@@ -17,6 +21,7 @@ Preferences Preferences::load()
     p.autoReplanDelayMs =
         settings.value(QStringLiteral("planning/autoReplanDelayMs"), p.autoReplanDelayMs).toInt();
     p.csvStep = settings.value(QStringLiteral("export/csvStepS"), p.csvStep).toDouble();
+    p.language = settings.value(QStringLiteral("general/language"), p.language).toString();
     if (p.autoReplanDelayMs < 0 || p.autoReplanDelayMs > 10000)
         p.autoReplanDelayMs = 400;
     if (!(p.csvStep >= 0.001 && p.csvStep <= 10.0))
@@ -30,6 +35,7 @@ void Preferences::save() const
     settings.setValue(QStringLiteral("planning/autoReplan"), autoReplan);
     settings.setValue(QStringLiteral("planning/autoReplanDelayMs"), autoReplanDelayMs);
     settings.setValue(QStringLiteral("export/csvStepS"), csvStep);
+    settings.setValue(QStringLiteral("general/language"), language);
 }
 
 PreferencesDialog::PreferencesDialog(const Preferences &preferences, QWidget *parent)
@@ -53,6 +59,17 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, QWidget *pa
     m_csvStep->setSuffix(tr(" s"));
     m_csvStep->setValue(preferences.csvStep);
     form->addRow(tr("CSV export &sample step:"), m_csvStep);
+    m_language = new QComboBox;
+    m_language->addItem(tr("Same as the system"), QString());
+    // Each language is named in itself, so that it can be found whatever is shown now.
+    m_language->addItem(QStringLiteral("English"), QStringLiteral("en"));
+    m_language->addItem(QStringLiteral("\u7b80\u4f53\u4e2d\u6587"), QStringLiteral("zh_CN"));
+    m_language->setCurrentIndex(std::max(0, m_language->findData(preferences.language)));
+    form->addRow(tr("&Language:"), m_language);
+    auto *languageNote = new QLabel(tr("A new language takes effect the next time Balance Studio "
+                                       "starts."));
+    languageNote->setWordWrap(true);
+    form->addRow(languageNote);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -63,7 +80,8 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, QWidget *pa
 
 Preferences PreferencesDialog::preferences() const
 {
-    return {m_autoReplan->isChecked(), m_delay->value(), m_csvStep->value()};
+    return {m_autoReplan->isChecked(), m_delay->value(), m_csvStep->value(),
+            m_language->currentData().toString()};
 }
 
 } // namespace bs::widgets

@@ -4,6 +4,7 @@
 #include <QDialog>
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QSpinBox;
 
@@ -14,6 +15,9 @@ struct Preferences
     bool autoReplan = true;      //!< plan again shortly after every edit
     int autoReplanDelayMs = 400; //!< quiet time after the last edit before replanning [ms]
     double csvStep = 0.01;       //!< sample step of the CSV export [s]
+    //! Language of the window: "" follows the system, else a locale name ("en", "zh_CN").
+    //! Read once at start-up (app/src/translations.cpp), so a change applies at the next start.
+    QString language;
 
     static Preferences load();
     void save() const;
@@ -31,6 +35,7 @@ private:
     QCheckBox *m_autoReplan = nullptr;
     QSpinBox *m_delay = nullptr;
     QDoubleSpinBox *m_csvStep = nullptr;
+    QComboBox *m_language = nullptr;
 };
 
 } // namespace bs::widgets

@@ -1,0 +1,38 @@
+#include "translations.h"
+
+#include <QCoreApplication>
+#include <QLibraryInfo>
+#include <QSettings>
+#include <QTranslator>
+
+namespace bs::app {
+
+QLocale uiLocale(bool readSettings)
+{
+    QString language;
+    if (readSettings)
+        language = QSettings().value(QStringLiteral("general/language")).toString();
+    return language.isEmpty() ? QLocale::system() : QLocale(language);
+}
+
+void installTranslations(const QLocale &locale)
+{
+    if (locale.language() == QLocale::English || locale.language() == QLocale::C)
+        return;
+    QCoreApplication *app = QCoreApplication::instance();
+    auto *own = new QTranslator(app);
+    if (own->load(locale, QStringLiteral("balance-studio"), QStringLiteral("_"),
+                  QStringLiteral(":/i18n")))
+        QCoreApplication::installTranslator(own);
+    else
+        delete own;
+    // Debian's qt6-translations-l10n; without it Qt's standard dialogs stay in English.
+    auto *qt = new QTranslator(app);
+    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                 QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QCoreApplication::installTranslator(qt);
+    else
+        delete qt;
+}
+
+} // namespace bs::app
