@@ -379,16 +379,9 @@ private:
         }
         m_check.samples = data.size();
         m_check.samplesSha256 = QString::fromLatin1(hash.result().toHex());
-        const QString declaredHash = samples.value(QLatin1String("sha256")).toString();
-        if (declaredHash != m_check.samplesSha256)
-            return fail(badField(QStringLiteral("samples.sha256"),
-                                 MotionVerifyText::tr(
-                                     "the samples do not match their checksum (the file says %1, "
-                                     "the samples give %2): the file is damaged or was edited")
-                                     .arg(declaredHash.isEmpty() ? MotionVerifyText::tr("nothing")
-                                                                 : declaredHash,
-                                          m_check.samplesSha256)),
-                        MotionViolation{NAN, 0, QStringLiteral("checksum"), NAN, NAN, {}});
+        if (auto r = checkChecksum(QStringLiteral("samples.sha256"),
+                                   samples.value(QLatin1String("sha256")).toString()))
+            return *r;
 
         if (auto r = checkPieces(via, realKnots, startV, endV, startA, endA))
             return *r;
@@ -566,6 +559,21 @@ private:
     double nominalTime(std::size_t k) const
     {
         return k + 1 == m_samples.size() ? m_total : double(k) / m_rate;
+    }
+
+    //! The samples' SHA-256 (already in m_check) against the one the file declares in `field`.
+    std::optional<MotionCheck> checkChecksum(const QString &field, const QString &declared)
+    {
+        if (declared == m_check.samplesSha256)
+            return std::nullopt;
+        return fail(
+            badField(
+                field,
+                MotionVerifyText::tr("the samples do not match their checksum (the file says %1, "
+                                     "the samples give %2): the file is damaged or was edited")
+                    .arg(declared.isEmpty() ? MotionVerifyText::tr("nothing") : declared,
+                         m_check.samplesSha256)),
+            MotionViolation{NAN, 0, QStringLiteral("checksum"), NAN, NAN, {}});
     }
 
     std::optional<MotionCheck> checkSampleTimes()
@@ -860,18 +868,11 @@ private:
                                  MotionVerifyText::tr("must be 6 numbers")));
         std::copy(v.begin(), v.end(), m_limits.acceleration.begin());
 
-        const QString declaredHash = QString::fromLatin1(header.value("sha256"));
         m_check.samplesSha256 =
             QString::fromLatin1(QCryptographicHash::hash(data, QCryptographicHash::Sha256).toHex());
-        if (declaredHash != m_check.samplesSha256)
-            return fail(badField(QStringLiteral("sha256"),
-                                 MotionVerifyText::tr(
-                                     "the samples do not match their checksum (the file says %1, "
-                                     "the samples give %2): the file is damaged or was edited")
-                                     .arg(declaredHash.isEmpty() ? MotionVerifyText::tr("nothing")
-                                                                 : declaredHash,
-                                          m_check.samplesSha256)),
-                        MotionViolation{NAN, 0, QStringLiteral("checksum"), NAN, NAN, {}});
+        if (auto r = checkChecksum(QStringLiteral("sha256"),
+                                   QString::fromLatin1(header.value("sha256"))))
+            return *r;
         m_samples.clear();
         const QList<QByteArray> rows = data.split('\n');
         for (qsizetype r = 0; r < rows.size(); ++r) {
