@@ -7,6 +7,7 @@
 #include "model/project.h"
 #include "model/scene_link.h"
 #include "planner/plan.h"
+#include "test_files.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -56,21 +57,6 @@ Exported planExample(const QString &file, double rate = kDefaultSampleRateHz)
     if (!e.motion)
         qFatal("%s", qPrintable(error));
     return e;
-}
-
-QByteArray readAll(const QString &path)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        qFatal("cannot read %s", qPrintable(path));
-    return file.readAll();
-}
-
-void writeAll(const QString &path, const QByteArray &data)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(data) != data.size())
-        qFatal("cannot write %s", qPrintable(path));
 }
 
 //! A JSON motion file whose samples.sha256 is recomputed after an edit: a writer that lies.

@@ -4,6 +4,7 @@
 #include "model/project.h"
 #include "model/scene_link.h"
 #include "project_compare.h"
+#include "test_files.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -19,21 +20,6 @@ namespace {
 QString source(const char *path)
 {
     return QStringLiteral(BS_SOURCE_DIR "/") + QLatin1String(path);
-}
-
-QByteArray readAll(const QString &path)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        qFatal("cannot read %s", qPrintable(path));
-    return file.readAll();
-}
-
-void writeAll(const QString &path, const QByteArray &data)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(data) != data.size())
-        qFatal("cannot write %s", qPrintable(path));
 }
 
 //! The surf example with its "scene" object replaced.
