@@ -145,7 +145,7 @@ bool SplineSystem::solve(std::size_t a, std::size_t b)
 }
 
 void SplineSystem::sensitivities(std::size_t a, std::size_t b,
-                                 const std::vector<Direction> &directions, Sensitivity &out) const
+                                 const std::vector<Direction> &directions, Sensitivity &out)
 {
     const std::size_t span = b - a + 1;
     const std::size_t nd = directions.size();
@@ -197,13 +197,11 @@ void SplineSystem::sensitivities(std::size_t a, std::size_t b,
         }
     }
     // The factors are those of the last solve() on this region.
-    auto *self = const_cast<SplineSystem *>(this);
     if (m_factorA != a || m_factorB != b)
-        self->factorize(a, b);
+        factorize(a, b);
     LAPACKE_dgttrs(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(r),
-                   static_cast<lapack_int>(kCylinders * nd), self->m_dl.data(), self->m_d.data(),
-                   self->m_du.data(), self->m_du2.data(), self->m_ipiv.data(), rhs.data(),
-                   static_cast<lapack_int>(r));
+                   static_cast<lapack_int>(kCylinders * nd), m_dl.data(), m_d.data(), m_du.data(),
+                   m_du2.data(), m_ipiv.data(), rhs.data(), static_cast<lapack_int>(r));
     for (std::size_t d = 0; d < nd; ++d) {
         for (int j = 0; j < kCylinders; ++j) {
             const double *col = &rhs[(d * kCylinders + static_cast<std::size_t>(j)) * r];

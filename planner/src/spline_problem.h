@@ -60,7 +60,7 @@ public:
         std::vector<std::array<std::vector<double>, kCylinders>> dq, dm;
     };
     void sensitivities(std::size_t a, std::size_t b, const std::vector<Direction> &directions,
-                       Sensitivity &out) const;
+                       Sensitivity &out);
 
 private:
     bool isVirtual(std::size_t k) const { return k == 1 || k + 1 == m_n; }
