@@ -8,16 +8,54 @@
 namespace bs::planner {
 
 JointSpline::JointSpline(std::vector<double> knots, std::array<std::vector<double>, kCylinders> q,
-                         std::array<std::vector<double>, kCylinders> m)
+                         std::array<std::vector<double>, kCylinders> m,
+                         std::vector<int> viaPointOfKnot)
     : m_knots(std::move(knots))
     , m_q(std::move(q))
     , m_m(std::move(m))
-{}
+    , m_via(std::move(viaPointOfKnot))
+{
+    if (!m_via.empty() || m_knots.size() < 4)
+        return;
+    // The paper's single move: knot 0 is via point 0, knots 1 and n-1 virtual, knot k via k-1.
+    const std::size_t n = m_knots.size() - 1;
+    m_via.resize(m_knots.size());
+    for (std::size_t k = 0; k <= n; ++k)
+        m_via[k] =
+            k == 0 ? 0 : (k == 1 || k + 1 == n ? -1 : static_cast<int>(k == n ? n - 2 : k - 1));
+}
 
 bool JointSpline::isVirtualKnot(std::size_t knot) const
 {
-    const std::size_t n = pieceCount();
-    return n >= 3 && (knot == 1 || knot + 1 == n);
+    return knot < m_via.size() && m_via[knot] < 0;
+}
+
+int JointSpline::viaPointOfKnot(std::size_t knot) const
+{
+    return knot < m_via.size() ? m_via[knot] : -1;
+}
+
+bool JointSpline::isHoldPiece(std::size_t piece) const
+{
+    return piece + 1 < m_via.size() && m_via[piece] >= 0 && m_via[piece] == m_via[piece + 1];
+}
+
+std::vector<double> JointSpline::arrivalTimes() const
+{
+    std::vector<double> times;
+    for (std::size_t k = 0; k < m_via.size(); ++k)
+        if (m_via[k] >= 0 && static_cast<std::size_t>(m_via[k]) == times.size())
+            times.push_back(m_knots[k]);
+    return times;
+}
+
+std::vector<Hold> JointSpline::holds() const
+{
+    std::vector<Hold> out;
+    for (std::size_t i = 0; i + 1 < m_via.size(); ++i)
+        if (isHoldPiece(i))
+            out.push_back({m_via[i], m_knots[i], m_knots[i + 1]});
+    return out;
 }
 
 std::size_t JointSpline::pieceAt(double t) const

@@ -25,6 +25,10 @@ struct PlatformSpec
     QString preset;             //!< preset it started from ("" for a full custom geometry)
     planner::Geometry geometry; //!< hinge points and home height [mm]
     planner::Limits limits;     //!< stroke [mm], VC [mm/s], AC [mm/s^2], LC [mm/s]
+    //! Share of every velocity and acceleration limit a plan may use ("limit_use_percent",
+    //! 0 < p <= 100): the planner plans against limits * p / 100, to keep headroom for the
+    //! controller; the summary shows use against both.
+    double limitUsePercent = 100.0;
 
     bool operator==(const PlatformSpec &) const = default;
 };
@@ -35,12 +39,14 @@ enum class ViaPointSpace
     Joint,     //!< rows are the six cylinder lengths L1..L6 [mm]
 };
 
-//! A cue: a scene event tied to a via point, hence to a time of the plan.
+//! A cue: a scene event tied to a via point (it fires on arrival, and moves when the timing
+//! changes) or to a time of the plan.
 struct SceneCue
 {
     QString name;
-    int viaPoint = 1; //!< the via point it fires at, 1-based as the user counts
+    int viaPoint = 1; //!< the via point it fires at, 1-based as the user counts; 0 with `time`
     QString node;     //!< the scene node it refers to ("" for none)
+    std::optional<double> time; //!< [s] after the start, for a cue tied to a time instead
 
     bool operator==(const SceneCue &) const = default;
 };
@@ -63,6 +69,8 @@ struct Project
     PlatformSpec platform;
     ViaPointSpace space = ViaPointSpace::Workspace;
     std::vector<Row> viaPoints;
+    //! Empty, or one per via point, in the planner's units (s): "via_point_timing" in the file.
+    std::vector<planner::ViaPointTiming> timing;
     planner::Boundary boundary; //!< [mm/s], [mm/s^2]
     planner::TimePolicy policy; //!< total time [s], weights
     planner::VirtualKnots virtualKnots = planner::VirtualKnots::Midpoint;

@@ -64,10 +64,28 @@ struct InputError
         TimeWeightZero,
         NoMotion,
         Dwell, //!< viaPoint and viaPoint + 1 are the same
+        // Timing (planner/timing.h). viaPoint is the via point the timing belongs to.
+        TimingCount,     //!< value = timing entries, limit = via points
+        ArrivalNotValid, //!< value = the pin [s]: not finite, negative, or not 0 on the first
+        PinOrder,        //!< value = the pin, limit = the earlier pin at otherViaPoint [s]
+        PinBeforeVelocityBound, //!< value = the pin, limit = the earliest the velocity limits
+                                //!< allow (eq. (23) from the pin or start before), cylinder sets it
+        PinAfterTotalTime,      //!< value = the pin, limit = T (Fixed, Equal) [s]
+        PinOnEqual,             //!< the Equal policy does not optimise times: no pins or bounds
+        HoldNotValid,           //!< value = the hold [s]: negative or not finite
+        HoldWhileMoving,        //!< hold on the first or last via point whose boundary velocity or
+                                //!< acceleration is not zero: cylinder, value
+        HoldsExceedTotalTime,   //!< value = sum of holds, limit = T [s]
+        IntervalBoundNotValid,  //!< value = the bound [s]: negative, not finite, or on the last
+        IntervalBoundsOrder,    //!< value = min, limit = max [s]
+        MinIntervalAboveSpeedCap, //!< min_speed: value = min interval, limit = the cap of eq. (21)
+        PinsAndIntervalBounds,    //!< between pins at otherViaPoint and viaPoint: value = the time
+                                  //!< between them, limit = the sum of the bounds it breaks [s]
     };
     Code code = None;
-    int viaPoint = 0; //!< counted from 1 (0: none)
-    int cylinder = 0; //!< counted from 1 (0: none)
+    int viaPoint = 0;      //!< counted from 1 (0: none)
+    int cylinder = 0;      //!< counted from 1 (0: none)
+    int otherViaPoint = 0; //!< a second via point the error names, counted from 1 (0: none)
     double value = 0.0, limit = 0.0, other = 0.0;
     std::string message; //!< one English line naming the field, via point, cylinder and value
 
@@ -82,11 +100,17 @@ struct PlanResult
     PolicyKind policy = PolicyKind::Fixed;
     JointSpline spline;                //!< the plan (also when infeasible, for display)
     std::vector<double> realIntervals; //!< intervals between consecutive via points [s]
-    double totalTime = 0.0;            //!< [s]
-    double tMin = 0.0;                 //!< eq. (23) [s]
-    int tMinCylinder = 0;              //!< the cylinder that sets T_min (0-based)
-    double jerk = 0.0;                 //!< eq. (15) [mm^2/s^5]
-    double baselineJerk = 0.0;         //!< the Equal plan of the same total time [mm^2/s^5]
+    //! When each via point is reached, one per via point (its hold, if any, starts then) [s].
+    std::vector<double> arrivalTimes;
+    std::vector<Hold> holds; //!< the still stretches, in time order
+    //! When infeasible because of pins: each pin the limits do not allow, with the earliest
+    //! arrival that they do.
+    std::vector<UnmetPin> unmetPins;
+    double totalTime = 0.0;    //!< [s], holds included
+    double tMin = 0.0;         //!< eq. (23) [s], moving time only (holds not included)
+    int tMinCylinder = 0;      //!< the cylinder that sets T_min (0-based)
+    double jerk = 0.0;         //!< eq. (15) [mm^2/s^5]
+    double baselineJerk = 0.0; //!< the Equal plan of the same total time [mm^2/s^5]
     bool baselineFeasible = false;
     JointSpline baseline;              //!< the Equal plan of the same total time
     CylinderValues maxVelocity{};      //!< largest |v| per cylinder over the plan [mm/s]

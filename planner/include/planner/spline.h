@@ -1,6 +1,7 @@
 // Joint-space cubic spline with two virtual knots, section 3 of the paper, eq. (8)-(14).
 #pragma once
 
+#include "planner/timing.h"
 #include "planner/types.h"
 
 #include <array>
@@ -24,8 +25,11 @@ public:
     };
 
     JointSpline() = default;
+    //! `viaPointOfKnot`: per knot, the via point it passes (0-based) or -1 for a virtual knot;
+    //! empty for the single move of the paper (knots 1 and n-1 virtual, no holds).
     JointSpline(std::vector<double> knots, std::array<std::vector<double>, kCylinders> q,
-                std::array<std::vector<double>, kCylinders> m);
+                std::array<std::vector<double>, kCylinders> m,
+                std::vector<int> viaPointOfKnot = {});
 
     bool empty() const { return m_knots.size() < 2; }
     std::size_t pieceCount() const { return m_knots.empty() ? 0 : m_knots.size() - 1; }
@@ -36,8 +40,17 @@ public:
     const std::vector<double> &positions(int cylinder) const { return m_q[cylinder]; }
     //! Knot accelerations M_{j,i} [mm/s^2].
     const std::vector<double> &accelerations(int cylinder) const { return m_m[cylinder]; }
-    //! True for knots 1 and n-1, the virtual knots of eq. (9).
+    //! True for the virtual knots of eq. (9): knots 1 and n-1 of every move.
     bool isVirtualKnot(std::size_t knot) const;
+    //! The via point (0-based) a knot passes, -1 for a virtual knot. A held via point has two
+    //! knots: its arrival and, after the hold, its departure.
+    int viaPointOfKnot(std::size_t knot) const;
+    //! True for a constant piece: the platform holds still at a via point.
+    bool isHoldPiece(std::size_t piece) const;
+    //! When each via point is first reached [s], one per via point.
+    std::vector<double> arrivalTimes() const;
+    //! The hold pieces as stretches of time, in order.
+    std::vector<Hold> holds() const;
 
     //! Index of the piece that holds t (clamped to the first and last piece).
     std::size_t pieceAt(double t) const;
@@ -53,6 +66,7 @@ private:
     std::vector<double> m_knots;
     std::array<std::vector<double>, kCylinders> m_q;
     std::array<std::vector<double>, kCylinders> m_m;
+    std::vector<int> m_via; //!< per knot: via point (0-based) or -1 (virtual)
 };
 
 //! Splits real intervals into knot intervals for the midpoint rule of eq. (9): the first and last

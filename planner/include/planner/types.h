@@ -3,6 +3,8 @@
 // screen edges (model, widgets).
 #pragma once
 
+#include "planner/timing.h"
+
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -92,6 +94,9 @@ struct PlanInput
     Limits limits;
     Boundary boundary;
     TimePolicy policy;
+    //! Empty, or one per via point: pins, holds and interval bounds (planner/timing.h). Under
+    //! Fixed and Equal, `policy.totalTime` is the whole motion: intervals plus holds.
+    std::vector<ViaPointTiming> timing;
     VirtualKnots virtualKnots = VirtualKnots::Midpoint;
     SolverOptions solver;
 };
