@@ -169,6 +169,8 @@ PlanResult planImpl(const PlanInput &input, ProgressTracker &progress,
     }
     result.spline = best->spline;
     result.realIntervals = realIntervalsOf(best->h);
+    result.arrivalTimes = result.spline.arrivalTimes();
+    result.holds = result.spline.holds();
     result.totalTime = best->spline.totalTime();
     result.jerk = best->spline.jerkIntegral();
     result.algorithm = best->algorithm;
