@@ -2,6 +2,7 @@
 # the SQP optimiser and the independent verification. C++20, Eigen, NLopt, LAPACK; no Qt.
 add_library(planner STATIC
   src/kinematics.cpp
+  src/layout.cpp
   src/forward_kinematics.cpp
   src/spline.cpp
   src/spline_problem.cpp

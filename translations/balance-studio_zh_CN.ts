@@ -4,12 +4,12 @@
 <context>
     <name>CommandLine</name>
     <message>
-        <location filename="../app/src/cli_parser.cpp" line="+32"/>
+        <location filename="../app/src/cli_parser.cpp" line="+27"/>
         <source>%1: %2 (see --help)</source>
         <translation>%1：%2（参见 --help）</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="+58"/>
+        <location filename="../app/src/cli_actions.cpp" line="+54"/>
         <source>--total-time applies to the fixed and equal policies only, but the policy is %1</source>
         <translation>--total-time 仅适用于 fixed 和 equal 策略，但当前策略为 %1</translation>
     </message>
@@ -30,7 +30,7 @@
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_summary.cpp" line="+194"/>
+        <location filename="../app/src/cli_summary.cpp" line="+191"/>
         <source>Project</source>
         <translation>项目</translation>
     </message>
@@ -1026,6 +1026,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>边界条件</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>timing [s]</source>
+        <translation>时间安排 [s]</translation>
+    </message>
+    <message>
         <location line="+10"/>
         <source>Cylinder %1 is too fast at t = %2 s: %3 mm/s, its velocity limit is %4 mm/s.</source>
         <translation>电动缸 %1 在 t = %2 s 时速度过快：%3 mm/s，其速度上限为 %4 mm/s。</translation>
@@ -1041,7 +1046,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>电动缸 %1 在 t = %2 s 时超出行程：%3 mm，行程极限为 %4 mm。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+5"/>
+        <source>The timing is not kept at t = %1 s: %2 s where %3 s was asked for.</source>
+        <translation>t = %1 s 处未遵守时间安排：要求 %3 s，实际为 %2 s。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Cylinder %1 breaks a limit at t = %2 s: %3 against %4.</source>
         <translation>电动缸 %1 在 t = %2 s 时超出限值：%3，限值为 %4。</translation>
     </message>
@@ -2942,7 +2952,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+133"/>
         <source>Planning: the curves appear with the solver&apos;s first step.</source>
         <translation>正在规划：求解器完成第一步后即显示曲线。</translation>
     </message>
@@ -2953,7 +2963,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 [%2]</translation>
     </message>
     <message>
-        <location line="-504"/>
+        <location line="-505"/>
         <source>L%1 equal</source>
         <translation>L%1 等间隔</translation>
     </message>
@@ -2963,7 +2973,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>L%1</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Drag to zoom in time, wheel to zoom, Shift+drag or the middle button to pan, double-click to show everything</source>
         <translation>拖动可在时间轴上放大，滚轮缩放，Shift+拖动或按住中键平移，双击显示全部</translation>
     </message>
@@ -3730,12 +3740,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::ViaPointEditor</name>
     <message>
-        <location filename="../widgets/src/via_point_editor.cpp" line="+185"/>
+        <location filename="../widgets/src/via_point_editor.cpp" line="+187"/>
         <source>The value was not changed: %1</source>
         <translation>数值未更改：%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+33"/>
         <source>Add</source>
         <translation>添加</translation>
     </message>

@@ -140,6 +140,8 @@ QString quantityName(planner::Quantity quantity)
         return Messages::tr("continuity");
     case planner::Quantity::Boundary:
         return Messages::tr("boundary condition");
+    case planner::Quantity::Timing:
+        return Messages::tr("timing [s]");
     }
     return QString();
 }
@@ -163,6 +165,9 @@ QString describeViolation(const planner::Violation &v)
                             "%4 mm.")
             .arg(v.cylinder + 1)
             .arg(t, fixed(v.value, 1), fixed(v.limit, 1));
+    case planner::Quantity::Timing:
+        return Messages::tr("The timing is not kept at t = %1 s: %2 s where %3 s was asked for.")
+            .arg(t, fixed(v.value, 3), fixed(v.limit, 3));
     case planner::Quantity::Interpolation:
     case planner::Quantity::Continuity:
     case planner::Quantity::Boundary:

@@ -108,7 +108,7 @@ public:
     }
 
     std::size_t screenedCount() const { return m_screened.size(); }
-    std::size_t upperCount() const { return m_p.upperBounds.size(); }
+    std::size_t upperCount() const { return m_p.upperBounds.size() + m_p.lowerBounds.size(); }
 
     void evaluate(const double *y, bool withGradient)
     {
@@ -122,7 +122,7 @@ public:
         for (std::size_t v = 0; v < m_nv; ++v)
             x[v] = y[v] * m_scale[v];
         const std::size_t ns = m_screened.size();
-        m_g.assign(ns + m_p.upperBounds.size(), 0.0);
+        m_g.assign(ns + upperCount(), 0.0);
         m_eq.assign(m_p.equalities.size(), 0.0);
         m_df.assign(m_nv, 0.0);
         m_dg.assign(m_g.size() * m_nv, 0.0);
@@ -164,6 +164,17 @@ public:
             linear(m_p.upperBounds[u], m_g[ns + u],
                    withGradient ? &m_dg[(ns + u) * m_nv] : nullptr);
             worst = std::max(worst, m_g[ns + u]);
+        }
+        // sum >= bound as 1 - sum / bound <= 0.
+        for (std::size_t l = 0; l < m_p.lowerBounds.size(); ++l) {
+            const std::size_t row = ns + m_p.upperBounds.size() + l;
+            double *grad = withGradient ? &m_dg[row * m_nv] : nullptr;
+            linear(m_p.lowerBounds[l], m_g[row], grad);
+            m_g[row] = -m_g[row];
+            if (grad)
+                for (std::size_t v = 0; v < m_nv; ++v)
+                    grad[v] = -grad[v];
+            worst = std::max(worst, m_g[row]);
         }
         double eqWorst = 0.0;
         for (std::size_t e = 0; e < m_eq.size(); ++e) {

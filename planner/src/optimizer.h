@@ -35,6 +35,7 @@ struct Subproblem
     double jerkWeight = 1.0;
     std::vector<LinearConstraint> equalities;  //!< normalised by their bound
     std::vector<LinearConstraint> upperBounds; //!< sum <= bound, normalised by their bound
+    std::vector<LinearConstraint> lowerBounds; //!< sum >= bound, normalised by their bound
     Limits limits;
 };
 

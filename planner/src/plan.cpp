@@ -67,6 +67,116 @@ std::string describe(const Violation &v)
 PlanResult planImpl(const PlanInput &input, ProgressTracker &progress,
                     const std::atomic<bool> *cancel, bool probing);
 
+bool hasPins(const PlanInput &input)
+{
+    for (std::size_t v = 1; v < input.timing.size(); ++v)
+        if (input.timing[v].pinned())
+            return true;
+    return false;
+}
+
+//! Whether via point `via` can be reached at `time` within the limits, with the pins before it
+//! as in `base` and everything after it free: a probe of the weighted policy (no total time,
+//! so the motion after the pin can always slow down).
+PlanStatus probePin(const PlanInput &base, std::size_t via, double time, ProgressTracker &progress,
+                    const std::atomic<bool> *cancel, int &evaluations)
+{
+    PlanInput probe = base;
+    for (std::size_t v = via; v < probe.timing.size(); ++v)
+        probe.timing[v].arrival = std::numeric_limits<double>::quiet_NaN();
+    probe.timing[via].arrival = time;
+    if (probe.policy.kind != PolicyKind::Weighted) {
+        probe.policy.kind = PolicyKind::Weighted;
+        probe.policy.timeWeight = 1.0;
+        probe.policy.jerkWeight = TimePolicy{}.jerkWeight;
+    }
+    if (checkInput(probe))
+        return PlanStatus::InputError;
+    const PlanResult r = planImpl(probe, progress, cancel, true);
+    evaluations += r.evaluations;
+    return r.status;
+}
+
+//! For an infeasible plan with pins: in time order, each pin that cannot be met with the ones
+//! before it (those met at their times, those not at their earliest), and the earliest arrival
+//! that can, found by growing the time from the previous anchor by 1.5 and bisecting to 0.1 %.
+std::vector<UnmetPin> findUnmetPins(const PlanInput &input, ProgressTracker &progress,
+                                    const std::atomic<bool> *cancel, int &evaluations,
+                                    bool &cancelled)
+{
+    std::vector<UnmetPin> out;
+    PlanInput base = input;
+    double previous = 0.0;
+    for (std::size_t via = 1; via < input.timing.size(); ++via) {
+        if (!input.timing[via].pinned())
+            continue;
+        const double pin = input.timing[via].arrival;
+        progress.beginProbe(0.0, 1.0);
+        PlanStatus st = probePin(base, via, pin, progress, cancel, evaluations);
+        if (st == PlanStatus::Cancelled) {
+            cancelled = true;
+            return out;
+        }
+        if (st == PlanStatus::Ok) {
+            previous = pin;
+            continue;
+        }
+        UnmetPin miss{static_cast<int>(via), pin, std::numeric_limits<double>::quiet_NaN()};
+        double lo = pin, hi = pin;
+        bool found = false;
+        for (int i = 0; i < 12 && !found; ++i) {
+            hi = previous + (hi - previous) * 1.5;
+            st = probePin(base, via, hi, progress, cancel, evaluations);
+            if (st == PlanStatus::Cancelled) {
+                cancelled = true;
+                return out;
+            }
+            if (st == PlanStatus::Ok)
+                found = true;
+            else
+                lo = hi;
+        }
+        if (found) {
+            while (hi - lo > 1e-3 * hi) {
+                const double mid = 0.5 * (lo + hi);
+                st = probePin(base, via, mid, progress, cancel, evaluations);
+                if (st == PlanStatus::Cancelled) {
+                    cancelled = true;
+                    return out;
+                }
+                (st == PlanStatus::Ok ? hi : lo) = mid;
+            }
+            miss.earliest = hi;
+            base.timing[via].arrival = hi; // the later pins are judged from here
+            previous = hi;
+        } else {
+            previous = pin;
+        }
+        out.push_back(miss);
+    }
+    return out;
+}
+
+//! The least total time the timing allows at the velocity limits: the last pin (or the start),
+//! the holds from there on and T_min of eq. (23) over the rest of the motion. Below it a fixed
+//! total time is an input error; at it, nothing is feasible.
+double earliestTotalTime(const PlanInput &input)
+{
+    std::size_t from = 0;
+    double at = 0.0;
+    for (std::size_t v = 1; v < input.timing.size(); ++v)
+        if (input.timing[v].pinned()) {
+            from = v;
+            at = input.timing[v].arrival;
+        }
+    double holds = 0.0;
+    for (std::size_t v = from; v < input.timing.size(); ++v)
+        holds += input.timing[v].hold;
+    const std::vector<CylinderValues> rest(input.viaPoints.begin() + static_cast<long>(from),
+                                           input.viaPoints.end());
+    return at + holds + (rest.size() >= 2 ? minimumTotalTime(rest, input.limits) : 0.0);
+}
+
 //! shortestFeasibleTime() on a shared tracker; `input.policy.totalTime` is taken as infeasible.
 ShortestTime searchShortestTime(const PlanInput &input, ProgressTracker &progress,
                                 const std::atomic<bool> *cancel)
@@ -75,6 +185,9 @@ ShortestTime searchShortestTime(const PlanInput &input, ProgressTracker &progres
     PlanInput probe = input;
     if (probe.policy.kind != PolicyKind::Fixed && probe.policy.kind != PolicyKind::Equal)
         probe.policy.kind = PolicyKind::Fixed;
+    // The search starts where the timing is consistent: no earlier than the velocity bound of
+    // the stretch after the last pin (checkInput words anything else that is wrong).
+    probe.policy.totalTime = std::max(probe.policy.totalTime, earliestTotalTime(probe));
     if (InputError error = checkInput(probe)) {
         out.status = PlanStatus::InputError;
         out.message = error.message;
@@ -90,7 +203,7 @@ ShortestTime searchShortestTime(const PlanInput &input, ProgressTracker &progres
     // The search's share of the progress: growing T its first 30 %, the bisection the rest.
     constexpr int kGrowSteps = 12;
     constexpr double kGrowShare = 0.3;
-    double lo = input.policy.totalTime, hi = lo;
+    double lo = probe.policy.totalTime, hi = lo;
     bool found = false;
     for (int i = 0; i < kGrowSteps && !found; ++i) {
         hi *= 1.5;
@@ -110,11 +223,11 @@ ShortestTime searchShortestTime(const PlanInput &input, ProgressTracker &progres
         out.message = "no total time up to " + std::to_string(hi) + " s was found feasible";
         return out;
     }
-    // Bisect to 1 % of the total time.
+    // Bisect to 0.1 % of the total time.
     int steps = 1;
-    for (double width = hi - lo; width > 0.01 * lo; width *= 0.5)
+    for (double width = hi - lo; width > kShortestTimeTolerance * lo; width *= 0.5)
         ++steps;
-    for (int k = 0; hi - lo > 0.01 * hi; ++k) {
+    for (int k = 0; hi - lo > kShortestTimeTolerance * hi; ++k) {
         const double mid = 0.5 * (lo + hi);
         probe.policy.totalTime = mid;
         const double at = std::min(k, steps - 1);
@@ -168,7 +281,7 @@ PlanResult planImpl(const PlanInput &input, ProgressTracker &progress,
         return finish();
     }
     result.spline = best->spline;
-    result.realIntervals = realIntervalsOf(best->h);
+    result.realIntervals = planner.layout().realIntervals(best->h);
     result.arrivalTimes = result.spline.arrivalTimes();
     result.holds = result.spline.holds();
     result.totalTime = best->spline.totalTime();
@@ -177,8 +290,9 @@ PlanResult planImpl(const PlanInput &input, ProgressTracker &progress,
     result.maxVelocity = best->verification.maxVelocity;
     result.maxAcceleration = best->verification.maxAcceleration;
     // The baseline: the paper's ordinary spline with equal intervals and the same total time.
-    if (auto base = buildSpline(input.viaPoints, planner.equalIntervals(result.totalTime),
-                                input.boundary)) {
+    const double holds = totalHold(input.timing);
+    if (auto base = buildSpline(input.viaPoints, planner.equalIntervals(result.totalTime - holds),
+                                input.boundary, planner.layout())) {
         result.baseline = *base;
         result.baselineJerk = base->jerkIntegral();
         result.baselineFeasible = verify(*base, input.viaPoints, input.limits, input.boundary).ok;
@@ -190,9 +304,28 @@ PlanResult planImpl(const PlanInput &input, ProgressTracker &progress,
     result.status = PlanStatus::Infeasible;
     result.violations = best->verification.violations;
     result.message = "no plan within the limits: " + describe(result.violations.front());
-    // For a given T, look for the smallest total time that the planner can plan feasibly.
+    // Pins the limits do not allow, each with the earliest arrival they do allow.
+    if (!probing && hasPins(input)) {
+        bool cancelled = false;
+        result.unmetPins = findUnmetPins(input, progress, cancel, result.evaluations, cancelled);
+        if (cancelled) {
+            result.status = PlanStatus::Cancelled;
+            result.message = kCancelled;
+            return finish();
+        }
+        for (const UnmetPin &u : result.unmetPins) {
+            std::ostringstream s;
+            s << "; via point " << u.viaPoint + 1 << " is pinned at " << u.pinned << " s";
+            if (std::isfinite(u.earliest))
+                s << ", the earliest arrival within the limits is " << std::setprecision(4)
+                  << u.earliest << " s";
+            result.message += s.str();
+        }
+    }
+    // For a given T, look for the smallest total time that the planner can plan feasibly (no
+    // total time helps a pin that cannot be met).
     if ((kind == PolicyKind::Fixed || kind == PolicyKind::Equal) && !probing &&
-        input.solver.searchMinFeasibleTime) {
+        input.solver.searchMinFeasibleTime && result.unmetPins.empty()) {
         PlanInput from = input;
         from.policy.totalTime = result.totalTime;
         const ShortestTime found = searchShortestTime(from, progress, cancel);

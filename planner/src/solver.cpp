@@ -62,14 +62,56 @@ std::vector<double> minSpeedCaps(const PlanInput &in)
 Planner::Planner(const PlanInput &in, ProgressTracker &progress, const std::atomic<bool> *cancel,
                  bool probing)
     : m_in(in)
+    , m_layout(in.viaPoints.size(), in.timing)
     , m_probing(probing)
     , m_progress(progress)
     , m_cancel(cancel)
-    , m_sys(in.viaPoints, in.boundary)
+    , m_sys(in.viaPoints, in.boundary, m_layout)
     , m_realCount(in.viaPoints.size() - 1)
-    , m_n(in.viaPoints.size() + 1)
-    , m_base(m_realCount, in.virtualKnots == VirtualKnots::Midpoint)
+    , m_n(m_layout.pieceCount())
+    , m_base(m_layout, in.virtualKnots == VirtualKnots::Midpoint)
 {}
+
+std::vector<Stretch> Planner::stretchesFor(PolicyKind kind, double total) const
+{
+    // The anchors: the start, every pin and, for a fixed total time, the end (the last via
+    // point is reached at T less its own hold).
+    struct Anchor
+    {
+        std::size_t via;
+        double time;
+    };
+    std::vector<Anchor> anchors{{0, 0.0}};
+    const auto &timing = m_in.timing;
+    for (std::size_t v = 1; v < timing.size(); ++v)
+        if (timing[v].pinned())
+            anchors.push_back({v, timing[v].arrival});
+    const std::size_t last = m_in.viaPoints.size() - 1;
+    if ((kind == PolicyKind::Fixed || kind == PolicyKind::Equal) && anchors.back().via != last)
+        anchors.push_back({last, total - (last < timing.size() ? timing[last].hold : 0.0)});
+    std::vector<Stretch> out;
+    for (std::size_t a = 0; a + 1 < anchors.size(); ++a) {
+        Stretch st{anchors[a].via, anchors[a + 1].via, anchors[a + 1].time - anchors[a].time};
+        for (std::size_t v = st.first; v < st.last && v < timing.size(); ++v)
+            st.budget -= timing[v].hold;
+        out.push_back(st);
+    }
+    return out;
+}
+
+double Planner::intervalMin(std::size_t k) const
+{
+    if (k >= m_in.timing.size() || !(m_in.timing[k].minInterval > 0.0))
+        return 0.0;
+    return m_in.timing[k].minInterval * (1.0 + 1e-7);
+}
+
+double Planner::intervalMax(std::size_t k) const
+{
+    if (k >= m_in.timing.size() || std::isinf(m_in.timing[k].maxInterval))
+        return std::numeric_limits<double>::infinity();
+    return std::max(m_in.timing[k].maxInterval * (1.0 - 1e-7), intervalMin(k));
+}
 
 Candidate Planner::candidate(const std::vector<double> &h, PolicyKind kind, std::string algorithm)
 {
@@ -77,19 +119,28 @@ Candidate Planner::candidate(const std::vector<double> &h, PolicyKind kind, std:
     c.h = h;
     c.algorithm = std::move(algorithm);
     c.verification.worstExcess = std::numeric_limits<double>::infinity();
-    if (kind == PolicyKind::Fixed || kind == PolicyKind::Equal) {
-        // The total time is part of the policy (eq. (22)): a solver's answer within its
-        // tolerance (1e-8) is scaled onto T exactly, anything further off is no candidate.
-        const double total = std::accumulate(h.begin(), h.end(), 0.0);
-        const double ratio = m_in.policy.totalTime / total;
+    // The total time (eq. (22)) and the pins are part of the input: a solver's answer within its
+    // tolerance (1e-8) is scaled onto every anchor exactly, stretch by stretch; anything further
+    // off is no candidate.
+    for (const Stretch &st : m_stretches) {
+        double sum = 0.0;
+        for (std::size_t p = 0; p < c.h.size(); ++p) {
+            const int k = m_layout.intervalOfPiece(p);
+            if (k >= static_cast<int>(st.first) && k < static_cast<int>(st.last))
+                sum += c.h[p];
+        }
+        const double ratio = st.budget / sum;
         if (!(std::abs(ratio - 1.0) <= 1e-6))
             return c;
-        for (double &x : c.h)
-            x *= ratio;
+        for (std::size_t p = 0; p < c.h.size(); ++p) {
+            const int k = m_layout.intervalOfPiece(p);
+            if (k >= static_cast<int>(st.first) && k < static_cast<int>(st.last))
+                c.h[p] *= ratio;
+        }
     }
-    if (auto spline = buildSpline(m_in.viaPoints, c.h, m_in.boundary)) {
+    if (auto spline = buildSpline(m_in.viaPoints, c.h, m_in.boundary, m_layout)) {
         c.spline = std::move(*spline);
-        c.verification = verify(c.spline, m_in.viaPoints, m_in.limits, m_in.boundary);
+        c.verification = verify(c.spline, m_in);
         c.objective = weightOfTime(kind) * c.spline.totalTime() +
                       weightOfJerk(kind) * c.spline.jerkIntegral();
     }
@@ -110,16 +161,16 @@ bool Planner::better(const Candidate &a, const std::optional<Candidate> &b)
     return a.verification.worstExcess < b->verification.worstExcess;
 }
 
-std::vector<double> Planner::equalIntervals(double total) const
+std::vector<double> Planner::equalIntervals(double moving) const
 {
-    return midpointKnotIntervals(
-        std::vector<double>(m_realCount, total / static_cast<double>(m_realCount)));
+    return m_layout.knotIntervals(
+        std::vector<double>(m_realCount, moving / static_cast<double>(m_realCount)));
 }
 
 double Planner::startingTotalTime(PolicyKind kind)
 {
     const double tRef = std::max(minimumTotalTime(m_in.viaPoints, m_in.limits), 1e-3);
-    const auto ref = buildSpline(m_in.viaPoints, equalIntervals(tRef), m_in.boundary);
+    const auto ref = buildSpline(m_in.viaPoints, equalIntervals(tRef), m_in.boundary, m_layout);
     if (!ref)
         return 2.0 * tRef;
     const auto ver = verify(*ref, m_in.viaPoints, m_in.limits, m_in.boundary);
@@ -187,7 +238,8 @@ JointSpline Planner::currentIterate() const
             for (double &m : perCylinder)
                 m /= s * s;
     }
-    return JointSpline(std::move(knots), m_sys.positions(), std::move(accelerations));
+    return JointSpline(std::move(knots), m_sys.positions(), std::move(accelerations),
+                       m_layout.viaOfKnot());
 }
 
 bool Planner::isCancelled()
@@ -213,19 +265,16 @@ detail::Subproblem Planner::fullProblem(PolicyKind kind, double total,
         sp.lower.push_back(m_base.lowerBound(v, minimumInterval(scale)));
         sp.upper.push_back(1e3 * scale + 1e3);
     }
-    if (kind == PolicyKind::Fixed) {
-        detail::LinearConstraint eq;
-        for (std::size_t v = 0; v < x0.size(); ++v)
-            eq.terms.push_back({v, m_base.columnSum(v)});
-        eq.bound = total;
-        sp.equalities.push_back(eq);
-    }
+    (void)total; // the stretches carry the total time and the pins
+    const auto self = [](std::size_t v) { return v; };
+    addStretches(sp, 0, x0.size(), x0, self);
+    addIntervalBounds(sp, 0, x0.size(), self);
     if (kind == PolicyKind::MinSpeed)
-        addCaps(sp, 0, x0.size(), [](std::size_t v) { return v; });
+        addCaps(sp, 0, x0.size(), self);
     return sp;
 }
 
-std::vector<double> Planner::initialVariables(PolicyKind kind, double total)
+std::vector<double> Planner::initialVariables(PolicyKind kind, double moving)
 {
     std::vector<double> real;
     if (kind == PolicyKind::MinSpeed) {
@@ -233,9 +282,26 @@ std::vector<double> Planner::initialVariables(PolicyKind kind, double total)
         for (double &r : real)
             r *= 1.0 - 1e-6;
     } else {
-        real.assign(m_realCount, total / static_cast<double>(m_realCount));
+        real.assign(m_realCount, moving / static_cast<double>(m_realCount));
     }
+    fitTiming(real);
     return m_base.variables(real);
+}
+
+void Planner::fitTiming(std::vector<double> &real) const
+{
+    // Into the interval bounds, then each stretch scaled onto its budget (which may carry an
+    // interval a little past its bound again: the optimiser starts from there).
+    for (std::size_t k = 0; k < real.size(); ++k)
+        real[k] = std::clamp(real[k], intervalMin(k), std::max(intervalMin(k), intervalMax(k)));
+    for (const Stretch &st : m_stretches) {
+        double sum = 0.0;
+        for (std::size_t k = st.first; k < st.last; ++k)
+            sum += real[k];
+        if (sum > 0.0)
+            for (std::size_t k = st.first; k < st.last; ++k)
+                real[k] *= st.budget / sum;
+    }
 }
 
 std::optional<Candidate> Planner::solveFull(PolicyKind kind, double total,
@@ -306,28 +372,43 @@ std::vector<double> Planner::travelProportional(PolicyKind kind, double total,
     }
     if (!(sum > 0.0))
         return x0;
-    const double mean = total / static_cast<double>(m_realCount);
+    (void)total;
+    // The start's own moving time, shared out the same way.
+    double moving = 0.0;
+    for (std::size_t v = 0; v < x0.size(); ++v)
+        moving += m_base.columnSum(v) * x0[v];
+    const double mean = moving / static_cast<double>(m_realCount);
     for (double &r : real)
-        r = 0.5 * (r * total / sum) + 0.5 * mean; // half-way to equal: no interval collapses
+        r = 0.5 * (r * moving / sum) + 0.5 * mean; // half-way to equal: no interval collapses
+    fitTiming(real);
     return m_base.variables(real);
 }
 
 std::vector<double> Planner::baseFromIntervals(const std::vector<double> &h) const
 {
-    if (m_base.columns.size() == h.size())
-        return h;
-    return realIntervalsOf(h);
+    if (!m_base.perInterval()) {
+        std::vector<double> x;
+        for (const auto &col : m_base.columns)
+            x.push_back(h[col.front().first]);
+        return x;
+    }
+    return m_layout.realIntervals(h);
 }
 
 std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
 {
+    m_stretches = stretchesFor(kind, total);
+    const double holds = totalHold(m_in.timing);
     if (kind == PolicyKind::Equal)
-        return candidate(equalIntervals(total), kind, "none (equal intervals)");
+        return candidate(equalIntervals(total - holds), kind, "none (equal intervals)");
     if (kind == PolicyKind::MinSpeed)
         m_caps = minSpeedCaps(m_in);
-    if (kind == PolicyKind::Weighted)
-        total = startingTotalTime(kind);
-    const auto x0 = initialVariables(kind, total);
+    // The moving time to start from: T less the holds, or for the policies without a given T a
+    // feasible-looking start (the stretches then rescale the pinned part).
+    const double moving = kind == PolicyKind::Fixed ? total - holds : startingTotalTime(kind);
+    if (kind != PolicyKind::Fixed)
+        total = moving + holds;
+    const auto x0 = initialVariables(kind, moving);
     const bool windowed = static_cast<int>(x0.size()) > std::max(m_in.solver.windowThreshold, 2);
     std::optional<Candidate> best =
         windowed ? solveWindowed(kind, total, x0) : solveFull(kind, total, x0);

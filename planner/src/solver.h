@@ -3,11 +3,13 @@
 #pragma once
 
 #include "optimizer.h"
+#include "planner/layout.h"
 #include "planner/plan.h"
 #include "planner/verify.h"
 #include "spline_problem.h"
 
 #include <atomic>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
@@ -29,41 +31,48 @@ struct Candidate
 };
 
 //! Decision variables before windowing ("base" variables): the real intervals (midpoint virtual
-//! knots, eq. (9)) or every knot interval (optimised virtual knots).
+//! knots, eq. (9)) or every moving knot interval (optimised virtual knots), move after move.
+//! Hold pieces are no variables: they keep their length.
 struct BaseMap
 {
     std::vector<Direction> columns;
     std::vector<std::size_t> realInterval; //!< the real interval each variable belongs to
+    std::vector<double> holdLengths;       //!< per piece: the hold's length, 0 for moving pieces
+    const KnotLayout *layout = nullptr;
 
-    BaseMap(std::size_t realCount, bool midpoint)
+    BaseMap(const KnotLayout &knots, bool midpoint)
+        : holdLengths(knots.knotIntervals(std::vector<double>(knots.viaCount() - 1, 0.0)))
+        , layout(&knots)
     {
-        const std::size_t n = realCount + 2;
-        if (midpoint) {
-            for (std::size_t k = 0; k < realCount; ++k) {
-                Direction d;
-                if (realCount == 1)
-                    d = {{0, 1.0 / 3.0}, {1, 1.0 / 3.0}, {2, 1.0 / 3.0}};
-                else if (k == 0)
-                    d = {{0, 0.5}, {1, 0.5}};
-                else if (k + 1 == realCount)
-                    d = {{n - 2, 0.5}, {n - 1, 0.5}};
-                else
-                    d = {{k + 1, 1.0}};
-                columns.push_back(d);
-                realInterval.push_back(k);
-            }
-        } else {
-            for (std::size_t p = 0; p < n; ++p) {
-                columns.push_back({{p, 1.0}});
-                std::size_t k = p <= 1 ? 0 : (p >= n - 2 ? realCount - 1 : p - 1);
-                realInterval.push_back(realCount == 1 ? 0 : k);
+        for (const auto &move : knots.moves()) {
+            const std::size_t realCount = move.realCount(), p0 = move.firstPiece();
+            const std::size_t n = realCount + 2;
+            if (midpoint) {
+                for (std::size_t k = 0; k < realCount; ++k) {
+                    Direction d;
+                    if (realCount == 1)
+                        d = {{p0, 1.0 / 3.0}, {p0 + 1, 1.0 / 3.0}, {p0 + 2, 1.0 / 3.0}};
+                    else if (k == 0)
+                        d = {{p0, 0.5}, {p0 + 1, 0.5}};
+                    else if (k + 1 == realCount)
+                        d = {{p0 + n - 2, 0.5}, {p0 + n - 1, 0.5}};
+                    else
+                        d = {{p0 + k + 1, 1.0}};
+                    columns.push_back(d);
+                    realInterval.push_back(move.firstVia + k);
+                }
+            } else {
+                for (std::size_t p = 0; p < n; ++p) {
+                    columns.push_back({{p0 + p, 1.0}});
+                    realInterval.push_back(static_cast<std::size_t>(knots.intervalOfPiece(p0 + p)));
+                }
             }
         }
     }
 
-    std::vector<double> intervals(const std::vector<double> &x, std::size_t n) const
+    std::vector<double> intervals(const std::vector<double> &x, std::size_t /*n*/) const
     {
-        std::vector<double> h(n, 0.0);
+        std::vector<double> h = holdLengths;
         for (std::size_t v = 0; v < columns.size(); ++v)
             for (const auto &[p, c] : columns[v])
                 h[p] += c * x[v];
@@ -73,7 +82,11 @@ struct BaseMap
     {
         if (columns.size() == realIntervals.size())
             return realIntervals;
-        return midpointKnotIntervals(realIntervals);
+        const std::vector<double> h = layout->knotIntervals(realIntervals);
+        std::vector<double> x;
+        for (const auto &col : columns)
+            x.push_back(h[col.front().first]);
+        return x;
     }
     //! Smallest value of variable v that keeps each of its knot intervals >= hMin.
     double lowerBound(std::size_t v, double hMin) const
@@ -90,6 +103,17 @@ struct BaseMap
             s += c;
         return s;
     }
+    //! True when each variable is a whole real interval (midpoint knots).
+    bool perInterval() const { return columns.size() + 1 == layout->viaCount(); }
+};
+
+//! A stretch of the motion whose moving time is given: between two consecutive anchors (the
+//! start, a pinned arrival, the end of a fixed total time), the real intervals [first, last)
+//! take `budget` seconds (the anchors' distance less the holds between them).
+struct Stretch
+{
+    std::size_t first = 0, last = 0;
+    double budget = 0.0;
 };
 
 //! The progress of one plan() or shortestFeasibleTime() call, shared by the planners of its
@@ -127,6 +151,8 @@ class Planner
 public:
     Planner(const PlanInput &in, ProgressTracker &progress, const std::atomic<bool> *cancel,
             bool probing);
+    Planner(const Planner &) = delete;
+    Planner &operator=(const Planner &) = delete;
 
     int evaluations() const { return m_evaluations; }
     bool windowed() const { return m_windowed; }
@@ -135,8 +161,10 @@ public:
 
     //! The best plan found for `kind` (and, for Fixed and Equal, the total time `total`).
     std::optional<Candidate> solve(PolicyKind kind, double total);
-    //! Equal real intervals summing to T: the paper's ordinary cubic spline.
-    std::vector<double> equalIntervals(double total) const;
+    //! Equal real intervals taking `moving` seconds (holds keep theirs): the paper's ordinary
+    //! cubic spline.
+    std::vector<double> equalIntervals(double moving) const;
+    const KnotLayout &layout() const { return m_layout; }
 
 private:
     double weightOfTime(PolicyKind kind) const
@@ -169,7 +197,9 @@ private:
     //! Adds the min_speed caps of the real intervals whose variables are all in [begin, end).
     template <class Index>
     void addCaps(detail::Subproblem &sp, std::size_t begin, std::size_t end, Index localIndex);
-    std::vector<double> initialVariables(PolicyKind kind, double total);
+    std::vector<double> initialVariables(PolicyKind kind, double moving);
+    //! Real intervals moved into the interval bounds and scaled onto the stretches' budgets.
+    void fitTiming(std::vector<double> &real) const;
     //! One SLSQP attempt (with its fallbacks) on the whole problem.
     std::optional<Candidate> solveFull(PolicyKind kind, double total,
                                        const std::vector<double> &x0);
@@ -189,7 +219,27 @@ private:
     //! better without breaking a limit, so the seams stay C2 and the result never gets worse.
     std::optional<Candidate> solveWindowed(PolicyKind kind, double total, std::vector<double> x);
 
+    //! The stretches with a given moving time, for `kind` with total time `total`.
+    std::vector<Stretch> stretchesFor(PolicyKind kind, double total) const;
+    //! Adds one equality per stretch that has variables in [begin, end): its budget when all
+    //! its variables are in the range, else the current sum of those that are (the others are
+    //! held), so that every anchor stays where it is.
+    template <class Index>
+    void addStretches(detail::Subproblem &sp, std::size_t begin, std::size_t end,
+                      const std::vector<double> &x, Index localIndex) const;
+    //! Interval bounds of the timing, aimed 1e-7 inside so that the exact projection onto the
+    //! anchors (candidate()) never carries an interval past its bound.
+    double intervalMin(std::size_t k) const;
+    double intervalMax(std::size_t k) const;
+    //! Adds the timing's interval bounds to a problem over variables [begin, end): box bounds
+    //! when each variable is a real interval, else linear constraints on their sums.
+    template <class Index>
+    void addIntervalBounds(detail::Subproblem &sp, std::size_t begin, std::size_t end,
+                           Index localIndex) const;
+
     const PlanInput &m_in;
+    KnotLayout m_layout;
+    std::vector<Stretch> m_stretches;
     bool m_probing; //!< a probe of the min-time search: SLSQP only, no fallbacks
     ProgressTracker &m_progress;
     const std::atomic<bool> *m_cancel;
@@ -225,6 +275,72 @@ void Planner::addCaps(detail::Subproblem &sp, std::size_t begin, std::size_t end
         // Real interval k is the sum of its knot intervals: sum_v columnSum(v) x_v.
         cap.bound = m_caps[k];
         sp.upperBounds.push_back(cap);
+    }
+}
+
+template <class Index>
+void Planner::addStretches(detail::Subproblem &sp, std::size_t begin, std::size_t end,
+                           const std::vector<double> &x, Index localIndex) const
+{
+    for (const Stretch &st : m_stretches) {
+        detail::LinearConstraint eq;
+        bool complete = true;
+        double sum = 0.0;
+        for (std::size_t v = 0; v < m_base.columns.size(); ++v) {
+            const std::size_t k = m_base.realInterval[v];
+            if (k < st.first || k >= st.last)
+                continue;
+            if (v < begin || v >= end) {
+                complete = false;
+                continue;
+            }
+            eq.terms.push_back({localIndex(v), m_base.columnSum(v)});
+            sum += m_base.columnSum(v) * x[v];
+        }
+        if (eq.terms.empty())
+            continue;
+        eq.bound = complete ? st.budget : sum;
+        sp.equalities.push_back(eq);
+    }
+}
+
+template <class Index>
+void Planner::addIntervalBounds(detail::Subproblem &sp, std::size_t begin, std::size_t end,
+                                Index localIndex) const
+{
+    if (m_in.timing.empty())
+        return;
+    for (std::size_t k = 0; k + 1 < m_in.viaPoints.size(); ++k) {
+        const double lo = intervalMin(k), hi = intervalMax(k);
+        if (!(lo > 0.0) && std::isinf(hi))
+            continue;
+        detail::LinearConstraint sum;
+        bool complete = true;
+        for (std::size_t v = 0; v < m_base.columns.size(); ++v) {
+            if (m_base.realInterval[v] != k)
+                continue;
+            if (v < begin || v >= end) {
+                complete = false;
+                break;
+            }
+            sum.terms.push_back({localIndex(v), m_base.columnSum(v)});
+        }
+        if (!complete || sum.terms.empty())
+            continue;
+        if (m_base.perInterval()) {
+            const std::size_t v = sum.terms.front().first;
+            sp.lower[v] = std::max(sp.lower[v], lo);
+            sp.upper[v] = std::min(sp.upper[v], hi);
+            continue;
+        }
+        if (lo > 0.0) {
+            sum.bound = lo;
+            sp.lowerBounds.push_back(sum);
+        }
+        if (!std::isinf(hi)) {
+            sum.bound = hi;
+            sp.upperBounds.push_back(sum);
+        }
     }
 }
 

@@ -1,5 +1,6 @@
 #include "planner/spline.h"
 
+#include "planner/layout.h"
 #include "spline_problem.h"
 
 #include <algorithm>
@@ -146,16 +147,27 @@ std::vector<double> realIntervalsOf(const std::vector<double> &h)
 std::optional<JointSpline> buildSpline(const std::vector<CylinderValues> &viaPoints,
                                        const std::vector<double> &h, const Boundary &boundary)
 {
-    if (viaPoints.size() < 2 || h.size() != viaPoints.size() + 1)
+    if (viaPoints.size() < 2)
         return std::nullopt;
-    detail::SplineSystem system(viaPoints, boundary);
+    return buildSpline(viaPoints, h, boundary, KnotLayout(viaPoints.size(), {}));
+}
+
+std::optional<JointSpline> buildSpline(const std::vector<CylinderValues> &viaPoints,
+                                       const std::vector<double> &h, const Boundary &boundary,
+                                       const KnotLayout &layout)
+{
+    if (viaPoints.size() < 2 || layout.viaCount() != viaPoints.size() ||
+        h.size() != layout.pieceCount())
+        return std::nullopt;
+    detail::SplineSystem system(viaPoints, boundary, layout);
     system.h() = h;
     if (!system.solveAll())
         return std::nullopt;
     std::vector<double> knots(h.size() + 1, 0.0);
     for (std::size_t i = 0; i < h.size(); ++i)
         knots[i + 1] = knots[i] + h[i];
-    return JointSpline(std::move(knots), system.positions(), system.accelerations());
+    return JointSpline(std::move(knots), system.positions(), system.accelerations(),
+                       layout.viaOfKnot());
 }
 
 } // namespace bs::planner

@@ -7,53 +7,56 @@
 namespace bs::planner::detail {
 
 SplineSystem::SplineSystem(const std::vector<CylinderValues> &viaPoints, const Boundary &boundary)
-    : m_n(viaPoints.size() + 1)
-    , m_boundary(boundary)
-    , m_h(m_n, 1.0)
+    : SplineSystem(viaPoints, boundary, KnotLayout(viaPoints.size(), {}))
+{}
+
+SplineSystem::SplineSystem(const std::vector<CylinderValues> &viaPoints, const Boundary &boundary,
+                           const KnotLayout &layout)
+    : m_layout(layout)
+    , m_n(layout.pieceCount())
+    , m_virtualOf(layout.knotCount(), -1)
+    , m_h(layout.knotIntervals(std::vector<double>(viaPoints.size() - 1, 1.0)))
 {
-    const std::size_t viaCount = viaPoints.size();
+    for (std::size_t v = 0; v < layout.virtuals().size(); ++v)
+        m_virtualOf[layout.virtuals()[v].knot] = static_cast<int>(v);
+    for (std::size_t m = 0; m < layout.moves().size(); ++m)
+        m_moveBoundary.push_back(layout.moveBoundary(m, boundary));
+    const auto &via = layout.viaOfKnot();
     for (int j = 0; j < kCylinders; ++j) {
-        m_realQ[j].resize(viaCount);
-        for (std::size_t v = 0; v < viaCount; ++v)
-            m_realQ[j][v] = viaPoints[v][j];
         m_q[j].assign(m_n + 1, 0.0);
-        m_m[j].assign(m_n + 1, 0.0);
-        // Real knots: 0 -> via 0, n -> last via, 2..n-2 -> via 1..m-2.
-        m_q[j][0] = m_realQ[j].front();
-        m_q[j][m_n] = m_realQ[j].back();
-        for (std::size_t k = 2; k + 2 <= m_n; ++k)
-            m_q[j][k] = m_realQ[j][k - 1];
-        m_m[j][0] = boundary.startAcceleration[j]; // eq. (10)
-        m_m[j][m_n] = boundary.endAcceleration[j];
+        m_m[j].assign(m_n + 1, 0.0); // a rest knot has M = 0
+        for (std::size_t k = 0; k <= m_n; ++k)
+            if (via[k] >= 0)
+                m_q[j][k] = viaPoints[static_cast<std::size_t>(via[k])][j];
+        for (std::size_t m = 0; m < layout.moves().size(); ++m) {
+            const auto &move = layout.moves()[m];
+            m_m[j][move.firstKnot] = m_moveBoundary[m].startAcceleration[j]; // eq. (10)
+            m_m[j][move.lastKnot] = m_moveBoundary[m].endAcceleration[j];
+        }
     }
 }
 
 void SplineSystem::virtualRule(int j, std::size_t k, double &alpha, double &beta) const
 {
-    // eq. (9)
-    if (k == 1) {
-        const double h0 = m_h[0];
-        alpha = m_q[j][0] + h0 * m_boundary.startVelocity[j] +
-                h0 * h0 / 3.0 * m_boundary.startAcceleration[j];
-        beta = h0 * h0 / 6.0;
-    } else {
-        const double hl = m_h[m_n - 1];
-        alpha = m_q[j][m_n] - hl * m_boundary.endVelocity[j] +
-                hl * hl / 3.0 * m_boundary.endAcceleration[j];
-        beta = hl * hl / 6.0;
-    }
+    // eq. (9), at the start or the end of the move the virtual knot belongs to.
+    const KnotLayout::Virtual &r = virtualAt(k);
+    const Boundary &b = m_moveBoundary[r.move];
+    const double h = m_h[r.owner];
+    if (r.atStart)
+        alpha = m_q[j][r.anchor] + h * b.startVelocity[j] + h * h / 3.0 * b.startAcceleration[j];
+    else
+        alpha = m_q[j][r.anchor] - h * b.endVelocity[j] + h * h / 3.0 * b.endAcceleration[j];
+    beta = h * h / 6.0;
 }
 
 double SplineSystem::virtualRuleDerivative(int j, std::size_t k) const
 {
-    if (k == 1) {
-        const double h0 = m_h[0];
-        return m_boundary.startVelocity[j] + 2.0 * h0 / 3.0 * m_boundary.startAcceleration[j] +
-               h0 / 3.0 * m_m[j][1];
-    }
-    const double hl = m_h[m_n - 1];
-    return -m_boundary.endVelocity[j] + 2.0 * hl / 3.0 * m_boundary.endAcceleration[j] +
-           hl / 3.0 * m_m[j][m_n - 1];
+    const KnotLayout::Virtual &r = virtualAt(k);
+    const Boundary &b = m_moveBoundary[r.move];
+    const double h = m_h[r.owner];
+    if (r.atStart)
+        return b.startVelocity[j] + 2.0 * h / 3.0 * b.startAcceleration[j] + h / 3.0 * m_m[j][k];
+    return -b.endVelocity[j] + 2.0 * h / 3.0 * b.endAcceleration[j] + h / 3.0 * m_m[j][k];
 }
 
 bool SplineSystem::factorize(std::size_t a, std::size_t b)
@@ -68,18 +71,22 @@ bool SplineSystem::factorize(std::size_t a, std::size_t b)
     auto beta = [&](std::size_t k) {
         if (!affine(k))
             return 0.0;
-        const double hk = k == 1 ? m_h[0] : m_h[m_n - 1];
+        const double hk = m_h[virtualAt(k).owner];
         return hk * hk / 6.0;
     };
     for (std::size_t i = a + 1; i < b; ++i) {
         const std::size_t row = i - a - 1;
+        if (isFixed(i)) {
+            m_d[row] = 1.0; // M_i = its given value, coupled to nothing
+            continue;
+        }
         const double hp = m_h[i - 1], hi = m_h[i];
         // eq. (13) multiplied by (h_{i-1} + h_i), with q_k = alpha + beta M_k substituted.
         const double cPrev = -6.0 / hp, cSelf = 6.0 / hi + 6.0 / hp, cNext = -6.0 / hi;
         m_d[row] = 2.0 * (hp + hi) + cSelf * beta(i);
-        if (i - 1 > a)
+        if (i - 1 > a && !isFixed(i - 1))
             m_dl[row - 1] = hp + cPrev * beta(i - 1);
-        if (i + 1 < b)
+        if (i + 1 < b && !isFixed(i + 1))
             m_du[row] = hi + cNext * beta(i + 1);
     }
     const auto info = LAPACKE_dgttrf(static_cast<lapack_int>(r), m_dl.data(), m_d.data(),
@@ -101,12 +108,19 @@ bool SplineSystem::solve(std::size_t a, std::size_t b)
         return false;
     const std::size_t r = b - a - 1;
     auto affine = [&](std::size_t k) { return isVirtual(k) && a < k && k < b; };
+    // A knot whose M is known: the region's ends and the ends of every move.
+    auto held = [&](std::size_t k) { return k == a || k == b || isFixed(k); };
     std::vector<double> rhs(r * kCylinders);
     for (int j = 0; j < kCylinders; ++j) {
         for (std::size_t i = a + 1; i < b; ++i) {
+            double &value = rhs[static_cast<std::size_t>(j) * r + (i - a - 1)];
+            if (isFixed(i)) {
+                value = m_m[j][i];
+                continue;
+            }
             const double hp = m_h[i - 1], hi = m_h[i];
             const double c[3] = {-6.0 / hp, 6.0 / hi + 6.0 / hp, -6.0 / hi};
-            double value = 0.0;
+            value = 0.0;
             for (int t = 0; t < 3; ++t) {
                 const std::size_t k = i - 1 + static_cast<std::size_t>(t);
                 double alpha = m_q[j][k], beta = 0.0;
@@ -114,11 +128,10 @@ bool SplineSystem::solve(std::size_t a, std::size_t b)
                     virtualRule(j, k, alpha, beta);
                 value -= c[t] * alpha;
             }
-            if (i - 1 == a)
-                value -= hp * m_m[j][a];
-            if (i + 1 == b)
-                value -= hi * m_m[j][b];
-            rhs[static_cast<std::size_t>(j) * r + (i - a - 1)] = value;
+            if (held(i - 1))
+                value -= hp * m_m[j][i - 1];
+            if (held(i + 1))
+                value -= hi * m_m[j][i + 1];
         }
     }
     const auto info = LAPACKE_dgttrs(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(r), kCylinders,
@@ -128,16 +141,18 @@ bool SplineSystem::solve(std::size_t a, std::size_t b)
         return false;
     for (int j = 0; j < kCylinders; ++j) {
         for (std::size_t i = a + 1; i < b; ++i) {
+            if (isFixed(i))
+                continue;
             const double mi = rhs[static_cast<std::size_t>(j) * r + (i - a - 1)];
             if (!std::isfinite(mi))
                 return false;
             m_m[j][i] = mi;
         }
-        for (std::size_t k : {std::size_t{1}, m_n - 1}) {
-            if (affine(k)) {
+        for (const auto &v : m_layout.virtuals()) {
+            if (affine(v.knot)) {
                 double alpha = 0.0, beta = 0.0;
-                virtualRule(j, k, alpha, beta);
-                m_q[j][k] = alpha + beta * m_m[j][k];
+                virtualRule(j, v.knot, alpha, beta);
+                m_q[j][v.knot] = alpha + beta * m_m[j][v.knot];
             }
         }
     }
@@ -161,10 +176,11 @@ void SplineSystem::sensitivities(std::size_t a, std::size_t b,
         return;
     const std::size_t r = b - a - 1;
     auto affine = [&](std::size_t k) { return isVirtual(k) && a < k && k < b; };
-    // Right-hand sides: -(dr/dh . direction) at fixed M, per direction and cylinder.
+    // Right-hand sides: -(dr/dh . direction) at fixed M, per direction and cylinder. The rows of
+    // fixed knots (M_k = value) do not depend on h.
     std::vector<double> rhs(r * kCylinders * nd, 0.0);
     auto addRow = [&](std::size_t d, int j, std::size_t i, double value) {
-        if (i > a && i < b)
+        if (i > a && i < b && !isFixed(i))
             rhs[(d * kCylinders + static_cast<std::size_t>(j)) * r + (i - a - 1)] -= value;
     };
     for (std::size_t d = 0; d < nd; ++d) {
@@ -181,15 +197,14 @@ void SplineSystem::sensitivities(std::size_t a, std::size_t b,
                 // Row i = p+1, where h_p is h_{i-1}.
                 addRow(d, j, p + 1,
                        coef * (m[p] + 2.0 * m[p + 1] - 6.0 * (q[p + 1] - q[p]) / (hp * hp)));
-                // Through the virtual positions of eq. (9), which hang on h_0 and h_{n-1}.
-                for (std::size_t k : {std::size_t{1}, m_n - 1}) {
-                    const bool owns = (k == 1 && p == 0) || (k == m_n - 1 && p == m_n - 1);
-                    if (!owns || !affine(k))
+                // Through the virtual positions of eq. (9), which hang on their owner pieces.
+                for (const auto &v : m_layout.virtuals()) {
+                    const std::size_t k = v.knot;
+                    if (v.owner != p || !affine(k))
                         continue;
                     const double dqk = coef * virtualRuleDerivative(j, k);
                     // q_k enters rows k-1 (as q_{i+1}), k (as q_i) and k+1 (as q_{i-1}).
-                    if (k >= 1)
-                        addRow(d, j, k - 1, -6.0 / m_h[k - 1] * dqk);
+                    addRow(d, j, k - 1, -6.0 / m_h[k - 1] * dqk);
                     addRow(d, j, k, (6.0 / m_h[k] + 6.0 / m_h[k - 1]) * dqk);
                     addRow(d, j, k + 1, -6.0 / m_h[k] * dqk);
                 }
@@ -207,15 +222,15 @@ void SplineSystem::sensitivities(std::size_t a, std::size_t b,
             const double *col = &rhs[(d * kCylinders + static_cast<std::size_t>(j)) * r];
             for (std::size_t i = a + 1; i < b; ++i)
                 out.dm[d][j][i - a] = col[i - a - 1];
-            for (std::size_t k : {std::size_t{1}, m_n - 1}) {
+            for (const auto &v : m_layout.virtuals()) {
+                const std::size_t k = v.knot;
                 if (!affine(k))
                     continue;
-                const std::size_t owner = k == 1 ? 0 : m_n - 1;
                 double along = 0.0;
                 for (const auto &[p, coef] : directions[d])
-                    if (p == owner)
+                    if (p == v.owner)
                         along += coef;
-                const double hk = m_h[owner];
+                const double hk = m_h[v.owner];
                 out.dq[d][j][k - a] =
                     along * virtualRuleDerivative(j, k) + hk * hk / 6.0 * out.dm[d][j][k - a];
             }

@@ -2,6 +2,7 @@
 // Internal to the planner.
 #pragma once
 
+#include "planner/layout.h"
 #include "planner/types.h"
 
 #include <array>
@@ -22,15 +23,22 @@ struct PieceState
 };
 
 //! Knot positions q and accelerations M of all six cylinders for given knot intervals h.
-//! Knots are 0..n (n = via points + 1), pieces 0..n-1; knots 1 and n-1 are the virtual ones.
+//! Knots are 0..n, pieces 0..n-1, laid out by a KnotLayout: for one move (no holds) n = via
+//! points + 1 and knots 1 and n-1 are the virtual ones; with holds every move has its own two.
 //!
 //! solve() works on a region [a, b] of knots: the accelerations at a and b are held, the ones in
 //! between are solved for. The whole spline is the region [0, n] with M_0 = a_0, M_n = a_n
-//! (eq. (10)). A smaller region is the local model used by the windowed optimisation.
+//! (eq. (10)). A smaller region is the local model used by the windowed optimisation. The ends
+//! of every move are fixed knots too (M = 0 at a rest): their rows in eq. (13) are M_k = value,
+//! decoupled from their neighbours, so that one banded solve serves every move at once.
 class SplineSystem
 {
 public:
     SplineSystem(const std::vector<CylinderValues> &viaPoints, const Boundary &boundary);
+    SplineSystem(const std::vector<CylinderValues> &viaPoints, const Boundary &boundary,
+                 const KnotLayout &layout);
+
+    const KnotLayout &layout() const { return m_layout; }
 
     std::size_t pieceCount() const { return m_n; }
     std::size_t knotCount() const { return m_n + 1; }
@@ -63,16 +71,23 @@ public:
                        Sensitivity &out);
 
 private:
-    bool isVirtual(std::size_t k) const { return k == 1 || k + 1 == m_n; }
+    bool isVirtual(std::size_t k) const { return m_virtualOf[k] >= 0; }
+    bool isFixed(std::size_t k) const { return m_layout.isFixed(k); }
+    //! The virtual knot record of knot k (isVirtual(k) must hold).
+    const KnotLayout::Virtual &virtualAt(std::size_t k) const
+    {
+        return m_layout.virtuals()[static_cast<std::size_t>(m_virtualOf[k])];
+    }
     //! q_k = alpha + beta * M_k for the virtual knots (eq. (9)); beta = 0 for real ones.
     void virtualRule(int j, std::size_t k, double &alpha, double &beta) const;
     //! d(alpha + beta M_k)/d h_p at fixed M, for the virtual knot k and the piece p it hangs on.
     double virtualRuleDerivative(int j, std::size_t k) const;
     bool factorize(std::size_t a, std::size_t b);
 
+    KnotLayout m_layout;
     std::size_t m_n = 0;
-    std::vector<double> m_realQ[kCylinders]; // via point positions per cylinder
-    Boundary m_boundary;
+    std::vector<int> m_virtualOf;         // per knot: index into m_layout.virtuals(), or -1
+    std::vector<Boundary> m_moveBoundary; // per move: velocity and acceleration at its ends
     std::vector<double> m_h;
     std::array<std::vector<double>, kCylinders> m_q, m_m;
     // LU factors of the last region's tridiagonal matrix (LAPACK dgttrf).

@@ -59,6 +59,8 @@ const char *toString(Quantity quantity)
         return "continuity";
     case Quantity::Boundary:
         return "boundary";
+    case Quantity::Timing:
+        return "timing";
     }
     return "?";
 }

@@ -59,7 +59,20 @@ Verification verify(const JointSpline &spline, const std::vector<CylinderValues>
     };
     const auto &knots = spline.knots();
     const std::size_t n = spline.pieceCount();
-    if (n < 3 || viaPoints.size() + 1 != n) {
+    // The knots pass the via points in order, each once, or twice around a hold piece.
+    bool ordered = n >= 3 && viaPoints.size() >= 2;
+    for (std::size_t k = 0, next = 0; ordered && k <= n; ++k) {
+        const int via = spline.viaPointOfKnot(k);
+        if (via < 0)
+            continue;
+        if (static_cast<std::size_t>(via) == next)
+            ++next;
+        else if (!(k > 0 && spline.isHoldPiece(k - 1)))
+            ordered = false;
+        if (k == n)
+            ordered = ordered && next == viaPoints.size();
+    }
+    if (!ordered) {
         report(0, 0.0, Quantity::Interpolation, static_cast<double>(n), 0.0, 1.0);
         v.violations.push_back(found.front().violation);
         return v;
@@ -125,11 +138,22 @@ Verification verify(const JointSpline &spline, const std::vector<CylinderValues>
                     report(j, knots[i + 1], Quantity::Continuity, acc(h) - 2.0 * b2, 0.0, 1.0);
             }
         }
-        // The via points are passed at their knots (knot 0, 2..n-2, n).
+        // The via points are passed at their knots; a hold piece stands still: no velocity,
+        // acceleration or jerk at all (its cubic is the constant of its via point).
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!spline.isHoldPiece(i))
+                continue;
+            const auto [a, b, c, d] = spline.coefficients(j, i);
+            const double h = knots[i + 1] - knots[i];
+            if (std::abs(c) > 1e-9 * vc || std::abs(2.0 * b) > 1e-9 * ac ||
+                std::abs(6.0 * a) * h > 1e-9 * ac)
+                report(j, knots[i], Quantity::Continuity, std::max(std::abs(c), std::abs(2.0 * b)),
+                       0.0, 1.0);
+        }
         for (std::size_t k = 0; k <= n; ++k) {
             if (spline.isVirtualKnot(k))
                 continue;
-            const std::size_t via = k == 0 ? 0 : (k == n ? viaPoints.size() - 1 : k - 1);
+            const auto via = static_cast<std::size_t>(spline.viaPointOfKnot(k));
             const double p = spline.positions(j)[k];
             const double at =
                 k < n ? spline.coefficients(j, k)[3] : spline.evaluate(knots[n]).position[j];
@@ -164,6 +188,48 @@ Verification verify(const JointSpline &spline, const std::vector<CylinderValues>
         v.violations.push_back(f.violation);
     v.worstExcess = found.empty() ? 0.0 : found.front().relative;
     v.ok = v.violations.empty();
+    return v;
+}
+
+Verification verify(const JointSpline &spline, const PlanInput &input)
+{
+    Verification v = verify(spline, input.viaPoints, input.limits, input.boundary);
+    // The timing, from the knots alone: every pin met to 1e-9 s, every hold as long as asked
+    // and at its via point, every interval within its bounds (1e-9 s and 1e-9 relative for the
+    // rounding of summing the knot intervals).
+    const auto &knots = spline.knots();
+    const std::vector<double> arrival = spline.arrivalTimes();
+    const std::vector<Hold> holds = spline.holds();
+    std::vector<Violation> found;
+    auto tol = [](double t) { return 1e-9 * std::max(1.0, std::abs(t)); };
+    for (std::size_t i = 0; i < input.timing.size() && i < arrival.size(); ++i) {
+        const ViaPointTiming &t = input.timing[i];
+        if (t.pinned() && std::abs(arrival[i] - t.arrival) > tol(t.arrival))
+            found.push_back({0, t.arrival, Quantity::Timing, arrival[i], t.arrival});
+        double held = 0.0;
+        for (const Hold &h : holds)
+            if (h.viaPoint == static_cast<int>(i))
+                held += h.end - h.start;
+        if (std::abs(held - t.hold) > tol(t.hold))
+            found.push_back({0, arrival[i], Quantity::Timing, held, t.hold});
+        if (i + 1 < arrival.size()) {
+            const double interval = arrival[i + 1] - arrival[i] - held;
+            if (interval < t.minInterval - tol(t.minInterval))
+                found.push_back({0, arrival[i], Quantity::Timing, interval, t.minInterval});
+            if (interval > t.maxInterval + tol(t.maxInterval))
+                found.push_back({0, arrival[i], Quantity::Timing, interval, t.maxInterval});
+        }
+    }
+    const PolicyKind kind = input.policy.kind;
+    if ((kind == PolicyKind::Fixed || kind == PolicyKind::Equal) && !knots.empty() &&
+        std::abs(spline.totalTime() - input.policy.totalTime) > tol(input.policy.totalTime))
+        found.push_back(
+            {0, spline.totalTime(), Quantity::Timing, spline.totalTime(), input.policy.totalTime});
+    if (!found.empty()) {
+        v.violations.insert(v.violations.end(), found.begin(), found.end());
+        v.worstExcess = std::max(v.worstExcess, 1.0);
+        v.ok = false;
+    }
     return v;
 }
 

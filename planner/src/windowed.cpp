@@ -78,34 +78,51 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
         if (sweep > 0)
             startRefining();
         const double sweepStartF = currentF;
-        // (1) Coarse: one scale factor per block of w variables.
-        if (kind != PolicyKind::MinSpeed) {
+        // (1) Coarse: one scale factor per block of w variables. Each stretch with a given
+        // moving time (a fixed T, the pins) keeps it: one equality per stretch over the blocks'
+        // shares of it. Interval bounds become bounds on the factors when every variable is a
+        // real interval; otherwise the coarse step is left out for bounded intervals.
+        const bool bounded = !m_in.timing.empty() && !allFree(m_in.timing);
+        if (kind != PolicyKind::MinSpeed && (m_base.perInterval() || !bounded)) {
             detail::Subproblem sp;
             sp.first = 0;
             sp.last = m_n;
             sp.limits = m_in.limits;
             sp.timeWeight = weightOfTime(kind);
             sp.jerkWeight = weightOfJerk(kind);
-            detail::LinearConstraint eq;
             for (std::size_t b0 = 0, g = 0; b0 < nv; b0 += w, ++g) {
                 Direction col;
-                double blockSum = 0.0, smallest = INFINITY;
+                double smallest = INFINITY, lo = 0.05, hi = 20.0;
                 for (std::size_t v = b0; v < std::min(nv, b0 + w); ++v) {
                     for (const auto &[p, c] : m_base.columns[v]) {
                         col.push_back({p, c * x[v]});
                         smallest = std::min(smallest, c * x[v]);
                     }
-                    blockSum += m_base.columnSum(v) * x[v];
+                    if (m_base.perInterval()) {
+                        const std::size_t k = m_base.realInterval[v];
+                        lo = std::max(lo, intervalMin(k) / x[v]);
+                        hi = std::min(hi, intervalMax(k) / x[v]);
+                    }
                 }
                 sp.columns.push_back(col);
                 sp.x0.push_back(1.0);
-                sp.lower.push_back(std::max(0.05, hMin / smallest));
-                sp.upper.push_back(20.0);
-                eq.terms.push_back({g, blockSum});
+                sp.lower.push_back(std::max(lo, hMin / smallest));
+                sp.upper.push_back(std::max(hi, sp.lower.back()));
             }
-            eq.bound = total;
-            if (kind == PolicyKind::Fixed)
-                sp.equalities.push_back(eq);
+            for (const Stretch &st : m_stretches) {
+                detail::LinearConstraint eq;
+                for (std::size_t b0 = 0, g = 0; b0 < nv; b0 += w, ++g) {
+                    double share = 0.0;
+                    for (std::size_t v = b0; v < std::min(nv, b0 + w); ++v)
+                        if (m_base.realInterval[v] >= st.first && m_base.realInterval[v] < st.last)
+                            share += m_base.columnSum(v) * x[v];
+                    if (share > 0.0)
+                        eq.terms.push_back({g, share});
+                }
+                eq.bound = st.budget;
+                if (!eq.terms.empty())
+                    sp.equalities.push_back(eq);
+            }
             const auto out = detail::optimize(m_sys, sp, hooks(), nlopt::LD_SLSQP,
                                               opt.maxEvaluations, opt.tolerance);
             if (out.cancelled || isCancelled()) {
@@ -129,8 +146,6 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
             const std::size_t end = std::min(nv, begin + w);
             std::size_t pFirst = m_n, pLast = 0;
             detail::Subproblem sp;
-            detail::LinearConstraint eq;
-            double sum = 0.0;
             for (std::size_t v = begin; v < end; ++v) {
                 sp.columns.push_back(m_base.columns[v]);
                 for (const auto &[p, c] : m_base.columns[v]) {
@@ -140,19 +155,17 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
                 sp.x0.push_back(x[v]);
                 sp.lower.push_back(m_base.lowerBound(v, hMin));
                 sp.upper.push_back(1e3 * total + 1e3);
-                eq.terms.push_back({v - begin, m_base.columnSum(v)});
-                sum += m_base.columnSum(v) * x[v];
             }
             sp.first = pFirst > margin + 1 ? pFirst - margin : 0;
             sp.last = pLast + 1 + margin + 1 < m_n ? pLast + 1 + margin : m_n;
             sp.limits = m_in.limits;
             sp.timeWeight = weightOfTime(kind);
             sp.jerkWeight = weightOfJerk(kind);
-            eq.bound = sum;
-            if (kind == PolicyKind::Fixed)
-                sp.equalities.push_back(eq);
+            const auto local = [begin](std::size_t v) { return v - begin; };
+            addStretches(sp, begin, end, x, local);
+            addIntervalBounds(sp, begin, end, local);
             if (kind == PolicyKind::MinSpeed)
-                addCaps(sp, begin, end, [begin](std::size_t v) { return v - begin; });
+                addCaps(sp, begin, end, local);
             // The region's outer accelerations are those of the current whole spline.
             m_sys.h() = m_base.intervals(x, m_n);
             m_sys.solveAll();

@@ -13,3 +13,5 @@ foreach(t tst_gradient tst_plan tst_properties)
 endforeach()
 # Stages, monotone progress, the shortest-time search and cancel in every stage (issue 8).
 bs_add_test(tst_plan_stages SOURCES tst_plan_stages.cpp paper_data.h random_script.h LIBS ${planner_test_libs})
+# Pins, holds, interval bounds and the shortest feasible time with them (issue 9).
+bs_add_test(tst_timing SOURCES tst_timing.cpp paper_data.h random_script.h LIBS ${planner_test_libs})

@@ -242,11 +242,11 @@ void TestMainWindow::infeasiblePlanOffersTheSmallestFeasibleTime()
                  issue.contains(QStringLiteral("t = 6.47 s")) &&
                  issue.contains(QStringLiteral("acceleration limit is 100.0 mm/s\u00b2")),
              qPrintable(issue));
-    QVERIFY2(issue.contains(QStringLiteral("9.44 s")), qPrintable(issue));
+    QVERIFY2(issue.contains(QStringLiteral("9.40 s")), qPrintable(issue));
     QVERIFY(m_window->fixAction()->isEnabled());
 
     m_window->fixAction()->trigger();
-    QCOMPARE(m_window->document()->project().policy.totalTime, 9.44);
+    QCOMPARE(m_window->document()->project().policy.totalTime, 9.40);
     QVERIFY(shown.wait(kPlanTimeoutMs));
     QVERIFY2(m_window->shownPlan()->result->status == planner::PlanStatus::Ok,
              planner::toString(m_window->shownPlan()->result->status));

@@ -46,7 +46,8 @@ struct SceneCue
     QString name;
     int viaPoint = 1; //!< the via point it fires at, 1-based as the user counts; 0 with `time`
     QString node;     //!< the scene node it refers to ("" for none)
-    std::optional<double> time; //!< [s] after the start, for a cue tied to a time instead
+    std::optional<double> time =
+        std::nullopt; //!< [s] after the start, for a cue tied to a time instead
 
     bool operator==(const SceneCue &) const = default;
 };

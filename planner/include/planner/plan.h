@@ -134,6 +134,9 @@ InputError checkInput(const PlanInput &input);
 //! checkInput(input).message: empty when the input can be planned.
 std::string validateInput(const PlanInput &input);
 
+//! How close shortestFeasibleTime() brackets the answer: to 0.1 % of the total time.
+inline constexpr double kShortestTimeTolerance = 1e-3;
+
 //! The outcome of shortestFeasibleTime().
 struct ShortestTime
 {
@@ -149,10 +152,11 @@ struct ShortestTime
 //! The smallest total time with a feasible plan, for the Fixed or Equal policy of `input` (other
 //! policies are searched as Fixed). The search starts at `input.policy.totalTime`, taken to be
 //! infeasible (plan() passes a T it found infeasible; the window passes T_min of eq. (23), below
-//! which nothing is feasible): T grows by 1.5 until a probe plans feasibly, up to 12 times, then
-//! bisects to 1 % of T. Probes run SLSQP alone, as the first attempt of plan() does, so a time
-//! found feasible here is feasible for plan() too. Reports progress in the ShortestTimeSearch
-//! stage; never throws.
+//! which nothing is feasible; a start below what the pins and holds allow is raised to that):
+//! T grows by 1.5 until a probe plans feasibly, up to 12 times, then bisects to 0.1 % of T
+//! (kShortestTimeTolerance), keeping the pins and holds. Probes run SLSQP alone, as the first
+//! attempt of plan() does, so a time found feasible here is feasible for plan() too. Reports
+//! progress in the ShortestTimeSearch stage; never throws.
 ShortestTime shortestFeasibleTime(const PlanInput &input, const ProgressCallback &progress = {},
                                   const std::atomic<bool> *cancel = nullptr);
 

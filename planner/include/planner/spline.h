@@ -84,4 +84,11 @@ std::vector<double> realIntervalsOf(const std::vector<double> &knotIntervals);
 std::optional<JointSpline> buildSpline(const std::vector<CylinderValues> &viaPoints,
                                        const std::vector<double> &h, const Boundary &boundary);
 
+class KnotLayout;
+//! The same for a motion laid out in moves joined at rest (planner/layout.h): `h` has one entry
+//! per piece of the layout, hold pieces included.
+std::optional<JointSpline> buildSpline(const std::vector<CylinderValues> &viaPoints,
+                                       const std::vector<double> &h, const Boundary &boundary,
+                                       const KnotLayout &layout);
+
 } // namespace bs::planner

@@ -116,7 +116,8 @@ enum class Quantity
     Acceleration,
     Interpolation,
     Continuity,
-    Boundary
+    Boundary,
+    Timing //!< a pin, a hold or an interval bound not kept (value found, limit asked) [s]
 };
 
 //! One broken limit: which cylinder (0-based), when, what, and by how much.

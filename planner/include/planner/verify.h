@@ -31,4 +31,10 @@ struct Verification
 Verification verify(const JointSpline &spline, const std::vector<CylinderValues> &viaPoints,
                     const Limits &limits, const Boundary &boundary);
 
+//! All of the above and the timing of `input` (planner/timing.h), from the knots alone: every
+//! pinned arrival met to 1e-9 s, every hold at its via point and as long as asked (the hold
+//! pieces themselves are checked still above), every interval within its bounds, and under a
+//! fixed or equal policy the total time.
+Verification verify(const JointSpline &spline, const PlanInput &input);
+
 } // namespace bs::planner
