@@ -1,5 +1,6 @@
 // planner_bench: solve time, evaluations and jerk for 6, 100 and 1000 via points under the
-// fixed and weighted policies. Run: build/bin/planner_bench [--benchmark_repetitions=5]
+// fixed and weighted policies, without and with pins and holds. Run: build/bin/planner_bench
+// [--benchmark_repetitions=5]
 #include "paper_data.h"
 #include "planner/plan.h"
 #include "random_script.h"
@@ -10,7 +11,7 @@ using namespace bs::planner;
 
 namespace {
 
-PlanInput input(int viaPoints, PolicyKind kind, VirtualKnots knots)
+PlanInput input(int viaPoints, PolicyKind kind, VirtualKnots knots, bool timed = false)
 {
     PlanInput in;
     // 6 via points: the paper's own example; more: a seeded random recording (0.6 s apart).
@@ -18,13 +19,28 @@ PlanInput input(int viaPoints, PolicyKind kind, VirtualKnots knots)
     in.policy.kind = kind;
     in.policy.totalTime = viaPoints == 6 ? paper::kTotalTime : 0.6 * (viaPoints - 1);
     in.virtualKnots = knots;
+    if (timed) {
+        // A scene-synchronised script: a hold of 1 s every 20 via points, and a pin every 10 at
+        // the time the ordinary spline with those holds arrives (a plan meeting them exists).
+        in.timing.assign(in.viaPoints.size(), ViaPointTiming{});
+        for (std::size_t v = 20; v + 1 < in.viaPoints.size(); v += 20)
+            in.timing[v].hold = 1.0;
+        in.policy.totalTime += totalHold(in.timing);
+        PlanInput equal = in;
+        equal.policy.kind = PolicyKind::Equal;
+        equal.policy.totalTime = in.policy.totalTime * 1.5;
+        const PlanResult r = bs::planner::plan(equal);
+        for (std::size_t v = 10; v + 1 < in.viaPoints.size() && !r.arrivalTimes.empty(); v += 20)
+            in.timing[v].arrival = r.arrivalTimes[v];
+        in.policy.totalTime = equal.policy.totalTime;
+    }
     return in;
 }
 
 void plan(benchmark::State &state)
 {
     const auto in = input(static_cast<int>(state.range(0)), static_cast<PolicyKind>(state.range(1)),
-                          static_cast<VirtualKnots>(state.range(2)));
+                          static_cast<VirtualKnots>(state.range(2)), state.range(3) != 0);
     PlanResult r;
     for (auto _ : state) {
         r = bs::planner::plan(in);
@@ -43,9 +59,13 @@ void arguments(benchmark::internal::Benchmark *b)
 {
     for (int kind : {int(PolicyKind::Fixed), int(PolicyKind::Weighted)})
         for (int m : {6, 100, 1000})
-            b->Args({m, kind, int(VirtualKnots::Midpoint)});
-    b->Args({6, int(PolicyKind::Fixed), int(VirtualKnots::Optimized)});
-    b->ArgNames({"via", "policy", "knots"});
+            b->Args({m, kind, int(VirtualKnots::Midpoint), 0});
+    b->Args({6, int(PolicyKind::Fixed), int(VirtualKnots::Optimized), 0});
+    // With pins and holds (issue 9).
+    for (int kind : {int(PolicyKind::Fixed), int(PolicyKind::Weighted)})
+        for (int m : {100, 1000})
+            b->Args({m, kind, int(VirtualKnots::Midpoint), 1});
+    b->ArgNames({"via", "policy", "knots", "timed"});
     b->Unit(benchmark::kMillisecond);
 }
 

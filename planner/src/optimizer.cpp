@@ -433,6 +433,13 @@ Outcome optimize(SplineSystem &system, const Subproblem &problem, const Hooks &h
     Runner runner(system, problem, hooks);
     const std::size_t nv = problem.columns.size();
     std::vector<double> start = problem.x0;
+    if (problem.equalities.size() > nv) {
+        // More anchors than variables: nothing is left to choose (NLopt refuses the problem).
+        out.x = start;
+        out.failure = "more equality constraints than variables";
+        runner.apply(out.x.data());
+        return out;
+    }
     runner.setScreened(start);
     for (int round = 0; round < kScreenRounds; ++round) {
         const bool auglag = algorithm == nlopt::LD_AUGLAG || algorithm == nlopt::AUGLAG_EQ;

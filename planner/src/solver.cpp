@@ -249,8 +249,7 @@ bool Planner::isCancelled()
     return m_cancelled;
 }
 
-detail::Subproblem Planner::fullProblem(PolicyKind kind, double total,
-                                        const std::vector<double> &x0)
+detail::Subproblem Planner::fullProblem(PolicyKind kind, const std::vector<double> &x0)
 {
     detail::Subproblem sp;
     sp.first = 0;
@@ -265,7 +264,7 @@ detail::Subproblem Planner::fullProblem(PolicyKind kind, double total,
         sp.lower.push_back(m_base.lowerBound(v, minimumInterval(scale)));
         sp.upper.push_back(1e3 * scale + 1e3);
     }
-    (void)total; // the stretches carry the total time and the pins
+    // The stretches carry the total time and the pins.
     const auto self = [](std::size_t v) { return v; };
     addStretches(sp, 0, x0.size(), x0, self);
     addIntervalBounds(sp, 0, x0.size(), self);
@@ -334,7 +333,7 @@ std::optional<Candidate> Planner::solveFull(PolicyKind kind, double total,
     for (const auto &attempt : attempts) {
         if (attempt.evaluations == 0)
             break;
-        auto sp = fullProblem(kind, total, start);
+        auto sp = fullProblem(kind, start);
         const auto out = detail::optimize(m_sys, sp, hooks(), attempt.algorithm,
                                           attempt.evaluations, m_in.solver.tolerance);
         if (out.cancelled || isCancelled()) {
@@ -352,12 +351,12 @@ std::optional<Candidate> Planner::solveFull(PolicyKind kind, double total,
         if (best && best->verification.ok)
             start = baseFromIntervals(best->h);
         else
-            start = travelProportional(kind, total, x0);
+            start = travelProportional(kind, x0);
     }
     return best;
 }
 
-std::vector<double> Planner::travelProportional(PolicyKind kind, double total,
+std::vector<double> Planner::travelProportional(PolicyKind kind,
                                                 const std::vector<double> &x0) const
 {
     if (kind == PolicyKind::MinSpeed)
@@ -372,7 +371,6 @@ std::vector<double> Planner::travelProportional(PolicyKind kind, double total,
     }
     if (!(sum > 0.0))
         return x0;
-    (void)total;
     // The start's own moving time, shared out the same way.
     double moving = 0.0;
     for (std::size_t v = 0; v < x0.size(); ++v)
@@ -418,7 +416,7 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
     // infeasible start. Then start where the motion needs time, and for problems the dense
     // solver still handles in seconds, solve the whole problem at once.
     if (windowed && !m_probing && !(best && best->verification.ok)) {
-        auto again = solveWindowed(kind, total, travelProportional(kind, total, x0));
+        auto again = solveWindowed(kind, total, travelProportional(kind, x0));
         if (m_cancelled)
             return best;
         if (again && better(*again, best))

@@ -188,7 +188,7 @@ private:
     //! The current iterate, for a fixed total time scaled in time onto T (Progress::iterate).
     JointSpline currentIterate() const;
     //! The subproblem over all knots for the base variables.
-    detail::Subproblem fullProblem(PolicyKind kind, double total, const std::vector<double> &x0);
+    detail::Subproblem fullProblem(PolicyKind kind, const std::vector<double> &x0);
     //! Shortest knot interval the optimiser may choose: 1e-4 of the mean, and at least 1 ms.
     double minimumInterval(double total) const
     {
@@ -204,8 +204,7 @@ private:
     std::optional<Candidate> solveFull(PolicyKind kind, double total,
                                        const std::vector<double> &x0);
     //! Real intervals in proportion to max_j |dL_j| / VC_j, scaled to the start's total.
-    std::vector<double> travelProportional(PolicyKind kind, double total,
-                                           const std::vector<double> &x0) const;
+    std::vector<double> travelProportional(PolicyKind kind, const std::vector<double> &x0) const;
     std::vector<double> baseFromIntervals(const std::vector<double> &h) const;
 
     // windowed.cpp

@@ -84,42 +84,61 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
         // real interval; otherwise the coarse step is left out for bounded intervals.
         const bool bounded = !m_in.timing.empty() && !allFree(m_in.timing);
         if (kind != PolicyKind::MinSpeed && (m_base.perInterval() || !bounded)) {
+            // Blocks of up to w variables, never across the end of a stretch, so that each
+            // stretch's budget is its own blocks' business.
+            auto stretchOf = [&](std::size_t v) {
+                for (std::size_t i = 0; i < m_stretches.size(); ++i)
+                    if (m_base.realInterval[v] >= m_stretches[i].first &&
+                        m_base.realInterval[v] < m_stretches[i].last)
+                        return static_cast<int>(i);
+                return -1;
+            };
+            std::vector<std::size_t> blockOf(nv, 0);
+            std::vector<int> blockStretch;
+            for (std::size_t v = 0, inBlock = 0; v < nv; ++v) {
+                const int st = stretchOf(v);
+                if (v == 0 || inBlock == w || st != blockStretch.back()) {
+                    blockStretch.push_back(st);
+                    inBlock = 0;
+                }
+                blockOf[v] = blockStretch.size() - 1;
+                ++inBlock;
+            }
             detail::Subproblem sp;
             sp.first = 0;
             sp.last = m_n;
             sp.limits = m_in.limits;
             sp.timeWeight = weightOfTime(kind);
             sp.jerkWeight = weightOfJerk(kind);
-            for (std::size_t b0 = 0, g = 0; b0 < nv; b0 += w, ++g) {
-                Direction col;
-                double smallest = INFINITY, lo = 0.05, hi = 20.0;
-                for (std::size_t v = b0; v < std::min(nv, b0 + w); ++v) {
-                    for (const auto &[p, c] : m_base.columns[v]) {
-                        col.push_back({p, c * x[v]});
-                        smallest = std::min(smallest, c * x[v]);
-                    }
-                    if (m_base.perInterval()) {
-                        const std::size_t k = m_base.realInterval[v];
-                        lo = std::max(lo, intervalMin(k) / x[v]);
-                        hi = std::min(hi, intervalMax(k) / x[v]);
-                    }
+            const std::size_t blocks = blockStretch.size();
+            std::vector<Direction> cols(blocks);
+            std::vector<double> smallest(blocks, INFINITY), lo(blocks, 0.05), hi(blocks, 20.0),
+                share(blocks, 0.0);
+            for (std::size_t v = 0; v < nv; ++v) {
+                const std::size_t g = blockOf[v];
+                for (const auto &[p, c] : m_base.columns[v]) {
+                    cols[g].push_back({p, c * x[v]});
+                    smallest[g] = std::min(smallest[g], c * x[v]);
                 }
-                sp.columns.push_back(col);
-                sp.x0.push_back(1.0);
-                sp.lower.push_back(std::max(lo, hMin / smallest));
-                sp.upper.push_back(std::max(hi, sp.lower.back()));
+                share[g] += m_base.columnSum(v) * x[v];
+                if (m_base.perInterval()) {
+                    const std::size_t k = m_base.realInterval[v];
+                    lo[g] = std::max(lo[g], intervalMin(k) / x[v]);
+                    hi[g] = std::min(hi[g], intervalMax(k) / x[v]);
+                }
             }
-            for (const Stretch &st : m_stretches) {
+            for (std::size_t g = 0; g < blocks; ++g) {
+                sp.columns.push_back(cols[g]);
+                sp.x0.push_back(1.0);
+                sp.lower.push_back(std::max(lo[g], hMin / smallest[g]));
+                sp.upper.push_back(std::max(hi[g], sp.lower.back()));
+            }
+            for (std::size_t i = 0; i < m_stretches.size(); ++i) {
                 detail::LinearConstraint eq;
-                for (std::size_t b0 = 0, g = 0; b0 < nv; b0 += w, ++g) {
-                    double share = 0.0;
-                    for (std::size_t v = b0; v < std::min(nv, b0 + w); ++v)
-                        if (m_base.realInterval[v] >= st.first && m_base.realInterval[v] < st.last)
-                            share += m_base.columnSum(v) * x[v];
-                    if (share > 0.0)
-                        eq.terms.push_back({g, share});
-                }
-                eq.bound = st.budget;
+                for (std::size_t g = 0; g < blocks; ++g)
+                    if (blockStretch[g] == static_cast<int>(i))
+                        eq.terms.push_back({g, share[g]});
+                eq.bound = m_stretches[i].budget;
                 if (!eq.terms.empty())
                     sp.equalities.push_back(eq);
             }
@@ -134,7 +153,7 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
                     continue;
                 std::vector<double> scaled = x;
                 for (std::size_t v = 0; v < nv; ++v)
-                    scaled[v] *= (*s)[v / w];
+                    scaled[v] *= (*s)[blockOf[v]];
                 tryAccept(scaled);
             }
             stepDone();

@@ -275,6 +275,31 @@ private slots:
         checkTiming(in, plan(in));
     }
 
+    void everyViaPointPinnedLeavesNothingToChoose()
+    {
+        // 120 via points (the windowed solve), each pinned where the ordinary spline arrives:
+        // the plan is that spline, whatever the policy.
+        PlanInput in;
+        in.viaPoints = testing_support::randomScript(120, 7);
+        in.policy.kind = PolicyKind::Equal;
+        in.policy.totalTime = minimumTotalTime(in.viaPoints, in.limits);
+        PlanResult equal;
+        for (int i = 0; i < 20 && equal.status != PlanStatus::Ok; ++i) {
+            in.policy.totalTime *= 1.3;
+            equal = plan(in);
+        }
+        QCOMPARE_STATUS(equal.status, PlanStatus::Ok);
+        in.timing.assign(in.viaPoints.size(), ViaPointTiming{});
+        for (std::size_t v = 1; v < in.viaPoints.size(); ++v)
+            in.timing[v].arrival = equal.arrivalTimes[v];
+        for (PolicyKind kind : {PolicyKind::Fixed, PolicyKind::Weighted}) {
+            in.policy.kind = kind;
+            const PlanResult r = plan(in);
+            checkTiming(in, r);
+            QVERIFY(std::abs(r.jerk - equal.jerk) <= 1e-6 * equal.jerk);
+        }
+    }
+
     void limitUseBelowAMarginOfTheLimits()
     {
         // The model plans against limits * p / 100; the planner keeps whatever it is given.
