@@ -415,13 +415,15 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
     // Windows that each keep their own share of time cannot always climb out of an
     // infeasible start. Then start where the motion needs time, and for problems the dense
     // solver still handles in seconds, solve the whole problem at once.
-    if (windowed && !m_probing && !(best && best->verification.ok)) {
+    // (A probe of a search tries the second start too, but not the dense solve: it would cost
+    // seconds on every infeasible probe.)
+    if (windowed && !(best && best->verification.ok)) {
         auto again = solveWindowed(kind, total, travelProportional(kind, x0));
         if (m_cancelled)
             return best;
         if (again && better(*again, best))
             best = std::move(again);
-        if (!(best && best->verification.ok) && x0.size() <= 400) {
+        if (!m_probing && !(best && best->verification.ok) && x0.size() <= 400) {
             auto full = solveFull(kind, total, x0);
             if (m_cancelled)
                 return best;
