@@ -5,6 +5,7 @@
 #include <QRegularExpression>
 
 #include <cmath>
+#include <limits>
 
 namespace bs {
 
@@ -78,45 +79,92 @@ std::optional<double> parseNumber(const QString &input)
     return value;
 }
 
-QString cellRangeProblem(double value, ViaPointSpace space, int column)
+namespace {
+
+QString rangeProblem(double value, const CellRange &range, const QString &unit)
 {
-    const CellRange range = cellRange(space, column);
     if (range.contains(value))
         return {};
-    const QString unit = cellUnit(space, column);
     return QCoreApplication::translate("bs::CellValue", "%1 %2 is outside the allowed range, %3.")
         .arg(bound(value), unit, rangeText(range, unit));
 }
 
-std::optional<double> parseCellValue(const QString &text, ViaPointSpace space, int column,
-                                     QString *error)
+//! parseNumber() within `range`, with the sentences of parseCellValue().
+std::optional<double> parseInRange(const QString &text, const CellRange &range, const QString &unit,
+                                   QString *error)
 {
     const auto value = parseNumber(text);
     if (!value) {
         if (error) {
-            const QString unit = cellUnit(space, column);
-            const QString range = rangeText(cellRange(space, column), unit);
+            const QString allowed = rangeText(range, unit);
             const QString point = QLocale().decimalPoint();
             *error =
                 point == QStringLiteral(".")
                     ? QCoreApplication::translate(
                           "bs::CellValue", "\u201c%1\u201d is not a number. Type a number %2, with "
                                            "\u201c.\u201d as the decimal separator.")
-                          .arg(text.trimmed().left(40), range)
+                          .arg(text.trimmed().left(40), allowed)
                     : QCoreApplication::translate(
                           "bs::CellValue",
                           "\u201c%1\u201d is not a number. Type a number %2, with "
                           "\u201c%3\u201d or \u201c.\u201d as the decimal separator.")
-                          .arg(text.trimmed().left(40), range, point);
+                          .arg(text.trimmed().left(40), allowed, point);
         }
         return std::nullopt;
     }
-    if (const QString problem = cellRangeProblem(*value, space, column); !problem.isEmpty()) {
+    if (const QString problem = rangeProblem(*value, range, unit); !problem.isEmpty()) {
         if (error)
             *error = problem;
         return std::nullopt;
     }
     return value;
+}
+
+QString secondsUnit()
+{
+    return QCoreApplication::translate("bs::ViaPointModel", "s");
+}
+
+} // namespace
+
+QString cellRangeProblem(double value, ViaPointSpace space, int column)
+{
+    return rangeProblem(value, cellRange(space, column), cellUnit(space, column));
+}
+
+std::optional<double> parseCellValue(const QString &text, ViaPointSpace space, int column,
+                                     QString *error)
+{
+    return parseInRange(text, cellRange(space, column), cellUnit(space, column), error);
+}
+
+CellRange timingRange(TimingField field)
+{
+    return {0.0, kMaxTimingS, field != TimingField::MaxInterval};
+}
+
+QString timingRangeProblem(double value, TimingField field)
+{
+    return rangeProblem(value, timingRange(field), secondsUnit());
+}
+
+QString timingRangeText(TimingField field)
+{
+    return rangeText(timingRange(field), secondsUnit());
+}
+
+std::optional<double> parseTimingValue(const QString &text, TimingField field, QString *error)
+{
+    return parseInRange(text, timingRange(field), secondsUnit(), error);
+}
+
+bool timingInRange(const planner::ViaPointTiming &timing)
+{
+    const bool maxOk = timing.maxInterval == std::numeric_limits<double>::infinity() ||
+                       timingRange(TimingField::MaxInterval).contains(timing.maxInterval);
+    return (!timing.pinned() || timingRange(TimingField::Arrival).contains(timing.arrival)) &&
+           timingRange(TimingField::Hold).contains(timing.hold) &&
+           timingRange(TimingField::MinInterval).contains(timing.minInterval) && maxOk;
 }
 
 } // namespace bs

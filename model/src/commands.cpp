@@ -32,6 +32,28 @@ bool EditCellCommand::mergeWith(const QUndoCommand *other)
     return true;
 }
 
+EditTimingCommand::EditTimingCommand(Document *document, std::vector<Change> changes,
+                                     const QString &text)
+    : QUndoCommand(text)
+    , m_document(document)
+    , m_changes(std::move(changes))
+    , m_wasEmpty(document->project().timing.empty())
+{}
+
+void EditTimingCommand::redo()
+{
+    for (const Change &c : m_changes)
+        m_document->applyTiming(c.row, c.after);
+}
+
+void EditTimingCommand::undo()
+{
+    for (auto it = m_changes.rbegin(); it != m_changes.rend(); ++it)
+        m_document->applyTiming(it->row, it->before);
+    if (m_wasEmpty)
+        m_document->applyNoTiming();
+}
+
 InsertRowsCommand::InsertRowsCommand(Document *document, int position, std::vector<Row> rows,
                                      const QString &text)
     : QUndoCommand(text)
@@ -42,7 +64,7 @@ InsertRowsCommand::InsertRowsCommand(Document *document, int position, std::vect
 
 void InsertRowsCommand::redo()
 {
-    m_document->applyInsert(m_position, m_rows);
+    m_document->applyInsert(m_position, m_rows, {});
     QUndoCommand::redo();
 }
 
@@ -52,8 +74,7 @@ void InsertRowsCommand::undo()
     m_document->applyRemove(m_position, static_cast<int>(m_rows.size()));
 }
 
-RemoveRowsCommand::RemoveRowsCommand(Document *document,
-                                     std::vector<std::pair<int, std::vector<Row>>> blocks,
+RemoveRowsCommand::RemoveRowsCommand(Document *document, std::vector<RowBlock> blocks,
                                      const QString &text)
     : QUndoCommand(text)
     , m_document(document)
@@ -64,15 +85,15 @@ void RemoveRowsCommand::redo()
 {
     // Last block first, so that the earlier positions stay valid.
     for (auto it = m_blocks.rbegin(); it != m_blocks.rend(); ++it)
-        m_document->applyRemove(it->first, static_cast<int>(it->second.size()));
+        m_document->applyRemove(it->first, static_cast<int>(it->rows.size()));
     QUndoCommand::redo();
 }
 
 void RemoveRowsCommand::undo()
 {
     QUndoCommand::undo();
-    for (const auto &[first, rows] : m_blocks)
-        m_document->applyInsert(first, rows);
+    for (const RowBlock &block : m_blocks)
+        m_document->applyInsert(block.first, block.rows, block.timing);
 }
 
 MoveRowsCommand::MoveRowsCommand(Document *document, int first, int count, int delta,
@@ -104,18 +125,23 @@ ReplaceViaPointsCommand::ReplaceViaPointsCommand(Document *document, ViaPointSpa
     , m_afterSpace(space)
     , m_before(document->project().viaPoints)
     , m_after(std::move(rows))
-{}
+    , m_beforeTiming(document->project().timing)
+    , m_afterTiming(m_beforeTiming)
+{
+    if (!m_afterTiming.empty())
+        m_afterTiming.resize(m_after.size());
+}
 
 void ReplaceViaPointsCommand::redo()
 {
-    m_document->applyViaPoints(m_afterSpace, m_after);
+    m_document->applyViaPoints(m_afterSpace, m_after, m_afterTiming);
     QUndoCommand::redo();
 }
 
 void ReplaceViaPointsCommand::undo()
 {
     QUndoCommand::undo();
-    m_document->applyViaPoints(m_beforeSpace, m_before);
+    m_document->applyViaPoints(m_beforeSpace, m_before, m_beforeTiming);
 }
 
 } // namespace bs

@@ -8,11 +8,13 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QLocale>
 #include <QRegularExpression>
 #include <QUndoStack>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace bs {
 
@@ -70,6 +72,10 @@ std::optional<SceneLink> renumberCues(const std::optional<SceneLink> &scene,
     SceneLink link = *scene;
     link.cues.clear();
     for (const SceneCue &cue : scene->cues) {
+        if (cue.time) {
+            link.cues.push_back(cue); // tied to a time, not to a via point
+            continue;
+        }
         const int old = cue.viaPoint - 1;
         const int now = old >= 0 && old < static_cast<int>(newIndex.size()) ? newIndex[old] : -1;
         if (now < 0)
@@ -278,6 +284,78 @@ bool Document::setCell(int row, int column, double value)
     return true;
 }
 
+planner::ViaPointTiming Document::timing(int row) const
+{
+    if (row < 0 || row >= static_cast<int>(m_project.timing.size()))
+        return {};
+    return m_project.timing[row];
+}
+
+bool Document::setTiming(int row, const planner::ViaPointTiming &timing)
+{
+    if (row < 0 || row >= static_cast<int>(m_project.viaPoints.size()) || !timingInRange(timing))
+        return false;
+    const planner::ViaPointTiming before = this->timing(row);
+    if (before == timing)
+        return true;
+    // Named for what changed; several at once (a paste of timing) is a change of the timing.
+    const int changedFields =
+        (before.pinned() != timing.pinned() ||
+         (timing.pinned() && before.arrival != timing.arrival)) +
+        (before.hold != timing.hold) +
+        (before.minInterval != timing.minInterval || before.maxInterval != timing.maxInterval);
+    QString text;
+    if (changedFields > 1)
+        text = QCoreApplication::translate("bs::Document", "Change the timing of via point %1")
+                   .arg(row + 1);
+    else if (timing.pinned() && (!before.pinned() || before.arrival != timing.arrival))
+        text = QCoreApplication::translate("bs::Document", "Pin via point %1 at %2 s")
+                   .arg(row + 1)
+                   .arg(QLocale().toString(timing.arrival, 'g', 10));
+    else if (before.pinned() && !timing.pinned())
+        text = QCoreApplication::translate("bs::Document", "Clear the pin of via point %1")
+                   .arg(row + 1);
+    else if (before.hold != timing.hold)
+        text = timing.held()
+                   ? QCoreApplication::translate("bs::Document", "Hold at via point %1 for %2 s")
+                         .arg(row + 1)
+                         .arg(QLocale().toString(timing.hold, 'g', 10))
+                   : QCoreApplication::translate("bs::Document", "Remove the hold at via point %1")
+                         .arg(row + 1);
+    else
+        text = QCoreApplication::translate("bs::Document",
+                                           "Change the interval bounds after via point %1")
+                   .arg(row + 1);
+    m_undoStack->push(new EditTimingCommand(this, {{row, before, timing}}, text));
+    return true;
+}
+
+bool Document::clearPins(const QList<int> &rows)
+{
+    QList<int> sorted = rows;
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    std::vector<EditTimingCommand::Change> changes;
+    for (int r : sorted) {
+        const planner::ViaPointTiming before = timing(r);
+        if (!before.pinned())
+            continue;
+        planner::ViaPointTiming after = before;
+        after.arrival = std::numeric_limits<double>::quiet_NaN();
+        changes.push_back({r, before, after});
+    }
+    if (changes.empty())
+        return false;
+    const QString text =
+        changes.size() == 1
+            ? QCoreApplication::translate("bs::Document", "Clear the pin of via point %1")
+                  .arg(changes.front().row + 1)
+            : QCoreApplication::translate("bs::Document", "Clear %n pins", nullptr,
+                                          static_cast<int>(changes.size()));
+    m_undoStack->push(new EditTimingCommand(this, std::move(changes), text));
+    return true;
+}
+
 void Document::insertRows(int position, const std::vector<Row> &rows, const QString &description)
 {
     if (rows.empty())
@@ -324,13 +402,15 @@ bool Document::removeRows(const QList<int> &rows)
     sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
     if (sorted.isEmpty() || size - sorted.size() < 2)
         return false;
-    std::vector<std::pair<int, std::vector<Row>>> blocks;
+    std::vector<RowBlock> blocks;
+    const bool timed = !m_project.timing.empty();
     for (int r : sorted) {
-        if (!blocks.empty() &&
-            blocks.back().first + static_cast<int>(blocks.back().second.size()) == r)
-            blocks.back().second.push_back(m_project.viaPoints[r]);
-        else
-            blocks.push_back({r, {m_project.viaPoints[r]}});
+        if (blocks.empty() ||
+            blocks.back().first + static_cast<int>(blocks.back().rows.size()) != r)
+            blocks.push_back({r, {}, {}});
+        blocks.back().rows.push_back(m_project.viaPoints[r]);
+        if (timed)
+            blocks.back().timing.push_back(m_project.timing[r]);
     }
     std::vector<int> newIndex(size);
     for (int i = 0, removed = 0; i < size; ++i) {
@@ -496,7 +576,8 @@ bool Document::setScene(const std::optional<SceneLink> &scene)
 {
     const int viaPoints = static_cast<int>(m_project.viaPoints.size());
     if (scene && std::any_of(scene->cues.begin(), scene->cues.end(), [&](const SceneCue &cue) {
-            return cue.viaPoint < 1 || cue.viaPoint > viaPoints;
+            return cue.time ? !(*cue.time >= 0.0 && *cue.time <= kMaxTimingS)
+                            : cue.viaPoint < 1 || cue.viaPoint > viaPoints;
         }))
         return false; // the file could not be opened again
     const QString text =
@@ -522,10 +603,38 @@ void Document::applyCell(int row, int column, double value)
     touch();
 }
 
-void Document::applyInsert(int position, const std::vector<Row> &rows)
+void Document::applyTiming(int row, const planner::ViaPointTiming &timing)
+{
+    if (m_project.timing.empty())
+        m_project.timing.resize(m_project.viaPoints.size());
+    m_project.timing[row] = timing;
+    emit timingChanged(row, row);
+    touch();
+}
+
+void Document::applyNoTiming()
+{
+    m_project.timing.clear();
+    if (!m_project.viaPoints.empty())
+        emit timingChanged(0, static_cast<int>(m_project.viaPoints.size()) - 1);
+    touch();
+}
+
+void Document::applyInsert(int position, const std::vector<Row> &rows,
+                           const std::vector<planner::ViaPointTiming> &timing)
 {
     const int count = static_cast<int>(rows.size());
     emit rowsAboutToBeInserted(position, position + count - 1);
+    // The timing moves with the rows: one per via point, or none at all.
+    if (m_project.timing.empty() && !planner::allFree(timing))
+        m_project.timing.resize(m_project.viaPoints.size());
+    if (!m_project.timing.empty()) {
+        const auto at = m_project.timing.begin() + position;
+        if (timing.empty())
+            m_project.timing.insert(at, rows.size(), planner::ViaPointTiming{});
+        else
+            m_project.timing.insert(at, timing.begin(), timing.end());
+    }
     m_project.viaPoints.insert(m_project.viaPoints.begin() + position, rows.begin(), rows.end());
     emit rowsInserted();
     touch();
@@ -536,30 +645,40 @@ void Document::applyRemove(int position, int count)
     emit rowsAboutToBeRemoved(position, position + count - 1);
     m_project.viaPoints.erase(m_project.viaPoints.begin() + position,
                               m_project.viaPoints.begin() + position + count);
+    if (!m_project.timing.empty())
+        m_project.timing.erase(m_project.timing.begin() + position,
+                               m_project.timing.begin() + position + count);
     emit rowsRemoved();
     touch();
 }
 
 void Document::applyMove(int first, int count, int delta)
 {
-    auto &rows = m_project.viaPoints;
-    if (delta < 0) {
-        emit rowsAboutToBeMoved(first, first + count - 1, first - 1);
-        std::rotate(rows.begin() + first - 1, rows.begin() + first, rows.begin() + first + count);
-    } else {
-        emit rowsAboutToBeMoved(first, first + count - 1, first + count + 1);
-        std::rotate(rows.begin() + first, rows.begin() + first + count,
-                    rows.begin() + first + count + 1);
-    }
+    // The timing moves with the rows.
+    auto move = [&](auto &rows) {
+        if (rows.empty())
+            return;
+        if (delta < 0)
+            std::rotate(rows.begin() + first - 1, rows.begin() + first,
+                        rows.begin() + first + count);
+        else
+            std::rotate(rows.begin() + first, rows.begin() + first + count,
+                        rows.begin() + first + count + 1);
+    };
+    emit rowsAboutToBeMoved(first, first + count - 1, delta < 0 ? first - 1 : first + count + 1);
+    move(m_project.viaPoints);
+    move(m_project.timing);
     emit rowsMoved();
     touch();
 }
 
-void Document::applyViaPoints(ViaPointSpace space, const std::vector<Row> &rows)
+void Document::applyViaPoints(ViaPointSpace space, const std::vector<Row> &rows,
+                              const std::vector<planner::ViaPointTiming> &timing)
 {
     emit aboutToBeReset();
     m_project.space = space;
     m_project.viaPoints = rows;
+    m_project.timing = timing;
     emit viaPointsReset();
     touch();
 }

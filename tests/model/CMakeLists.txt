@@ -12,3 +12,5 @@ add_dependencies(tst_pipeline balance-studio)
 # rounding (Chinese from the .qm).
 bs_add_test(tst_wording SOURCES tst_wording.cpp plan_example.h test_files.h LIBS bs::model)
 add_dependencies(tst_wording balance-studio)
+# The via points' timing in the document (issue 9): it follows every row edit, undo and redo.
+bs_add_test(tst_timing_document SOURCES tst_timing_document.cpp LIBS bs::model)

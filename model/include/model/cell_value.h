@@ -16,6 +16,7 @@ namespace bs {
 inline constexpr double kMaxCoordinateMm = 1e5; //!< translations, hinge points, radii, height [mm]
 inline constexpr double kMaxAngleDeg = 180.0;   //!< roll, pitch, yaw [deg]
 inline constexpr double kMaxLengthMm = 1e6;     //!< cylinder lengths and strokes [mm]
+inline constexpr double kMaxTimingS = 1e5;      //!< pinned arrivals, holds, interval bounds [s]
 
 //! The values column `column` (0-5) of a via point may hold.
 struct CellRange
@@ -42,5 +43,26 @@ std::optional<double> parseCellValue(const QString &text, ViaPointSpace space, i
 
 //! Empty when `value` fits column `column`, else the sentence parseCellValue() gives.
 QString cellRangeProblem(double value, ViaPointSpace space, int column);
+
+//! What a via point may say about time, one column of the table each (planner/timing.h).
+enum class TimingField
+{
+    Arrival,     //!< the pinned arrival [s]
+    Hold,        //!< the hold [s]
+    MinInterval, //!< the least interval to the next via point [s]
+    MaxInterval, //!< the largest interval to the next via point [s]
+};
+
+//! The values a timing field may hold [s]: 0 to kMaxTimingS, the largest interval above 0.
+CellRange timingRange(TimingField field);
+//! Empty when `value` fits `field`, else one sentence naming the allowed range.
+QString timingRangeProblem(double value, TimingField field);
+//! The allowed range in words ("from 0 to 100000 s"), for tooltips.
+QString timingRangeText(TimingField field);
+//! Reads a timing value: parseNumber() within timingRange(). On failure returns nullopt and sets
+//! `error` as parseCellValue() does. An empty text is for the caller (it clears the field).
+std::optional<double> parseTimingValue(const QString &text, TimingField field, QString *error);
+//! True when every value of `timing` is within timingRange() (NaN: no pin, infinity: no bound).
+bool timingInRange(const planner::ViaPointTiming &timing);
 
 } // namespace bs

@@ -38,7 +38,28 @@ private:
     double m_before, m_after;
 };
 
-//! Rows inserted at one position: add, insert, duplicate, paste.
+//! The timing of some via points (a pin typed, a hold, interval bounds, pins cleared). The
+//! via points keep their values; a document that had no timing at all gets none back on undo.
+class EditTimingCommand : public QUndoCommand
+{
+public:
+    struct Change
+    {
+        int row = 0;
+        planner::ViaPointTiming before, after;
+    };
+    EditTimingCommand(Document *document, std::vector<Change> changes, const QString &text);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document *m_document;
+    std::vector<Change> m_changes;
+    bool m_wasEmpty; //!< Project::timing was empty before (no via point said anything of time)
+};
+
+//! Rows inserted at one position: add, insert, duplicate, paste. They come with their timing
+//! (empty: free; the undo of a deletion brings the deleted timing back through RemoveRowsCommand).
 class InsertRowsCommand : public QUndoCommand
 {
 public:
@@ -52,19 +73,28 @@ private:
     std::vector<Row> m_rows;
 };
 
-//! Any set of rows deleted, kept as contiguous blocks so that undo puts each back in its place.
+//! A contiguous block of rows as a deletion keeps it: where it was, its values and its timing
+//! (empty when the document had none).
+struct RowBlock
+{
+    int first = 0;
+    std::vector<Row> rows;
+    std::vector<planner::ViaPointTiming> timing;
+};
+
+//! Any set of rows deleted, kept as contiguous blocks so that undo puts each back in its place,
+//! with its timing.
 class RemoveRowsCommand : public QUndoCommand
 {
 public:
-    //! `blocks`: (first row, rows) in ascending order, not overlapping.
-    RemoveRowsCommand(Document *document, std::vector<std::pair<int, std::vector<Row>>> blocks,
-                      const QString &text);
+    //! `blocks` in ascending order, not overlapping.
+    RemoveRowsCommand(Document *document, std::vector<RowBlock> blocks, const QString &text);
     void redo() override;
     void undo() override;
 
 private:
     Document *m_document;
-    std::vector<std::pair<int, std::vector<Row>>> m_blocks;
+    std::vector<RowBlock> m_blocks;
 };
 
 //! A block of rows moved up or down by one.
@@ -80,7 +110,8 @@ private:
     int m_first, m_count, m_delta;
 };
 
-//! All via points replaced (CSV import), possibly in the other space.
+//! All via points replaced (CSV import), possibly in the other space. The timing stays with the
+//! via point numbers, as the cues do: that of rows beyond the new ones goes.
 class ReplaceViaPointsCommand : public QUndoCommand
 {
 public:
@@ -93,6 +124,7 @@ private:
     Document *m_document;
     ViaPointSpace m_beforeSpace, m_afterSpace;
     std::vector<Row> m_before, m_after;
+    std::vector<planner::ViaPointTiming> m_beforeTiming, m_afterTiming;
 };
 
 //! One value of the document replaced as a whole: the time policy, the virtual knots, the

@@ -10,7 +10,12 @@
 //   which emit the fine-grained signals the item model needs and bump generation(), so redo,
 //   undo and the first "do" take the same path.
 // - An edit that renumbers via points moves the scene cues with them in the same undo step; a
-//   cue whose via point is deleted (or beyond an import's rows) is removed in that step.
+//   cue whose via point is deleted (or beyond an import's rows) is removed in that step. A cue
+//   tied to a time stays where it is.
+// - The timing (Project::timing: pins, holds, interval bounds) is part of the rows: every row
+//   command moves, removes and puts back the timing of its rows with them, so that it always
+//   stays one per via point (or empty: no via point says anything of time). New rows (added,
+//   inserted, duplicated, pasted) come free; an import keeps the timing by via point number.
 // - load(), reset() and newFromPreset() replace the whole document and clear the history.
 #pragma once
 
@@ -84,6 +89,14 @@ public:
     //! Sets one value (column 0-5) of one via point; returns false for a bad index or a value
     //! outside cellRange().
     bool setCell(int row, int column, double value);
+    //! The timing of via point `row` (0-based): its entry of Project::timing, free when empty.
+    planner::ViaPointTiming timing(int row) const;
+    //! Sets the timing of one via point as one undo step named for what changed ("Pin via
+    //! point 3 at 4 s", "Change the hold of via point 5", ...). Returns false for a bad row or a
+    //! value outside timingRange() (cell_value.h).
+    bool setTiming(int row, const planner::ViaPointTiming &timing);
+    //! Clears the pinned arrivals of `rows` as one undo step; false when none of them is pinned.
+    bool clearPins(const QList<int> &rows);
     //! Inserts rows before `position` (0..rowCount). `description` names the step in the history.
     void insertRows(int position, const std::vector<Row> &rows, const QString &description = {});
     //! Inserts a copy of each of `rows` after the last of them.
@@ -109,6 +122,8 @@ signals:
     //! After every change of the project, with generation() already bumped.
     void changed();
     void cellChanged(int row, int column);
+    //! The timing of rows first..last changed (not sent for row edits, which move it along).
+    void timingChanged(int first, int last);
     void rowsAboutToBeInserted(int first, int last);
     void rowsInserted();
     void rowsAboutToBeRemoved(int first, int last);
@@ -133,6 +148,7 @@ signals:
 
 private:
     friend class EditCellCommand;
+    friend class EditTimingCommand;
     friend class InsertRowsCommand;
     friend class RemoveRowsCommand;
     friend class MoveRowsCommand;
@@ -160,11 +176,17 @@ private:
 
     // The primitives the commands call; nothing else does.
     void applyCell(int row, int column, double value);
-    void applyInsert(int position, const std::vector<Row> &rows);
+    void applyTiming(int row, const planner::ViaPointTiming &timing);
+    //! Project::timing empty again (the undo of the first timing edit).
+    void applyNoTiming();
+    //! `timing`: one per row, or empty for free rows.
+    void applyInsert(int position, const std::vector<Row> &rows,
+                     const std::vector<planner::ViaPointTiming> &timing);
     void applyRemove(int position, int count);
     //! Moves rows [first, first + count) by delta (-1 or +1) positions.
     void applyMove(int first, int count, int delta);
-    void applyViaPoints(ViaPointSpace space, const std::vector<Row> &rows);
+    void applyViaPoints(ViaPointSpace space, const std::vector<Row> &rows,
+                        const std::vector<planner::ViaPointTiming> &timing);
     void applyTimePolicy(const planner::TimePolicy &policy);
     void applyVirtualKnots(const planner::VirtualKnots &knots);
     void applyPlatform(const PlatformSpec &platform);
