@@ -120,11 +120,6 @@ std::optional<double> parseInRange(const QString &text, const CellRange &range, 
     return value;
 }
 
-QString secondsUnit()
-{
-    return QCoreApplication::translate("bs::ViaPointModel", "s");
-}
-
 } // namespace
 
 QString cellRangeProblem(double value, ViaPointSpace space, int column)
@@ -138,6 +133,11 @@ std::optional<double> parseCellValue(const QString &text, ViaPointSpace space, i
     return parseInRange(text, cellRange(space, column), cellUnit(space, column), error);
 }
 
+QString timingUnit()
+{
+    return QCoreApplication::translate("bs::ViaPointModel", "s");
+}
+
 CellRange timingRange(TimingField field)
 {
     return {0.0, kMaxTimingS, field != TimingField::MaxInterval};
@@ -145,17 +145,17 @@ CellRange timingRange(TimingField field)
 
 QString timingRangeProblem(double value, TimingField field)
 {
-    return rangeProblem(value, timingRange(field), secondsUnit());
+    return rangeProblem(value, timingRange(field), timingUnit());
 }
 
 QString timingRangeText(TimingField field)
 {
-    return rangeText(timingRange(field), secondsUnit());
+    return rangeText(timingRange(field), timingUnit());
 }
 
 std::optional<double> parseTimingValue(const QString &text, TimingField field, QString *error)
 {
-    return parseInRange(text, timingRange(field), secondsUnit(), error);
+    return parseInRange(text, timingRange(field), timingUnit(), error);
 }
 
 bool timingInRange(const planner::ViaPointTiming &timing)

@@ -559,10 +559,16 @@ void Document::setVirtualKnots(planner::VirtualKnots knots)
 
 void Document::setPlatform(const PlatformSpec &platform, EditKey key)
 {
-    pushValueEdit(&Document::applyPlatform, m_project.platform, platform, key,
-                  key == EditKey::MinSpeed
-                      ? QCoreApplication::translate("bs::Document", "Change the minimum speed")
-                      : QCoreApplication::translate("bs::Document", "Change the platform"));
+    PlatformSpec sameMargin = platform;
+    sameMargin.limitUsePercent = m_project.platform.limitUsePercent;
+    const QString text =
+        key == EditKey::MinSpeed
+            ? QCoreApplication::translate("bs::Document", "Change the minimum speed")
+        : sameMargin == m_project.platform
+            ? QCoreApplication::translate("bs::Document", "Change the limit margin to %1 %")
+                  .arg(QLocale().toString(platform.limitUsePercent, 'g', 4))
+            : QCoreApplication::translate("bs::Document", "Change the platform");
+    pushValueEdit(&Document::applyPlatform, m_project.platform, platform, key, text);
 }
 
 void Document::setBoundary(const planner::Boundary &boundary)

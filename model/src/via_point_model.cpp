@@ -6,11 +6,19 @@
 #include <QColor>
 #include <QCoreApplication>
 #include <QFont>
+#include <QGuiApplication>
+#include <QIcon>
+#include <QImage>
 #include <QLocale>
+#include <QPainter>
+#include <QPixmap>
 #include <QtMath>
+
+#include "model/time_rounding.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace bs {
 
@@ -37,6 +45,41 @@ QString oneDecimal(double value)
     return QString::number(value, 'f', 1);
 }
 
+//! A time as the arrival column shows it: the file's time precision (time_rounding.h).
+QString formatTime(double t)
+{
+    return QString::number(t, 'f', kTimeDecimals);
+}
+
+//! The pin and hold marks: shapes, not colour only. Drawn here, so that no icon theme is needed.
+QIcon timingIcon(bool pin)
+{
+    // Only a GUI application has pixmaps (the model is also used headless).
+    if (!qobject_cast<QGuiApplication *>(QCoreApplication::instance()))
+        return {};
+    static const QIcon icons[2] = {[] { // hold: two bars, a pause sign
+                                       QImage image(16, 16, QImage::Format_ARGB32_Premultiplied);
+                                       image.fill(Qt::transparent);
+                                       QPainter p(&image);
+                                       p.fillRect(QRect(4, 3, 3, 10), QColor(30, 90, 170));
+                                       p.fillRect(QRect(9, 3, 3, 10), QColor(30, 90, 170));
+                                       return QIcon(QPixmap::fromImage(image));
+                                   }(),
+                                   [] { // pin: a round head on a needle
+                                       QImage image(16, 16, QImage::Format_ARGB32_Premultiplied);
+                                       image.fill(Qt::transparent);
+                                       QPainter p(&image);
+                                       p.setRenderHint(QPainter::Antialiasing);
+                                       p.setPen(QPen(QColor(80, 80, 80), 1.6));
+                                       p.drawLine(QPointF(8, 8), QPointF(3, 15));
+                                       p.setPen(QPen(QColor(120, 0, 0), 1));
+                                       p.setBrush(QColor(200, 30, 30));
+                                       p.drawEllipse(QPointF(9.5, 5.5), 4.2, 4.2);
+                                       return QIcon(QPixmap::fromImage(image));
+                                   }()};
+    return icons[pin ? 1 : 0];
+}
+
 } // namespace
 
 ViaPointModel::ViaPointModel(Document *document, QObject *parent)
@@ -53,8 +96,15 @@ ViaPointModel::ViaPointModel(Document *document, QObject *parent)
         if (before != m_reach[row].reachable || !m_reach[row].reachable)
             emit reachChanged();
     });
-    connect(document, &Document::rowsAboutToBeInserted, this,
-            [this](int first, int last) { beginInsertRows({}, first, last); });
+    connect(document, &Document::timingChanged, this, [this](int first, int last) {
+        emit dataChanged(index(first, kArrivalColumn), index(last, kMaxIntervalColumn));
+        emit headerDataChanged(Qt::Vertical, first, last);
+    });
+    // The plan's arrivals belong to the rows as they were: a row edit drops them.
+    connect(document, &Document::rowsAboutToBeInserted, this, [this](int first, int last) {
+        m_arrivals.clear();
+        beginInsertRows({}, first, last);
+    });
     connect(document, &Document::rowsInserted, this, [this] {
         const auto &rows = m_document->project().viaPoints;
         // The rows were inserted at the first position whose reach is missing.
@@ -68,6 +118,7 @@ ViaPointModel::ViaPointModel(Document *document, QObject *parent)
         emit reachChanged();
     });
     connect(document, &Document::rowsAboutToBeRemoved, this, [this](int first, int last) {
+        m_arrivals.clear();
         beginRemoveRows({}, first, last);
         m_reach.erase(m_reach.begin() + first, m_reach.begin() + last + 1);
     });
@@ -78,6 +129,7 @@ ViaPointModel::ViaPointModel(Document *document, QObject *parent)
     });
     connect(document, &Document::rowsAboutToBeMoved, this,
             [this](int first, int last, int destination) {
+                m_arrivals.clear();
                 beginMoveRows({}, first, last, {}, destination);
             });
     connect(document, &Document::rowsMoved, this, [this] {
@@ -85,7 +137,10 @@ ViaPointModel::ViaPointModel(Document *document, QObject *parent)
         endMoveRows();
         emit headerDataChanged(Qt::Vertical, 0, rowCount() - 1);
     });
-    connect(document, &Document::aboutToBeReset, this, [this] { beginResetModel(); });
+    connect(document, &Document::aboutToBeReset, this, [this] {
+        m_arrivals.clear();
+        beginResetModel();
+    });
     connect(document, &Document::viaPointsReset, this, [this] {
         recomputeAll();
         endResetModel();
@@ -132,7 +187,135 @@ int ViaPointModel::rowCount(const QModelIndex &parent) const
 
 int ViaPointModel::columnCount(const QModelIndex &parent) const
 {
-    return parent.isValid() ? 0 : kReachColumn + 1;
+    return parent.isValid() ? 0 : kColumnCount;
+}
+
+std::optional<TimingField> ViaPointModel::timingField(int column)
+{
+    switch (column) {
+    case kArrivalColumn:
+        return TimingField::Arrival;
+    case kHoldColumn:
+        return TimingField::Hold;
+    case kMinIntervalColumn:
+        return TimingField::MinInterval;
+    case kMaxIntervalColumn:
+        return TimingField::MaxInterval;
+    default:
+        return std::nullopt;
+    }
+}
+
+void ViaPointModel::setPlannedArrivals(std::vector<double> arrivals)
+{
+    if (arrivals.size() != m_reach.size())
+        arrivals.clear();
+    if (arrivals == m_arrivals)
+        return;
+    m_arrivals = std::move(arrivals);
+    if (rowCount() > 0)
+        emit dataChanged(index(0, kArrivalColumn), index(rowCount() - 1, kArrivalColumn));
+}
+
+QVariant ViaPointModel::timingData(int row, TimingField field, int role) const
+{
+    const planner::ViaPointTiming timing = m_document->timing(row);
+    const bool planned = row < static_cast<int>(m_arrivals.size());
+    const QString range = timingRangeText(field);
+    switch (field) {
+    case TimingField::Arrival:
+        switch (role) {
+        case Qt::DisplayRole:
+            return timing.pinned() ? formatTime(timing.arrival)
+                   : planned       ? formatTime(m_arrivals[row])
+                                   : QString();
+        case Qt::EditRole: // the pin alone: editing a free row starts from an empty entry
+            return timing.pinned() ? formatValue(timing.arrival) : QString();
+        case Qt::DecorationRole:
+            return timing.pinned() ? QVariant(timingIcon(true)) : QVariant();
+        case Qt::ForegroundRole: // the planner's choice, muted
+            return timing.pinned() ? QVariant() : QVariant(QBrush(QColor(118, 118, 118)));
+        case Qt::FontRole:
+            if (!timing.pinned()) {
+                QFont font;
+                font.setItalic(true);
+                return font;
+            }
+            return {};
+        case Qt::ToolTipRole:
+            if (timing.pinned())
+                return QCoreApplication::translate(
+                           "bs::ViaPointModel",
+                           "Pinned: the platform reaches via point %1 at %2 s. Clear the entry "
+                           "(or use Clear pin) to let the planner choose.")
+                    .arg(row + 1)
+                    .arg(formatValue(timing.arrival));
+            if (planned)
+                return QCoreApplication::translate(
+                           "bs::ViaPointModel",
+                           "Chosen by the planner: via point %1 is reached at %2 s. Type a time "
+                           "%3 to pin it.")
+                    .arg(row + 1)
+                    .arg(formatTime(m_arrivals[row]), range);
+            return QCoreApplication::translate("bs::ViaPointModel",
+                                               "Plan (F5) to see when via point %1 is reached. "
+                                               "Type a time %2 to pin it.")
+                .arg(row + 1)
+                .arg(range);
+        default:
+            return {};
+        }
+    case TimingField::Hold:
+        switch (role) {
+        case Qt::DisplayRole:
+        case Qt::EditRole:
+            return timing.held() ? formatValue(timing.hold) : QString();
+        case Qt::DecorationRole:
+            return timing.held() ? QVariant(timingIcon(false)) : QVariant();
+        case Qt::ToolTipRole:
+            return timing.held()
+                       ? QCoreApplication::translate("bs::ViaPointModel",
+                                                     "The platform stops at via point %1 and "
+                                                     "stays still for %2 s. Clear the entry to "
+                                                     "remove the hold.")
+                             .arg(row + 1)
+                             .arg(formatValue(timing.hold))
+                       : QCoreApplication::translate("bs::ViaPointModel",
+                                                     "Type how long the platform stays still at "
+                                                     "via point %1, %2.")
+                             .arg(row + 1)
+                             .arg(range);
+        default:
+            return {};
+        }
+    case TimingField::MinInterval:
+    case TimingField::MaxInterval: {
+        const bool min = field == TimingField::MinInterval;
+        const bool set = min ? timing.minInterval > 0.0
+                             : timing.maxInterval < std::numeric_limits<double>::infinity();
+        switch (role) {
+        case Qt::DisplayRole:
+        case Qt::EditRole:
+            return set ? formatValue(min ? timing.minInterval : timing.maxInterval) : QString();
+        case Qt::ToolTipRole:
+            return min ? QCoreApplication::translate("bs::ViaPointModel",
+                                                     "The least time from via point %1 to the "
+                                                     "next, not counting its hold, %2. Empty: no "
+                                                     "bound.")
+                             .arg(row + 1)
+                             .arg(range)
+                       : QCoreApplication::translate("bs::ViaPointModel",
+                                                     "The most time from via point %1 to the "
+                                                     "next, not counting its hold, %2. Empty: no "
+                                                     "bound.")
+                             .arg(row + 1)
+                             .arg(range);
+        default:
+            return {};
+        }
+    }
+    }
+    return {};
 }
 
 int ViaPointModel::unreachableCount() const
@@ -217,10 +400,19 @@ QVariant ViaPointModel::data(const QModelIndex &index, int role) const
         return QVariant::fromValue(QList<double>(reach.lengths.begin(), reach.lengths.end()));
     if (role == ReachableRole)
         return reach.reachable;
-    if (role == Qt::ToolTipRole)
-        return reachMessage(row);
+    if (role == PinnedRole)
+        return m_document->timing(row).pinned();
+    if (role == HeldRole)
+        return m_document->timing(row).held();
     if (role == Qt::BackgroundRole && !reach.reachable)
         return QBrush(QColor(255, 222, 222));
+    if (const auto field = timingField(column)) {
+        if (role == Qt::TextAlignmentRole)
+            return int(Qt::AlignRight | Qt::AlignVCenter);
+        return timingData(row, *field, role);
+    }
+    if (role == Qt::ToolTipRole)
+        return reachMessage(row);
 
     if (column == kReachColumn) {
         switch (role) {
@@ -266,8 +458,37 @@ QVariant ViaPointModel::data(const QModelIndex &index, int role) const
 
 bool ViaPointModel::setData(const QModelIndex &index, const QVariant &value, int role)
 {
-    if (role != Qt::EditRole || !index.isValid() || index.column() >= kReachColumn)
+    if (role != Qt::EditRole || !index.isValid() || index.column() == kReachColumn)
         return false;
+    if (const auto field = timingField(index.column())) {
+        // Text as typed (parseTimingValue, the one parser); an empty entry clears the field.
+        const QString text = value.typeId() == QMetaType::QString
+                                 ? value.toString().trimmed()
+                                 : QString::number(value.toDouble(), 'g', 17);
+        planner::ViaPointTiming timing = m_document->timing(index.row());
+        double v = 0.0;
+        if (!text.isEmpty()) {
+            const auto parsed = parseTimingValue(text, *field, nullptr);
+            if (!parsed)
+                return false;
+            v = *parsed;
+        }
+        switch (*field) {
+        case TimingField::Arrival:
+            timing.arrival = text.isEmpty() ? std::numeric_limits<double>::quiet_NaN() : v;
+            break;
+        case TimingField::Hold:
+            timing.hold = v;
+            break;
+        case TimingField::MinInterval:
+            timing.minInterval = v;
+            break;
+        case TimingField::MaxInterval:
+            timing.maxInterval = text.isEmpty() ? std::numeric_limits<double>::infinity() : v;
+            break;
+        }
+        return m_document->setTiming(index.row(), timing);
+    }
     // Text is read as the cell editor and paste read it (parseNumber), never guessed at.
     std::optional<double> v;
     if (value.typeId() == QMetaType::QString) {
@@ -286,12 +507,51 @@ QVariant ViaPointModel::headerData(int section, Qt::Orientation orientation, int
     const ViaPointSpace space = m_document->project().space;
     if (orientation == Qt::Horizontal) {
         if (role == Qt::DisplayRole) {
+            switch (section) {
+            case kArrivalColumn:
+                return QCoreApplication::translate("bs::ViaPointModel", "Arrival [s]");
+            case kHoldColumn:
+                return QCoreApplication::translate("bs::ViaPointModel", "Hold [s]");
+            case kMinIntervalColumn:
+                return QCoreApplication::translate("bs::ViaPointModel", "Min interval [s]");
+            case kMaxIntervalColumn:
+                return QCoreApplication::translate("bs::ViaPointModel", "Max interval [s]");
+            default:
+                break;
+            }
             if (section == kReachColumn)
                 return QCoreApplication::translate("bs::ViaPointModel", "Reach");
             return QCoreApplication::translate("bs::ViaPointModel", "%1 [%2]")
                 .arg(columnName(space, section), cellUnit(space, section));
         }
         if (role == Qt::ToolTipRole) {
+            if (const auto field = timingField(section)) {
+                const QString range = timingRangeText(*field);
+                switch (*field) {
+                case TimingField::Arrival:
+                    return QCoreApplication::translate(
+                               "bs::ViaPointModel",
+                               "When the platform reaches the via point, seconds after the start: "
+                               "the planner's choice (grey) or a pin you type, %1 (pin icon)")
+                        .arg(range);
+                case TimingField::Hold:
+                    return QCoreApplication::translate(
+                               "bs::ViaPointModel",
+                               "How long the platform stays still at the via point, %1 (hold "
+                               "icon)")
+                        .arg(range);
+                case TimingField::MinInterval:
+                    return QCoreApplication::translate(
+                               "bs::ViaPointModel",
+                               "The least time to the next via point, %1; empty for no bound")
+                        .arg(range);
+                case TimingField::MaxInterval:
+                    return QCoreApplication::translate(
+                               "bs::ViaPointModel",
+                               "The most time to the next via point, %1; empty for no bound")
+                        .arg(range);
+                }
+            }
             if (section == kReachColumn)
                 return QCoreApplication::translate(
                     "bs::ViaPointModel",
@@ -322,7 +582,7 @@ Qt::ItemFlags ViaPointModel::flags(const QModelIndex &index) const
     if (!index.isValid())
         return Qt::NoItemFlags;
     Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
-    if (index.column() < kReachColumn)
+    if (index.column() != kReachColumn)
         f |= Qt::ItemIsEditable;
     return f;
 }

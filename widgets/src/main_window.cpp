@@ -119,6 +119,18 @@ MainWindow::MainWindow(QWidget *parent)
     });
     connect(m_editor, &ViaPointEditor::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 8000); });
+    // Table and charts are linked: selected rows show their time span on every chart, a click on
+    // a chart selects the via point (or interval) under it and scrolls the table there.
+    connect(m_editor, &ViaPointEditor::selectedRowsChanged, m_charts,
+            &PlanCharts::setSelectedViaPoints);
+    connect(m_charts, &PlanCharts::viaPointsPicked, this, [this](int first, int last) {
+        m_editor->selectRows(first, last);
+        m_editor->view()->setFocus(Qt::MouseFocusReason);
+    });
+    connect(m_document, &Document::sceneChanged, this, [this] {
+        const auto &scene = m_document->project().scene;
+        m_charts->setCues(scene ? scene->cues : std::vector<SceneCue>{});
+    });
 
     readSettings();
     newFromPreset(presetNames().value(0, QStringLiteral("g-balance")));
@@ -837,7 +849,8 @@ bool MainWindow::findShortestTime()
     // Below T_min (eq. (23)) nothing is feasible: the search starts there, or, as plan() does,
     // at the total time of the current plan when that is infeasible (the same search, the same
     // answer as the plan's own offer).
-    input->policy.totalTime = *m_policy->tMin();
+    // Holds add to the moving time: T = intervals + holds (planner/timing.h).
+    input->policy.totalTime = *m_policy->tMin() + planner::totalHold(m_document->project().timing);
     if (m_shown && m_shown->generation == m_document->generation() &&
         m_shown->result->status == planner::PlanStatus::Infeasible)
         input->policy.totalTime = std::max(input->policy.totalTime, m_shown->result->totalTime);
@@ -865,13 +878,18 @@ void MainWindow::markOutOfDate(const QString &reason)
 
 void MainWindow::onDocumentChanged()
 {
-    // The limit lines always show the document's limits, plan or no plan.
+    // The limit lines always show the document's limits, plan or no plan; the summary measures
+    // against them and their margin.
     m_charts->setLimits(m_document->project().platform.limits);
+    m_summary->setLimitMargin(m_document->project().platform.limits,
+                              m_document->project().platform.limitUsePercent);
     const bool stale = m_shown && m_shown->generation != m_document->generation();
     m_summary->setOutOfDate(!m_shown || stale);
-    if (stale)
+    if (stale) {
         markOutOfDate(tr("Out of date: the document changed after this plan was made. Plan "
                          "again (F5) to update it."));
+        m_model->setPlannedArrivals({}); // the arrival column shows no stale times as current
+    }
     updateExportAction();
     updatePlatformSummary();
     if (m_autoReplanAction->isChecked() && m_policy->canPlan())
@@ -952,6 +970,9 @@ void MainWindow::onFinished(const PlanOutcome &outcome)
             m_charts->setPlan(m_shown->result, m_shown->input);
             m_charts->setLimits(m_document->project().platform.limits);
             m_summary->showResult(*m_shown->result, *m_shown->input);
+            m_model->setPlannedArrivals(m_shown->generation == m_document->generation()
+                                            ? m_shown->result->arrivalTimes
+                                            : std::vector<double>{});
             if (m_shown->generation != m_document->generation())
                 markOutOfDate(tr("Out of date: planning was cancelled, and the document changed "
                                  "after this plan was made."));
@@ -974,6 +995,7 @@ void MainWindow::onFinished(const PlanOutcome &outcome)
         m_charts->setPlan(outcome.result, outcome.input);
         m_charts->setLimits(m_document->project().platform.limits);
         m_summary->showResult(r, *outcome.input);
+        m_model->setPlannedArrivals(r.arrivalTimes);
     }
     updateExportAction();
     m_fixAction->setEnabled(false);

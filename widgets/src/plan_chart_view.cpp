@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace bs::widgets {
 
@@ -72,6 +73,31 @@ void PlanChartView::setCursorTime(std::optional<double> t)
         return;
     m_cursor = t;
     viewport()->update();
+}
+
+void PlanChartView::setTimingMarks(std::vector<Span> holds, std::vector<double> pins,
+                                   std::vector<Cue> cues, bool muted)
+{
+    m_holds = std::move(holds);
+    m_pins = std::move(pins);
+    m_cues = std::move(cues);
+    m_timingMuted = muted;
+    viewport()->update();
+}
+
+void PlanChartView::setSelection(std::optional<Span> span)
+{
+    if (m_selection == span)
+        return;
+    m_selection = span;
+    viewport()->update();
+}
+
+int PlanChartView::viewportX(double t) const
+{
+    const QRectF area = chart()->mapRectToScene(chart()->plotArea());
+    const double offset = area.left() - chart()->plotArea().left();
+    return mapFromScene(QPointF(xAt(t) + offset, area.center().y())).x();
 }
 
 void PlanChartView::setTimeLimits(double from, double to)
@@ -177,6 +203,8 @@ void PlanChartView::mousePressEvent(QMouseEvent *event)
         event->accept();
         return;
     }
+    if (event->button() == Qt::LeftButton)
+        m_pressAt = event->position();
     QChartView::mousePressEvent(event);
 }
 
@@ -203,6 +231,23 @@ void PlanChartView::mouseReleaseEvent(QMouseEvent *event)
     if (m_panFrom) {
         m_panFrom.reset();
         unsetCursor();
+        event->accept();
+        return;
+    }
+    const std::optional<QPointF> pressAt = std::exchange(m_pressAt, std::nullopt);
+    if (pressAt && event->button() == Qt::LeftButton &&
+        (event->position() - *pressAt).manhattanLength() < 4.0) {
+        // A click, not a drag: the rubber band ends where it began (no zoom), and the time under
+        // the cursor is picked.
+        QMouseEvent still(event->type(), *pressAt, event->globalPosition(), event->button(),
+                          event->buttons(), event->modifiers());
+        QChartView::mouseReleaseEvent(&still);
+        const QPointF scene = mapToScene(pressAt->toPoint());
+        const QPointF inChart = chart()->mapFromScene(scene);
+        if (chart()->plotArea().contains(inChart)) {
+            emit clicked(timeAt(inChart.x()), (visibleTo() - visibleFrom()) /
+                                                  std::max(chart()->plotArea().width(), 1.0));
+        }
         event->accept();
         return;
     }
@@ -259,6 +304,29 @@ void PlanChartView::drawForeground(QPainter *painter, const QRectF &rect)
     painter->setClipRect(area);
     painter->setRenderHint(QPainter::Antialiasing, false);
 
+    // The time span of the selected via points, under everything else.
+    if (m_selection) {
+        const double x0 = xAt(m_selection->from) + offset, x1 = xAt(m_selection->to) + offset;
+        QColor band = palette().color(QPalette::Highlight);
+        band.setAlpha(70);
+        painter->fillRect(QRectF(QPointF(std::min(x0, x1 - 3), area.top()),
+                                 QPointF(std::max(x1, x0 + 3), area.bottom())),
+                          band);
+    }
+    // Holds: shaded and hatched still stretches (a pattern, not a colour alone).
+    const QColor holdColour = m_timingMuted ? QColor(150, 150, 150) : QColor(30, 90, 170);
+    for (const Span &h : m_holds) {
+        const QRectF r(
+            QPointF(xAt(h.from) + offset, area.top()),
+            QPointF(std::max(xAt(h.to) + offset, xAt(h.from) + offset + 2), area.bottom()));
+        QColor fill = holdColour;
+        fill.setAlpha(35);
+        painter->fillRect(r, fill);
+        QColor hatch = holdColour;
+        hatch.setAlpha(90);
+        painter->fillRect(r, QBrush(hatch, Qt::BDiagPattern));
+    }
+
     for (const Highlight &h : m_highlights) {
         const double x0 = xAt(h.from) + offset, x1 = xAt(h.to) + offset;
         painter->fillRect(
@@ -281,6 +349,45 @@ void PlanChartView::drawForeground(QPainter *painter, const QRectF &rect)
     };
     drawMarkers(m_viaPoints, QPen(chart_style::kViaPointColour, 1, Qt::SolidLine));
     drawMarkers(m_virtualKnots, QPen(chart_style::kVirtualKnotColour, 1, Qt::DashLine));
+
+    // Cues: a dash-dot line where each fires, its name beside it at the top (skipped where it
+    // would run into the last one written).
+    if (!m_cues.empty()) {
+        const QColor cueColour = m_timingMuted ? QColor(150, 150, 150) : QColor(120, 40, 140);
+        QFont small = font();
+        small.setPointSizeF(small.pointSizeF() * 0.8);
+        painter->setFont(small);
+        const QFontMetricsF fm(small);
+        double lastLabelEnd = -1e9;
+        for (const Cue &cue : m_cues) {
+            const double x = xAt(cue.time) + offset;
+            if (x < area.left() - 1 || x > area.right() + 1)
+                continue;
+            painter->setPen(QPen(cueColour, 1, Qt::DashDotLine));
+            painter->drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+            if (x + 3 > lastLabelEnd) {
+                painter->setPen(cueColour);
+                painter->drawText(QPointF(x + 3, area.top() + fm.ascent() + 1), cue.name);
+                lastLabelEnd = x + 3 + fm.horizontalAdvance(cue.name) + 6;
+            }
+        }
+    }
+    // Pins: a pin head on the time axis, its needle up into the plot.
+    {
+        const QColor pinColour = m_timingMuted ? QColor(150, 150, 150) : QColor(190, 20, 20);
+        painter->setRenderHint(QPainter::Antialiasing, true);
+        for (double t : m_pins) {
+            const double x = xAt(t) + offset;
+            if (x < area.left() - 1 || x > area.right() + 1)
+                continue;
+            painter->setPen(QPen(pinColour, 1.5));
+            painter->drawLine(QPointF(x, area.bottom() - 12), QPointF(x, area.bottom()));
+            painter->setBrush(pinColour);
+            painter->drawEllipse(QPointF(x, area.bottom() - 13), 3.5, 3.5);
+        }
+        painter->setBrush(Qt::NoBrush);
+        painter->setRenderHint(QPainter::Antialiasing, false);
+    }
 
     if (m_cursor) {
         const double x = xAt(*m_cursor) + offset;

@@ -1,9 +1,11 @@
 // One of the four stacked charts: a QChartView with wheel zoom and panning in time, a hover
-// position, and the overlays Qt Charts has no series for (via-point markers, the violating
-// stretches, the hover line) painted in drawForeground so that 1000 via points cost nothing.
+// position, a click that names a time, and the overlays Qt Charts has no series for (via-point
+// markers, the violating stretches, the hover line, the holds, pins and cues, the time span of the
+// selected rows) painted in drawForeground so that 1000 via points cost nothing.
 #pragma once
 
 #include <QChartView>
+#include <QString>
 
 #include <optional>
 #include <vector>
@@ -25,6 +27,18 @@ public:
         bool strong = false;         //!< the quantity of this chart is the one violated
     };
 
+    struct Span
+    {
+        double from = 0.0, to = 0.0; //!< [s]
+        bool operator==(const Span &) const = default;
+    };
+    //! A cue: a scene event at the time it fires.
+    struct Cue
+    {
+        double time = 0.0; //!< [s]
+        QString name;
+    };
+
     explicit PlanChartView(QChart *chart, QWidget *parent = nullptr);
 
     void setVerticalMargins(int top, int bottom);
@@ -32,6 +46,19 @@ public:
     void setMarkers(std::vector<double> viaPoints, std::vector<double> virtualKnots);
     void setHighlights(std::vector<Highlight> highlights);
     void setCursorTime(std::optional<double> t);
+    //! Holds (shaded still stretches), pinned arrivals (marks on the time axis) and cues
+    //! (labelled lines); `muted` greys them, as the curves of a plan that is out of date.
+    void setTimingMarks(std::vector<Span> holds, std::vector<double> pins, std::vector<Cue> cues,
+                        bool muted);
+    //! The time span of the selected via points, shown as a band (none: nullopt).
+    void setSelection(std::optional<Span> span);
+    const std::vector<Span> &holds() const { return m_holds; }
+    const std::vector<double> &pins() const { return m_pins; }
+    const std::vector<Cue> &cues() const { return m_cues; }
+    bool timingMuted() const { return m_timingMuted; }
+    std::optional<Span> selection() const { return m_selection; }
+    //! The x (viewport pixels) of a time, for tests and the clicks they make.
+    int viewportX(double t) const;
     //! The time range that can be shown (zoom and pan stay inside it) [s].
     void setTimeLimits(double from, double to);
     //! Sets the visible time range, clamped to the limits.
@@ -45,6 +72,8 @@ signals:
     //! The user zoomed or panned to [from, to].
     void timeRangeRequested(double from, double to);
     void resetRequested();
+    //! A click (not a drag) at time `t` [s]; `secondsPerPixel` for a tolerance around it.
+    void clicked(double t, double secondsPerPixel);
 
 protected:
     void resizeEvent(QResizeEvent *event) override;
@@ -71,6 +100,12 @@ private:
     std::optional<double> m_cursor;
     double m_limitFrom = 0.0, m_limitTo = 1.0;
     std::optional<QPoint> m_panFrom;
+    std::optional<QPointF> m_pressAt; //!< a left press that may turn out to be a click
+    std::vector<Span> m_holds;
+    std::vector<double> m_pins;
+    std::vector<Cue> m_cues;
+    bool m_timingMuted = false;
+    std::optional<Span> m_selection;
 };
 
 } // namespace bs::widgets

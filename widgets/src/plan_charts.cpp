@@ -177,6 +177,7 @@ void PlanCharts::buildCharts()
         connect(parts->view, &PlanChartView::resetRequested, this, &PlanCharts::resetZoom);
         connect(parts->view, &PlanChartView::hovered, this, [this, k](double t) { onHover(k, t); });
         connect(parts->view, &PlanChartView::left, this, &PlanCharts::onLeave);
+        connect(parts->view, &PlanChartView::clicked, this, &PlanCharts::onClicked);
         m_charts.push_back(std::move(parts));
     }
     m_readout = new QLabel(this);
@@ -190,6 +191,11 @@ void PlanCharts::buildCharts()
 QChart *PlanCharts::chart(Kind kind) const
 {
     return m_charts[kind]->chart;
+}
+
+PlanChartView *PlanCharts::chartView(Kind kind) const
+{
+    return m_charts[kind]->view;
 }
 
 QList<QLineSeries *> PlanCharts::cylinderSeries(Kind kind) const
@@ -229,6 +235,8 @@ void PlanCharts::clear()
         parts->limits.clear();
         parts->view->setMarkers({}, {});
         parts->view->setHighlights({});
+        parts->view->setTimingMarks({}, {}, {}, false);
+        parts->view->setSelection(std::nullopt);
         parts->view->setTimeLimits(0, 1);
     }
     applyRange(0, 1);
@@ -313,6 +321,7 @@ void PlanCharts::setOutOfDate(const QString &reason)
             parts->cylinders[j]->setPen(QPen(colour, 1.6));
         }
     }
+    updateTimingMarks(); // greyed with the curves: not shown as the document's timing
 }
 
 QString PlanCharts::outOfDateReason() const
@@ -325,6 +334,91 @@ void PlanCharts::setLimits(const planner::Limits &limits)
     m_limits = limits;
     updateLimits();
     resample();
+}
+
+void PlanCharts::setCues(std::vector<SceneCue> cues)
+{
+    m_cues = std::move(cues);
+    updateTimingMarks();
+}
+
+void PlanCharts::setSelectedViaPoints(const QList<int> &rows)
+{
+    m_selectedRows = rows;
+    updateTimingMarks();
+}
+
+void PlanCharts::updateTimingMarks()
+{
+    std::vector<PlanChartView::Span> holds;
+    std::vector<double> pins;
+    std::vector<PlanChartView::Cue> cues;
+    std::optional<PlanChartView::Span> selection;
+    if (m_spline) {
+        const std::vector<double> arrivals = m_spline->arrivalTimes();
+        const std::vector<planner::Hold> stills = m_spline->holds();
+        for (const planner::Hold &h : stills)
+            holds.push_back({h.start, h.end});
+        // The pins the plan on display was made with (not the document's, which may be newer).
+        if (m_result && m_input)
+            for (const planner::ViaPointTiming &t : m_input->timing)
+                if (t.pinned())
+                    pins.push_back(t.arrival);
+        for (const SceneCue &cue : m_cues) {
+            if (cue.time)
+                cues.push_back({*cue.time, cue.name});
+            else if (cue.viaPoint >= 1 && cue.viaPoint <= static_cast<int>(arrivals.size()))
+                cues.push_back({arrivals[cue.viaPoint - 1], cue.name});
+        }
+        std::sort(cues.begin(), cues.end(),
+                  [](const auto &a, const auto &b) { return a.time < b.time; });
+        const int n = static_cast<int>(arrivals.size());
+        if (!m_selectedRows.isEmpty() && m_selectedRows.constFirst() >= 0 &&
+            m_selectedRows.constLast() < n) {
+            const int last = m_selectedRows.constLast();
+            double to = arrivals[last];
+            for (const planner::Hold &h : stills)
+                if (h.viaPoint == last)
+                    to = h.end;
+            selection = PlanChartView::Span{arrivals[m_selectedRows.constFirst()], to};
+        }
+    }
+    const bool muted = !m_outOfDate->text().isEmpty();
+    for (auto &parts : m_charts) {
+        parts->view->setTimingMarks(holds, pins, cues, muted);
+        parts->view->setSelection(selection);
+    }
+}
+
+void PlanCharts::onClicked(double t, double secondsPerPixel)
+{
+    if (!m_spline)
+        return;
+    const std::vector<double> arrivals = m_spline->arrivalTimes();
+    if (arrivals.empty())
+        return;
+    const int n = static_cast<int>(arrivals.size());
+    // The via point under the cursor: its marker within a few pixels, or its hold.
+    const double tolerance = 5.0 * secondsPerPixel;
+    int nearest = 0;
+    for (int i = 1; i < n; ++i)
+        if (std::abs(arrivals[i] - t) < std::abs(arrivals[nearest] - t))
+            nearest = i;
+    if (std::abs(arrivals[nearest] - t) <= tolerance) {
+        emit viaPointsPicked(nearest, nearest);
+        return;
+    }
+    for (const planner::Hold &h : m_spline->holds()) {
+        if (t >= h.start && t <= h.end) {
+            emit viaPointsPicked(h.viaPoint, h.viaPoint);
+            return;
+        }
+    }
+    // Else the interval under it: the via points before and after.
+    const int before = static_cast<int>(std::upper_bound(arrivals.begin(), arrivals.end(), t) -
+                                        arrivals.begin() - 1);
+    const int first = std::clamp(before, 0, n - 1);
+    emit viaPointsPicked(first, std::min(first + 1, n - 1));
 }
 
 void PlanCharts::updateMarkers()
@@ -361,6 +455,7 @@ void PlanCharts::updateMarkers()
         m_charts[k]->view->setMarkers(real, virtuals);
         m_charts[k]->view->setHighlights(highlights[k]);
     }
+    updateTimingMarks();
 }
 
 void PlanCharts::updateLimits()

@@ -104,6 +104,14 @@ PlatformDialog::PlatformDialog(const PlatformSpec &platform, QWidget *parent)
     uniformForm->addRow(tr("&Velocity limit:"), m_velocity);
     uniformForm->addRow(tr("&Acceleration limit:"), m_acceleration);
     uniformForm->addRow(tr("&Minimum speed:"), m_minSpeed);
+    // Headroom for the controller: plans use at most this share of every |v| and |a| limit.
+    m_limitUse = spinBox(1, 100, 1, tr(" %"));
+    m_limitUse->setObjectName(QStringLiteral("limitUsePercent"));
+    m_limitUse->setToolTip(tr("Plans use at most this share of every velocity and acceleration "
+                              "limit, 1 to 100 %, to keep headroom for the controller"));
+    auto *limitUseForm = new QFormLayout;
+    limitUseForm->addRow(tr("&Limit margin:"), m_limitUse);
+    limitsLayout->addLayout(limitUseForm);
     auto *uniformBox = new QWidget;
     uniformBox->setLayout(uniformForm);
     limitsLayout->addWidget(uniformBox);
@@ -154,6 +162,7 @@ PlatformDialog::PlatformDialog(const PlatformSpec &platform, QWidget *parent)
     connect(m_joints, &QTableWidget::itemChanged, this, &PlatformDialog::validate);
     connect(m_home, &QDoubleSpinBox::valueChanged, this, &PlatformDialog::validate);
 
+    m_limitUse->setValue(platform.limitUsePercent);
     load(platform);
     resize(760, 640);
 }
@@ -201,6 +210,7 @@ PlatformSpec PlatformDialog::platform() const
         }
     }
     spec.geometry.homeHeight = m_home->value();
+    spec.limitUsePercent = m_limitUse->value();
     spec.limits.strokeMin = m_strokeMin->value();
     spec.limits.strokeMax = m_strokeMax->value();
     for (int j = 0; j < planner::kCylinders; ++j) {

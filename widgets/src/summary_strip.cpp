@@ -209,10 +209,28 @@ void SummaryStrip::showResult(const planner::PlanResult &r, const planner::PlanI
     } else {
         m_ratio->setText(QStringLiteral("\u2013"));
     }
-    const Share velocity = largestShare(r.maxVelocity, input.limits.velocity);
-    const Share acceleration = largestShare(r.maxAcceleration, input.limits.acceleration);
-    m_velocity->setText(shareText(velocity));
-    m_acceleration->setText(shareText(acceleration));
+    // Against the true limits; with a margin, also against the limits it leaves, which the
+    // near-limit verdict then watches.
+    const planner::Limits &limits = m_trueLimits ? *m_trueLimits : input.limits;
+    const double margin = m_limitUsePercent / 100.0;
+    const Share trueVelocity = largestShare(r.maxVelocity, limits.velocity);
+    const Share trueAcceleration = largestShare(r.maxAcceleration, limits.acceleration);
+    const Share velocity = {trueVelocity.share / margin, trueVelocity.cylinder};
+    const Share acceleration = {trueAcceleration.share / margin, trueAcceleration.cylinder};
+    if (m_limitUsePercent < 100.0) {
+        const QString percent = QString::number(m_limitUsePercent, 'g', 4);
+        m_velocity->setText(tr("%1, %2 % of the %3 % margin")
+                                .arg(shareText(trueVelocity))
+                                .arg(std::lround(velocity.share * 100.0))
+                                .arg(percent));
+        m_acceleration->setText(tr("%1, %2 % of the %3 % margin")
+                                    .arg(shareText(trueAcceleration))
+                                    .arg(std::lround(acceleration.share * 100.0))
+                                    .arg(percent));
+    } else {
+        m_velocity->setText(shareText(trueVelocity));
+        m_acceleration->setText(shareText(trueAcceleration));
+    }
     if (r.status != planner::PlanStatus::Ok) {
         m_verdict->setText(tr("\u2716 Infeasible"));
         m_verdict->setStyleSheet(colourStyle(chart_style::kInfeasibleColour));
@@ -252,6 +270,12 @@ void SummaryStrip::showResult(const planner::PlanResult &r, const planner::PlanI
         m_velocity->setStyleSheet(colourStyle(kNearLimitColour));
     if (nearAcceleration)
         m_acceleration->setStyleSheet(colourStyle(kNearLimitColour));
+}
+
+void SummaryStrip::setLimitMargin(const planner::Limits &trueLimits, double percent)
+{
+    m_trueLimits = trueLimits;
+    m_limitUsePercent = std::clamp(percent, 1.0, 100.0);
 }
 
 QString SummaryStrip::stageName(planner::PlanStage stage)

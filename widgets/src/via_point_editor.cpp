@@ -31,11 +31,14 @@ namespace {
 class CellEditor : public QLineEdit
 {
 public:
-    CellEditor(ViaPointSpace space, int column, QWidget *parent)
+    //! `read`: the number typed, or nullopt with `problem` saying why it cannot be taken.
+    using Reader = std::function<std::optional<double>(const QString &, QString *)>;
+
+    CellEditor(const QString &unit, Reader read, bool emptyClears, QWidget *parent)
         : QLineEdit(parent)
-        , m_space(space)
-        , m_column(column)
-        , m_unit(new QLabel(cellUnit(space, column), this))
+        , m_read(std::move(read))
+        , m_emptyClears(emptyClears)
+        , m_unit(new QLabel(unit, this))
     {
         setObjectName(QStringLiteral("cellEditor"));
         m_unit->setObjectName(QStringLiteral("cellUnit"));
@@ -46,11 +49,15 @@ public:
         setFrame(false);
     }
 
-    //! The value typed, or nullopt with `problem` saying why it cannot be taken.
-    std::optional<double> value(QString *problem) const
+    //! Whether the text can be taken; `problem` says why not.
+    bool acceptable(QString *problem) const
     {
-        return parseCellValue(text(), m_space, m_column, problem);
+        if (m_emptyClears && text().trimmed().isEmpty())
+            return true; // clears a timing field
+        return m_read(text(), problem).has_value();
     }
+    std::optional<double> value(QString *problem) const { return m_read(text(), problem); }
+    bool emptyClears() const { return m_emptyClears; }
 
     //! Wide enough for any value the column takes, with three decimals, and the unit.
     QSize sizeHint() const override
@@ -71,14 +78,16 @@ protected:
 
 private:
     static constexpr int kGap = 4; //!< px between the number, the unit and the edge
-    ViaPointSpace m_space;
-    int m_column;
+    Reader m_read;
+    bool m_emptyClears;
     QLabel *m_unit;
 };
 
 //! Edits a value as text read by parseCellValue() (model/cell_value.h), the parser paste uses
-//! too: "." or the locale's decimal separator, within the file format's bounds. Anything else is
-//! refused with a tooltip naming the allowed range; the text is never rewritten.
+//! too: "." or the locale's decimal separator, within the file format's bounds; a timing value
+//! by parseTimingValue(), the same parser, where an empty entry clears the field (a pin, a hold,
+//! a bound). Anything else is refused with a tooltip naming the allowed range; the text is never
+//! rewritten.
 class ValueDelegate : public QStyledItemDelegate
 {
 public:
@@ -91,7 +100,24 @@ public:
     QWidget *createEditor(QWidget *parent, const QStyleOptionViewItem &,
                           const QModelIndex &index) const override
     {
-        auto *editor = new CellEditor(m_document->project().space, index.column(), parent);
+        CellEditor *editor = nullptr;
+        if (const auto field = ViaPointModel::timingField(index.column())) {
+            editor = new CellEditor(
+                timingUnit(),
+                [field = *field](const QString &text, QString *problem) {
+                    return parseTimingValue(text, field, problem);
+                },
+                true, parent);
+        } else {
+            const ViaPointSpace space = m_document->project().space;
+            const int column = index.column();
+            editor = new CellEditor(
+                cellUnit(space, column),
+                [space, column](const QString &text, QString *problem) {
+                    return parseCellValue(text, space, column, problem);
+                },
+                false, parent);
+        }
         connect(editor, &QLineEdit::textEdited, editor, [editor] {
             QString problem;
             if (!editor->text().trimmed().isEmpty())
@@ -103,18 +129,27 @@ public:
 
     void setEditorData(QWidget *editor, const QModelIndex &index) const override
     {
-        static_cast<QLineEdit *>(editor)->setText(index.data(Qt::DisplayRole).toString());
+        // A timing cell starts from what the document says (a free arrival: empty).
+        const int role =
+            ViaPointModel::timingField(index.column()) ? Qt::EditRole : Qt::DisplayRole;
+        static_cast<QLineEdit *>(editor)->setText(index.data(role).toString());
     }
 
     void setModelData(QWidget *editor, QAbstractItemModel *model,
                       const QModelIndex &index) const override
     {
+        auto *cell = static_cast<CellEditor *>(editor);
         QString problem;
-        const auto value = static_cast<CellEditor *>(editor)->value(&problem);
-        if (value)
-            model->setData(index, *value, Qt::EditRole);
-        else
+        if (!cell->acceptable(&problem)) {
             m_refused(problem);
+            return;
+        }
+        if (cell->emptyClears()) {
+            // The model reads the text with the same parser; empty clears the field.
+            model->setData(index, cell->text(), Qt::EditRole);
+            return;
+        }
+        model->setData(index, *cell->value(&problem), Qt::EditRole);
     }
 
     void updateEditorGeometry(QWidget *editor, const QStyleOptionViewItem &option,
@@ -138,7 +173,7 @@ protected:
             if (key == Qt::Key_Return || key == Qt::Key_Enter || key == Qt::Key_Tab ||
                 key == Qt::Key_Backtab) {
                 QString problem;
-                if (!editor->value(&problem)) {
+                if (!editor->acceptable(&problem)) {
                     showProblem(editor, problem);
                     return true;
                 }
@@ -194,11 +229,13 @@ ViaPointEditor::ViaPointEditor(Document *document, ViaPointModel *model, QWidget
     m_view->setAlternatingRowColors(true);
     m_view->verticalHeader()->setDefaultSectionSize(m_view->fontMetrics().height() + 6);
     m_view->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-    // All seven columns share the width: no horizontal scrolling for the reach column.
-    m_view->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    // The reach column is as wide as its text ("⚠ L3 +12.4 mm"): never cut to "⚠ L3 …".
-    m_view->horizontalHeader()->setSectionResizeMode(ViaPointModel::kReachColumn,
-                                                     QHeaderView::ResizeToContents);
+    // The value columns are as wide as their widest header (fitColumns), so that they and the
+    // reach column need no horizontal scrolling.
+    m_view->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+    // The reach column is as wide as its text ("⚠ L3 +12.4 mm"): never cut to "⚠ L3 …"; the
+    // timing columns are as wide as their headers and values (with the pin and hold icons).
+    for (int c = ViaPointModel::kReachColumn; c < ViaPointModel::kColumnCount; ++c)
+        m_view->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     fitColumns();
     connect(model, &QAbstractItemModel::modelReset, this, &ViaPointEditor::fitColumns);
     connect(model, &QAbstractItemModel::rowsInserted, this, &ViaPointEditor::fitColumns);
@@ -235,11 +272,21 @@ ViaPointEditor::ViaPointEditor(Document *document, ViaPointModel *model, QWidget
     m_paste = make(tr("Paste"),
                    tr("Paste rows of six numbers (from a spreadsheet) after the current via point"),
                    QKeySequence(QKeySequence::Paste));
+    m_clearPin =
+        make(tr("Clear pin"), tr("Let the planner choose when the selected via points are reached"),
+             QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
     for (QAction *a : {m_add, m_insert, m_duplicate, m_delete, m_moveUp, m_moveDown})
         bar->addAction(a);
     bar->addSeparator();
     bar->addAction(m_copy);
     bar->addAction(m_paste);
+    bar->addSeparator();
+    bar->addAction(m_clearPin);
+    m_view->setContextMenuPolicy(Qt::ActionsContextMenu);
+    m_view->addActions({m_clearPin, m_duplicate, m_delete, m_copy, m_paste});
+    connect(m_clearPin, &QAction::triggered, this,
+            [this] { m_document->clearPins(selectedRows()); });
+    connect(document, &Document::timingChanged, this, &ViaPointEditor::updateActions);
 
     connect(m_add, &QAction::triggered, this, [this] {
         const auto &rows = m_document->project().viaPoints;
@@ -285,6 +332,8 @@ ViaPointEditor::ViaPointEditor(Document *document, ViaPointModel *model, QWidget
 
     connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &ViaPointEditor::updateActions);
+    connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            [this] { emit selectedRowsChanged(selectedRows()); });
     connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
             &ViaPointEditor::updateActions);
     connect(model, &QAbstractItemModel::rowsInserted, this, &ViaPointEditor::updateActions);
@@ -312,6 +361,22 @@ void ViaPointEditor::selectRow(int row)
     m_view->selectRow(row);
     m_view->setCurrentIndex(m_model->index(row, std::max(0, m_view->currentIndex().column())));
     m_view->scrollTo(m_model->index(row, 0));
+}
+
+void ViaPointEditor::selectRows(int first, int last)
+{
+    first = std::max(first, 0);
+    last = std::min(last, m_model->rowCount() - 1);
+    if (first > last)
+        return;
+    const QItemSelection selection(m_model->index(first, 0),
+                                   m_model->index(last, m_model->columnCount() - 1));
+    m_view->selectionModel()->setCurrentIndex(
+        m_model->index(first, std::max(0, m_view->currentIndex().column())),
+        QItemSelectionModel::NoUpdate);
+    m_view->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect);
+    m_view->scrollTo(m_model->index(first, std::max(0, m_view->currentIndex().column())),
+                     QAbstractItemView::PositionAtCenter);
 }
 
 bool ViaPointEditor::paste(const QString &text)
@@ -346,21 +411,23 @@ void ViaPointEditor::moveSelection(int delta)
 
 void ViaPointEditor::fitColumns()
 {
-    // Every header readable and no horizontal scrollbar, in any language and space (issue 8,
-    // item 21): the six value columns share the width (Stretch), so each is at least as wide as
-    // the widest of their headers, and the table is never narrower than all seven columns.
+    // Every header readable and the values in view without scrolling, in any language and space
+    // (issue 8, item 21): each of the six value columns is as wide as the widest of their
+    // headers, and the table is never narrower than them and the reach column.
     QHeaderView *header = m_view->horizontalHeader();
     const QFontMetrics metrics(header->font());
     const int margin = 2 * header->style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, header);
     const auto headerWidth = [&](int column) {
         return metrics.horizontalAdvance(
                    m_model->headerData(column, Qt::Horizontal, Qt::DisplayRole).toString()) +
-               margin + 2;
+               margin + 6;
     };
     int value = m_view->fontMetrics().horizontalAdvance(QStringLiteral("-000.00")) + 8;
     for (int c = 0; c < ViaPointModel::kReachColumn; ++c)
         value = std::max(value, headerWidth(c));
     header->setMinimumSectionSize(value);
+    for (int c = 0; c < ViaPointModel::kReachColumn; ++c)
+        header->resizeSection(c, value);
     // The reach column fits its texts (ResizeToContents); measured here as Qt does, 1000 rows.
     int reach = std::max(value, headerWidth(ViaPointModel::kReachColumn));
     for (int row = 0; row < std::min(m_model->rowCount(), 1000); ++row)
@@ -369,6 +436,8 @@ void ViaPointEditor::fitColumns()
             m_view->fontMetrics().horizontalAdvance(
                 m_model->index(row, ViaPointModel::kReachColumn).data(Qt::DisplayRole).toString()) +
                 margin + 2);
+    // The timing columns (issue 9) are not counted: on a small screen the table scrolls to them,
+    // so that the window still fits 1024 px with the charts beside it.
     m_view->setMinimumWidth(m_view->verticalHeader()->sizeHint().width() +
                             ViaPointModel::kReachColumn * value + reach + 2 * m_view->frameWidth() +
                             m_view->verticalScrollBar()->sizeHint().width());
@@ -384,6 +453,8 @@ void ViaPointEditor::updateActions()
     m_moveUp->setEnabled(any && rows.constFirst() > 0);
     m_moveDown->setEnabled(any && rows.constLast() < count - 1);
     m_copy->setEnabled(any);
+    m_clearPin->setEnabled(std::any_of(rows.begin(), rows.end(),
+                                       [this](int r) { return m_document->timing(r).pinned(); }));
 }
 
 } // namespace bs::widgets

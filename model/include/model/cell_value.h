@@ -57,6 +57,8 @@ enum class TimingField
 CellRange timingRange(TimingField field);
 //! Empty when `value` fits `field`, else one sentence naming the allowed range.
 QString timingRangeProblem(double value, TimingField field);
+//! The unit of the timing fields in the user's language: "s".
+QString timingUnit();
 //! The allowed range in words ("from 0 to 100000 s"), for tooltips.
 QString timingRangeText(TimingField field);
 //! Reads a timing value: parseNumber() within timingRange(). On failure returns nullopt and sets

@@ -1,7 +1,10 @@
-// The via-point table: one row per via point, the six values as columns and a reach column that
-// says, in words and not only in colour, whether the via point is within every cylinder's stroke.
+// The via-point table: one row per via point, the six values as columns, a reach column that
+// says, in words and not only in colour, whether the via point is within every cylinder's stroke,
+// and the timing columns (issue 9): the arrival (the plan's, muted, or a pin the user typed, with
+// a pin icon), the hold (with a hold icon) and the bounds on the interval to the next via point.
 #pragma once
 
+#include "model/cell_value.h"
 #include "model/document.h"
 
 #include <QAbstractTableModel>
@@ -26,12 +29,27 @@ class ViaPointModel : public QAbstractTableModel
 
 public:
     static constexpr int kReachColumn = planner::kCylinders; //!< after the six value columns
-    //! Extra roles: the six lengths (QList<double>, mm) and whether the row is reachable (bool).
+    static constexpr int kArrivalColumn = kReachColumn + 1;
+    static constexpr int kHoldColumn = kReachColumn + 2;
+    static constexpr int kMinIntervalColumn = kReachColumn + 3;
+    static constexpr int kMaxIntervalColumn = kReachColumn + 4;
+    static constexpr int kColumnCount = kReachColumn + 5;
+    //! Extra roles: the six lengths (QList<double>, mm), whether the row is reachable (bool),
+    //! pinned (bool) and held (bool).
     enum Role
     {
         LengthsRole = Qt::UserRole + 1,
         ReachableRole,
+        PinnedRole,
+        HeldRole,
     };
+
+    //! The timing field of a column, nullopt for the value and reach columns.
+    static std::optional<TimingField> timingField(int column);
+    //! When each via point is reached in the plan on display [s], one per row; empty while there
+    //! is no current plan (the arrival column then shows the pins only).
+    void setPlannedArrivals(std::vector<double> arrivals);
+    const std::vector<double> &plannedArrivals() const { return m_arrivals; }
 
     explicit ViaPointModel(Document *document, QObject *parent = nullptr);
 
@@ -64,8 +82,11 @@ private:
     Reach computeReach(const Row &row) const;
     void recomputeAll();
 
+    QVariant timingData(int row, TimingField field, int role) const;
+
     Document *m_document;
     std::vector<Reach> m_reach;
+    std::vector<double> m_arrivals; //!< setPlannedArrivals()
 };
 
 } // namespace bs

@@ -4,6 +4,7 @@
 // draws as fast as one of six; series are replaced in bulk.
 #pragma once
 
+#include "model/project.h"
 #include "planner/plan.h"
 
 #include <QWidget>
@@ -55,6 +56,12 @@ public:
     QString outOfDateReason() const;
     //! Redraws the limit lines for `limits` (the document's), with or without a plan.
     void setLimits(const planner::Limits &limits);
+    //! The scene's cues, drawn as labelled lines where they fire: a via-point cue at the plan's
+    //! arrival there, a time cue at its time.
+    void setCues(std::vector<SceneCue> cues);
+    //! Highlights the time span of these via points (0-based, ascending) on every chart: from
+    //! the arrival at the first to the departure from the last.
+    void setSelectedViaPoints(const QList<int> &rows);
 
     void setBaselineVisible(bool visible);
     bool isBaselineVisible() const { return m_baselineVisible; }
@@ -69,6 +76,7 @@ public:
 
     // For tests and the window.
     QChart *chart(Kind kind) const;
+    PlanChartView *chartView(Kind kind) const;
     //! The six cylinder series of one chart, cylinder 1 first.
     QList<QLineSeries *> cylinderSeries(Kind kind) const;
     QList<QLineSeries *> baselineSeries(Kind kind) const;
@@ -79,6 +87,9 @@ public:
 
 signals:
     void readoutChanged(const QString &text);
+    //! A click on a chart picked via points first..last (0-based): the via point under the
+    //! cursor (or whose hold it is), else the two around the interval under it.
+    void viaPointsPicked(int first, int last);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -93,6 +104,9 @@ private:
     void fitValueAxes();
     void updateMarkers();
     void updateLimits();
+    //! Holds, pins, cues and the selection from the curves on display.
+    void updateTimingMarks();
+    void onClicked(double t, double secondsPerPixel);
     void hideBaselineMarkers();
     void onHover(int chart, double t);
     void onLeave();
@@ -106,6 +120,8 @@ private:
     std::shared_ptr<const planner::PlanResult> m_result;
     std::shared_ptr<const planner::PlanInput> m_input;
     planner::Limits m_limits;
+    std::vector<SceneCue> m_cues;
+    QList<int> m_selectedRows;
     bool m_baselineVisible = false;
     bool m_syncing = false;
     std::array<bool, planner::kCylinders> m_cylinderVisible{true, true, true, true, true, true};

@@ -1,6 +1,7 @@
 // The platform dialog: hinge coordinates and home height, stroke, and the velocity, acceleration
 // and minimum-speed limits (the same for all cylinders or one per cylinder), starting from a
-// preset. OK hands back a PlatformSpec; the window turns it into one undo step.
+// preset, and the limit margin (the share of the limits plans may use; a preset keeps it). OK hands
+// back a PlatformSpec; the window turns it into one undo step.
 #pragma once
 
 #include "model/project.h"
@@ -32,7 +33,8 @@ private:
     QTableWidget *m_joints = nullptr;
     QDoubleSpinBox *m_home = nullptr, *m_strokeMin = nullptr, *m_strokeMax = nullptr;
     QCheckBox *m_uniform = nullptr;
-    QDoubleSpinBox *m_velocity = nullptr, *m_acceleration = nullptr, *m_minSpeed = nullptr;
+    QDoubleSpinBox *m_velocity = nullptr, *m_acceleration = nullptr, *m_minSpeed = nullptr,
+                   *m_limitUse = nullptr;
     QTableWidget *m_limits = nullptr;
     QLabel *m_problem = nullptr;
     QString m_presetName;

@@ -1,11 +1,13 @@
 // The strip above the charts: total time, T_min, jerk beside the equal baseline and their ratio,
-// the verdict, and the largest |v| and |a| as a share of the limits.
+// the verdict, and the largest |v| and |a| as a share of the limits (and, with a limit margin
+// below 100 %, of the margin the plan was made against).
 #pragma once
 
 #include "planner/plan.h"
 
 #include <QWidget>
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -24,6 +26,11 @@ public:
 
     explicit SummaryStrip(QWidget *parent = nullptr);
 
+    //! The platform's true limits and its limit margin (PlatformSpec::limitUsePercent, 1-100):
+    //! |v| and |a| are shown against the true limits, and against limits * percent / 100 when
+    //! the margin is below 100 % (the near-limit verdict is then the margin's). Until it is set
+    //! the plan input's limits are the true ones.
+    void setLimitMargin(const planner::Limits &trueLimits, double percent);
     void showResult(const planner::PlanResult &result, const planner::PlanInput &input);
     //! While a plan runs: its stage, evaluation count and the current objective.
     void showProgress(int evaluation, double objective, double worstViolation,
@@ -51,6 +58,8 @@ private:
            *m_ratio = nullptr, *m_verdict = nullptr, *m_velocity = nullptr,
            *m_acceleration = nullptr;
     bool m_outOfDate = false;
+    std::optional<planner::Limits> m_trueLimits;
+    double m_limitUsePercent = 100.0;
     std::vector<std::pair<QLabel *, QLabel *>> m_fields; //!< title and value, left to right
     std::size_t m_perRow = 0;                            //!< fields per row as laid out
 };

@@ -1,5 +1,6 @@
 // The via-point table with its row actions: add, insert, duplicate, delete, move up and down,
-// copy and paste (tab- or comma-separated rows, as a spreadsheet copies them).
+// copy and paste (tab- or comma-separated rows, as a spreadsheet copies them), and clear the
+// pins of the selected via points (also in the table's context menu).
 #pragma once
 
 #include <QWidget>
@@ -27,6 +28,9 @@ public:
     //! Pastes text as new rows after the current row (at the end when there is none).
     bool paste(const QString &text);
     void selectRow(int row);
+    //! Selects rows first..last (an interval: the two via points around it), makes `first`
+    //! current and scrolls the table to it.
+    void selectRows(int first, int last);
 
     QAction *appendAction() const { return m_add; }
     QAction *insertAction() const { return m_insert; }
@@ -36,8 +40,11 @@ public:
     QAction *moveDownAction() const { return m_moveDown; }
     QAction *copyAction() const { return m_copy; }
     QAction *pasteAction() const { return m_paste; }
+    QAction *clearPinAction() const { return m_clearPin; }
 
 signals:
+    //! The selected rows changed (ascending; the current row when nothing is selected).
+    void selectedRowsChanged(const QList<int> &rows);
     //! A message for the user (a paste that could not be read, a deletion refused).
     void message(const QString &text);
 
@@ -51,7 +58,8 @@ private:
     ViaPointModel *m_model;
     QTableView *m_view = nullptr;
     QAction *m_add = nullptr, *m_insert = nullptr, *m_duplicate = nullptr, *m_delete = nullptr,
-            *m_moveUp = nullptr, *m_moveDown = nullptr, *m_copy = nullptr, *m_paste = nullptr;
+            *m_moveUp = nullptr, *m_moveDown = nullptr, *m_copy = nullptr, *m_paste = nullptr,
+            *m_clearPin = nullptr;
 };
 
 } // namespace bs::widgets
