@@ -43,3 +43,9 @@ target_include_directories(tst_worded_failures PRIVATE ${PROJECT_SOURCE_DIR}/wid
 # A small screen (issue 8, item 21): the legend at 1024x700, the via-point table at first start.
 bs_add_test(tst_small_screen_layout SOURCES tst_small_screen_layout.cpp LIBS bs::widgets)
 add_dependencies(tst_small_screen_layout balance-studio) # its .qm files
+# The window's side of timing (issue 9): timing columns, holds, pins and cues on the charts, a
+# chart click that selects the row behind it, the limit margin, the shortest time with holds.
+bs_add_test(tst_timing_window SOURCES tst_timing_window.cpp window_fixture.h LIBS bs::widgets)
+target_include_directories(tst_timing_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
+                                                     ${PROJECT_SOURCE_DIR}/widgets/src)
+target_compile_definitions(tst_timing_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})

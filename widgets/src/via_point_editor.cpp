@@ -335,6 +335,8 @@ ViaPointEditor::ViaPointEditor(Document *document, ViaPointModel *model, QWidget
     connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             [this] { emit selectedRowsChanged(selectedRows()); });
     connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this] { emit selectedRowsChanged(selectedRows()); });
+    connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
             &ViaPointEditor::updateActions);
     connect(model, &QAbstractItemModel::rowsInserted, this, &ViaPointEditor::updateActions);
     connect(model, &QAbstractItemModel::rowsRemoved, this, &ViaPointEditor::updateActions);
