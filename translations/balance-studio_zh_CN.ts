@@ -4,12 +4,12 @@
 <context>
     <name>CommandLine</name>
     <message>
-        <location filename="../app/src/cli_parser.cpp" line="+32"/>
+        <location filename="../app/src/cli_parser.cpp" line="+27"/>
         <source>%1: %2 (see --help)</source>
         <translation>%1：%2（参见 --help）</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="+58"/>
+        <location filename="../app/src/cli_actions.cpp" line="+54"/>
         <source>--total-time applies to the fixed and equal policies only, but the policy is %1</source>
         <translation>--total-time 仅适用于 fixed 和 equal 策略，但当前策略为 %1</translation>
     </message>
@@ -30,7 +30,7 @@
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_summary.cpp" line="+194"/>
+        <location filename="../app/src/cli_summary.cpp" line="+191"/>
         <source>Project</source>
         <translation>项目</translation>
     </message>
@@ -617,7 +617,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::CellValue</name>
     <message>
-        <location filename="../model/src/cell_value.cpp" line="+24"/>
+        <location filename="../model/src/cell_value.cpp" line="+25"/>
         <source>above %1 and at most %2 %3</source>
         <translation>大于 %1 且不超过 %2 %3</translation>
     </message>
@@ -645,7 +645,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Document</name>
     <message>
-        <location filename="../model/src/document.cpp" line="+116"/>
+        <location filename="../model/src/document.cpp" line="+122"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -675,7 +675,38 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>编辑途经点 %2 的 %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+29"/>
+        <source>Change the timing of via point %1</source>
+        <translation>更改途经点 %1 的时间</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pin via point %1 at %2 s</source>
+        <translation>将途经点 %1 固定在 %2 秒</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+35"/>
+        <source>Clear the pin of via point %1</source>
+        <translation>清除途经点 %1 的固定时间</translation>
+    </message>
+    <message>
+        <location line="-31"/>
+        <source>Hold at via point %1 for %2 s</source>
+        <translation>在途经点 %1 停留 %2 秒</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Remove the hold at via point %1</source>
+        <translation>取消途经点 %1 的停留</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Change the interval bounds after via point %1</source>
+        <translation>更改途经点 %1 之后的间隔范围</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>Insert a via point</source>
         <translation>插入途经点</translation>
     </message>
@@ -685,7 +716,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>创建途经点副本</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+38"/>
         <source>Delete a via point</source>
         <translation>删除途经点</translation>
     </message>
@@ -764,22 +795,27 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>虚拟节点置于中点</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Change the minimum speed</source>
         <translation>更改最低速度</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Change the limit margin to %1 %</source>
+        <translation>将限值余量改为 %1 %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Change the platform</source>
         <translation>更改平台</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Change the start and end conditions</source>
         <translation>更改起止条件</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Remove the VR scene link</source>
         <translation>移除 VR 场景关联</translation>
     </message>
@@ -2030,7 +2066,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::ViaPointModel</name>
     <message>
-        <location filename="../model/src/via_point_model.cpp" line="+149"/>
+        <location filename="../model/src/via_point_model.cpp" line="+332"/>
         <source>Via point %1 is within the stroke of every cylinder.</source>
         <translation>途经点 %1 在每个电动缸的行程之内。</translation>
     </message>
@@ -2065,7 +2101,47 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>mm</translation>
     </message>
     <message>
-        <location filename="../model/src/via_point_model.cpp" line="+13"/>
+        <location line="+100"/>
+        <source>s</source>
+        <translation>秒</translation>
+    </message>
+    <message>
+        <location filename="../model/src/via_point_model.cpp" line="-113"/>
+        <source>Pinned: the platform reaches via point %1 at %2 s. Clear the entry (or use Clear pin) to let the planner choose.</source>
+        <translation>已固定：平台在 %2 秒到达途经点 %1。清空此项（或使用“清除固定”）即由规划器决定。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Chosen by the planner: via point %1 is reached at %2 s. Type a time %3 to pin it.</source>
+        <translation>由规划器决定：在 %2 秒到达途经点 %1。输入时间（%3）即可固定。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Plan (F5) to see when via point %1 is reached. Type a time %2 to pin it.</source>
+        <translation>规划（F5）后可看到何时到达途经点 %1。输入时间（%2）即可固定。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The platform stops at via point %1 and stays still for %2 s. Clear the entry to remove the hold.</source>
+        <translation>平台在途经点 %1 停下并静止 %2 秒。清空此项即取消停留。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Type how long the platform stays still at via point %1, %2.</source>
+        <translation>输入平台在途经点 %1 静止的时长，%2。</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The least time from via point %1 to the next, not counting its hold, %2. Empty: no bound.</source>
+        <translation>从途经点 %1 到下一个途经点的最短时间（不含停留），%2。留空：不限。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The most time from via point %1 to the next, not counting its hold, %2. Empty: no bound.</source>
+        <translation>从途经点 %1 到下一个途经点的最长时间（不含停留），%2。留空：不限。</translation>
+    </message>
+    <message>
+        <location line="+66"/>
         <source>L%1 no length</source>
         <translation>L%1 无解</translation>
     </message>
@@ -2105,12 +2181,32 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>偏航</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+35"/>
         <source>OK</source>
         <translation>可达</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+91"/>
+        <source>Arrival [s]</source>
+        <translation>到达 [秒]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Hold [s]</source>
+        <translation>停留 [秒]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Min interval [s]</source>
+        <translation>最短间隔 [秒]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Max interval [s]</source>
+        <translation>最长间隔 [秒]</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Reach</source>
         <translation>可达性</translation>
     </message>
@@ -2120,7 +2216,27 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 [%2]</translation>
     </message>
     <message>
+        <location line="+8"/>
+        <source>When the platform reaches the via point, seconds after the start: the planner&apos;s choice (grey) or a pin you type, %1 (pin icon)</source>
+        <translation>平台到达该途经点的时间（从开始算起的秒数）：规划器的选择（灰色）或您输入的固定时间，%1（图钉图标）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>How long the platform stays still at the via point, %1 (hold icon)</source>
+        <translation>平台在该途经点静止的时长，%1（停留图标）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The least time to the next via point, %1; empty for no bound</source>
+        <translation>到下一个途经点的最短时间，%1；留空为不限</translation>
+    </message>
+    <message>
         <location line="+5"/>
+        <source>The most time to the next via point, %1; empty for no bound</source>
+        <translation>到下一个途经点的最长时间，%1；留空为不限</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Whether every cylinder can reach this via point within its stroke</source>
         <translation>每个电动缸能否在其行程内到达此途经点</translation>
     </message>
@@ -2305,7 +2421,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>正在规划…</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+43"/>
         <source>&amp;Open…</source>
         <translation>打开(&amp;O)…</translation>
     </message>
@@ -2340,7 +2456,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>导出运动(&amp;E)…</translation>
     </message>
     <message>
-        <location line="+858"/>
+        <location line="+868"/>
         <source>Nothing to export yet: plan the motion first (F5).</source>
         <translation>尚无可导出的内容：请先规划运动（F5）。</translation>
     </message>
@@ -2370,12 +2486,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>为平台控制器或 VR 场景写出规划好的运动</translation>
     </message>
     <message>
-        <location line="-870"/>
+        <location line="-880"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location line="-69"/>
+        <location line="-81"/>
         <source>Removed the scene cues of the deleted via points: %1</source>
         <translation>已删除被删途经点上的场景提示：%1</translation>
     </message>
@@ -2390,7 +2506,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>正在搜索最短可行时长…</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+60"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
@@ -2704,37 +2820,37 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+55"/>
-        <location line="+189"/>
+        <location line="+199"/>
         <source>Out of date: the document as it is now cannot be planned (the message above says why).</source>
         <translation>已过期：当前文档无法规划（原因见上方消息）。</translation>
     </message>
     <message>
-        <location line="-186"/>
+        <location line="-196"/>
         <source>Not planned</source>
         <translation>未规划</translation>
     </message>
     <message>
-        <location line="+130"/>
+        <location line="+136"/>
         <source>An out-of-date plan was dropped.</source>
         <translation>已丢弃一个过时的规划。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+22"/>
         <source>Planning cancelled.</source>
         <translation>已取消规划。</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+101"/>
         <source>Export failed: %1</source>
         <translation>导出失败：%1</translation>
     </message>
     <message>
-        <location line="-102"/>
+        <location line="-103"/>
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-795"/>
+        <location line="-804"/>
         <source>&amp;VR scene…</source>
         <translation>VR 场景(&amp;V)…</translation>
     </message>
@@ -2776,17 +2892,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>途经点超出可达范围时，最短可行时长未知。</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>The plan on display is out of date.</source>
         <translation>显示的规划已过期。</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+13"/>
         <source>Out of date: the document changed after this plan was made. Plan again (F5) to update it.</source>
         <translation>已过期：生成此规划后文档已更改。请重新规划（F5）以更新。</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+28"/>
         <source>%1: step %2</source>
         <translation>%1：第 %2 步</translation>
     </message>
@@ -2832,12 +2948,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>未搜索。</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+24"/>
         <source>Out of date: planning was cancelled, and the document changed after this plan was made.</source>
         <translation>已过期：规划已取消，且生成此规划后文档已更改。</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Planned in %1 ms (%2).</source>
         <translation>规划完成，用时 %1 ms（%2）。</translation>
     </message>
@@ -2857,8 +2973,8 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>无法在限值内完成规划。</translation>
     </message>
     <message>
-        <location line="-180"/>
-        <location line="+183"/>
+        <location line="-190"/>
+        <location line="+193"/>
         <source>Not planned.</source>
         <translation>未规划。</translation>
     </message>
@@ -2942,18 +3058,18 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+141"/>
         <source>Planning: the curves appear with the solver&apos;s first step.</source>
         <translation>正在规划：求解器完成第一步后即显示曲线。</translation>
     </message>
     <message>
-        <location line="+386"/>
+        <location line="+473"/>
         <location line="+1"/>
         <source>%1 [%2]</source>
         <translation>%1 [%2]</translation>
     </message>
     <message>
-        <location line="-504"/>
+        <location line="-600"/>
         <source>L%1 equal</source>
         <translation>L%1 等间隔</translation>
     </message>
@@ -2963,12 +3079,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>L%1</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Drag to zoom in time, wheel to zoom, Shift+drag or the middle button to pan, double-click to show everything</source>
         <translation>拖动可在时间轴上放大，滚轮缩放，Shift+拖动或按住中键平移，双击显示全部</translation>
     </message>
     <message>
-        <location line="+72"/>
+        <location line="+80"/>
         <source>No plan yet: press F5 to plan.</source>
         <translation>尚无规划：按 F5 开始规划。</translation>
     </message>
@@ -2978,7 +3094,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>正在规划：曲线显示求解器的当前步骤。</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+184"/>
         <source>Velocity limit</source>
         <translation>速度上限</translation>
     </message>
@@ -3015,12 +3131,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <name>bs::widgets::PlatformDialog</name>
     <message>
         <location filename="../widgets/src/platform_dialog.cpp" line="+51"/>
-        <location line="+81"/>
+        <location line="+89"/>
         <source>Platform</source>
         <translation>平台</translation>
     </message>
     <message>
-        <location line="-75"/>
+        <location line="-83"/>
         <source>&amp;Load preset</source>
         <translation>载入预设(&amp;L)</translation>
     </message>
@@ -3143,7 +3259,22 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>最低速度(&amp;M)：</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+2"/>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plans use at most this share of every velocity and acceleration limit, 1 to 100 %, to keep headroom for the controller</source>
+        <translation>规划最多使用每项速度和加速度限值的这一比例（1 到 100 %），为控制器留出余量</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Limit margin:</source>
+        <translation>限值余量(&amp;L)：</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Velocity [mm/s]</source>
         <translation>速度上限 [mm/s]</translation>
     </message>
@@ -3158,7 +3289,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>最低速度 [mm/s]</translation>
     </message>
     <message>
-        <location line="+108"/>
+        <location line="+110"/>
         <source>The shortest cylinder length must be below the longest.</source>
         <translation>电动缸的最短长度必须小于最长长度。</translation>
     </message>
@@ -3524,7 +3655,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 %</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+15"/>
+        <location line="+4"/>
+        <source>%1, %2 % of the %3 % margin</source>
+        <translation>%1，为 %3 % 余量的 %2 %</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>✔ Feasible</source>
         <translation>✔ 可行</translation>
     </message>
@@ -3534,12 +3671,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>✖ 超出限值</translation>
     </message>
     <message>
-        <location line="-144"/>
+        <location line="-162"/>
         <source>Jerk [mm²/s⁵]</source>
         <translation>加加速度 [mm²/s⁵]</translation>
     </message>
     <message>
-        <location line="+163"/>
+        <location line="+181"/>
         <source>⚠ Near the |v| limit (L%1)</source>
         <translation>⚠ 接近 |v| 限值（L%1）</translation>
     </message>
@@ -3559,7 +3696,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>可行，但电动缸 %1 达到其加速度限值的 %2 %（超过 %3 % 即警告）。</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+22"/>
         <source>First solve</source>
         <translation>首次求解</translation>
     </message>
@@ -3730,12 +3867,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::ViaPointEditor</name>
     <message>
-        <location filename="../widgets/src/via_point_editor.cpp" line="+185"/>
+        <location filename="../widgets/src/via_point_editor.cpp" line="+222"/>
         <source>The value was not changed: %1</source>
         <translation>数值未更改：%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+35"/>
         <source>Add</source>
         <translation>添加</translation>
     </message>
@@ -3815,7 +3952,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>在当前途经点之后粘贴若干行，每行六个数字（可来自电子表格）</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+3"/>
+        <source>Clear pin</source>
+        <translation>清除固定</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Let the planner choose when the selected via points are reached</source>
+        <translation>由规划器决定何时到达所选途经点</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>Add a via point</source>
         <translation>添加途经点</translation>
     </message>
@@ -3830,7 +3977,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>一段运动至少需要两个途经点；未删除。</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+71"/>
         <source>Nothing was pasted: %1</source>
         <translation>未粘贴任何内容：%1</translation>
     </message>
