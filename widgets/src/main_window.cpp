@@ -429,9 +429,12 @@ void MainWindow::readSettings()
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     if (!m_splitter->restoreState(
             settings.value(QStringLiteral("window/splitter")).toByteArray())) {
-        // 3 : 5 for the via points and the charts, at whatever width the window starts.
+        // 3 : 5 for the via points and the charts, at whatever width the window starts; wider,
+        // up to half, where that shows the timing columns without scrolling.
         const int width = this->width();
-        m_splitter->setSizes({width * 3 / 8, width - width * 3 / 8});
+        const int left = std::clamp(m_editor->preferredWidth() + 30, width * 3 / 8,
+                                    std::max(width / 2, width * 3 / 8));
+        m_splitter->setSizes({left, width - left});
     }
     m_baselineAction->setChecked(settings.value(QStringLiteral("charts/baseline"), false).toBool());
 }

@@ -445,6 +445,22 @@ void ViaPointEditor::fitColumns()
                             m_view->verticalScrollBar()->sizeHint().width());
 }
 
+int ViaPointEditor::preferredWidth() const
+{
+    const QHeaderView *header = m_view->horizontalHeader();
+    const QFontMetrics metrics(header->font());
+    const int margin = 2 * header->style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, header);
+    int width = m_view->minimumWidth();
+    for (int c = ViaPointModel::kArrivalColumn; c < ViaPointModel::kColumnCount; ++c) {
+        const int title = metrics.horizontalAdvance(
+            m_model->headerData(c, Qt::Horizontal, Qt::DisplayRole).toString());
+        const int value = m_view->fontMetrics().horizontalAdvance(QStringLiteral("000.00")) +
+                          m_view->iconSize().width() + 8;
+        width += std::max(title, value) + margin + 8;
+    }
+    return width;
+}
+
 void ViaPointEditor::updateActions()
 {
     const QList<int> rows = selectedRows();

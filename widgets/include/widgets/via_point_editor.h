@@ -28,6 +28,8 @@ public:
     //! Pastes text as new rows after the current row (at the end when there is none).
     bool paste(const QString &text);
     void selectRow(int row);
+    //! The width that shows every column, the timing columns too, without scrolling [px].
+    int preferredWidth() const;
     //! Selects rows first..last (an interval: the two via points around it), makes `first`
     //! current and scrolls the table to it.
     void selectRows(int first, int last);
