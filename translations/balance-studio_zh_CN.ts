@@ -1062,6 +1062,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>边界条件</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>timing [s]</source>
+        <translation>时间安排 [s]</translation>
+    </message>
+    <message>
         <location line="+10"/>
         <source>Cylinder %1 is too fast at t = %2 s: %3 mm/s, its velocity limit is %4 mm/s.</source>
         <translation>电动缸 %1 在 t = %2 s 时速度过快：%3 mm/s，其速度上限为 %4 mm/s。</translation>
@@ -1077,7 +1082,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>电动缸 %1 在 t = %2 s 时超出行程：%3 mm，行程极限为 %4 mm。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+5"/>
+        <source>The timing is not kept at t = %1 s: %2 s where %3 s was asked for.</source>
+        <translation>t = %1 s 处未遵守时间安排：要求 %3 s，实际为 %2 s。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Cylinder %1 breaks a limit at t = %2 s: %3 against %4.</source>
         <translation>电动缸 %1 在 t = %2 s 时超出限值：%3，限值为 %4。</translation>
     </message>
@@ -3058,7 +3068,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>时间 [s]</translation>
     </message>
     <message>
+<<<<<<< HEAD
         <location line="+141"/>
+=======
+        <location line="+133"/>
+>>>>>>> main
         <source>Planning: the curves appear with the solver&apos;s first step.</source>
         <translation>正在规划：求解器完成第一步后即显示曲线。</translation>
     </message>
@@ -3069,7 +3083,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 [%2]</translation>
     </message>
     <message>
+<<<<<<< HEAD
         <location line="-600"/>
+=======
+        <location line="-505"/>
+>>>>>>> main
         <source>L%1 equal</source>
         <translation>L%1 等间隔</translation>
     </message>
@@ -3867,12 +3885,20 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::ViaPointEditor</name>
     <message>
+<<<<<<< HEAD
         <location filename="../widgets/src/via_point_editor.cpp" line="+222"/>
+=======
+        <location filename="../widgets/src/via_point_editor.cpp" line="+187"/>
+>>>>>>> main
         <source>The value was not changed: %1</source>
         <translation>数值未更改：%1</translation>
     </message>
     <message>
+<<<<<<< HEAD
         <location line="+35"/>
+=======
+        <location line="+33"/>
+>>>>>>> main
         <source>Add</source>
         <translation>添加</translation>
     </message>

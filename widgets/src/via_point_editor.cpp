@@ -233,9 +233,9 @@ ViaPointEditor::ViaPointEditor(Document *document, ViaPointModel *model, QWidget
     // reach column need no horizontal scrolling.
     m_view->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     // The reach column is as wide as its text ("⚠ L3 +12.4 mm"): never cut to "⚠ L3 …"; the
-    // timing columns are as wide as their headers and values (with the pin and hold icons).
-    for (int c = ViaPointModel::kReachColumn; c < ViaPointModel::kColumnCount; ++c)
-        m_view->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    // timing columns are as wide as their headers and values (fitColumns, with the icons).
+    m_view->horizontalHeader()->setSectionResizeMode(ViaPointModel::kReachColumn,
+                                                     QHeaderView::ResizeToContents);
     fitColumns();
     connect(model, &QAbstractItemModel::modelReset, this, &ViaPointEditor::fitColumns);
     connect(model, &QAbstractItemModel::rowsInserted, this, &ViaPointEditor::fitColumns);
@@ -430,6 +430,8 @@ void ViaPointEditor::fitColumns()
     header->setMinimumSectionSize(value);
     for (int c = 0; c < ViaPointModel::kReachColumn; ++c)
         header->resizeSection(c, value);
+    for (int c = ViaPointModel::kArrivalColumn; c < ViaPointModel::kColumnCount; ++c)
+        header->resizeSection(c, timingColumnWidth(c));
     // The reach column fits its texts (ResizeToContents); measured here as Qt does, 1000 rows.
     int reach = std::max(value, headerWidth(ViaPointModel::kReachColumn));
     for (int row = 0; row < std::min(m_model->rowCount(), 1000); ++row)
@@ -445,19 +447,25 @@ void ViaPointEditor::fitColumns()
                             m_view->verticalScrollBar()->sizeHint().width());
 }
 
+int ViaPointEditor::timingColumnWidth(int column) const
+{
+    // Its header, or a time of up to 99999.99 s with the pin or hold icon.
+    const QHeaderView *header = m_view->horizontalHeader();
+    const int margin = 2 * header->style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, header);
+    const int title =
+        QFontMetrics(header->font())
+            .horizontalAdvance(
+                m_model->headerData(column, Qt::Horizontal, Qt::DisplayRole).toString());
+    const int value = m_view->fontMetrics().horizontalAdvance(QStringLiteral("99999.99")) +
+                      m_view->iconSize().width() + 12;
+    return std::max(title + margin + 8, value);
+}
+
 int ViaPointEditor::preferredWidth() const
 {
-    const QHeaderView *header = m_view->horizontalHeader();
-    const QFontMetrics metrics(header->font());
-    const int margin = 2 * header->style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, header);
     int width = m_view->minimumWidth();
-    for (int c = ViaPointModel::kArrivalColumn; c < ViaPointModel::kColumnCount; ++c) {
-        const int title = metrics.horizontalAdvance(
-            m_model->headerData(c, Qt::Horizontal, Qt::DisplayRole).toString());
-        const int value = m_view->fontMetrics().horizontalAdvance(QStringLiteral("000.00")) +
-                          m_view->iconSize().width() + 8;
-        width += std::max(title, value) + margin + 8;
-    }
+    for (int c = ViaPointModel::kArrivalColumn; c < ViaPointModel::kColumnCount; ++c)
+        width += timingColumnWidth(c);
     return width;
 }
 

@@ -54,6 +54,8 @@ private:
     //! The columns' minimum widths and the table's, from the headers (no scrollbar, none cut).
     void fitColumns();
     void updateActions();
+    //! A timing column's width: its header or a time with its icon [px].
+    int timingColumnWidth(int column) const;
     void moveSelection(int delta);
 
     Document *m_document;
