@@ -4,6 +4,7 @@
 // sleeps: QSignalSpy::wait and QTRY_*.
 #include "model/via_point_model.h"
 #include "plan_chart_view.h"
+#include "scene_dialog.h"
 #include "widgets/plan_charts.h"
 #include "widgets/planning_runner.h"
 #include "widgets/platform_dialog.h"
@@ -42,6 +43,7 @@ private slots:
     void freeArrivalsAreThePlansAndMuted();
     void selectedRowsShowTheirSpanOnEveryChart();
     void cuesAreDrawnWhereTheyFire();
+    void sceneDialogKeepsATimeCue();
     void staleTimingIsGreyed();
     void chartClickFindsTheRowInALongScript();
     void holdsAndPinsAreOnTheCharts();
@@ -214,6 +216,27 @@ void TestTimingWindow::cuesAreDrawnWhereTheyFire()
         QCOMPARE(at(QStringLiteral("wave passes")), arrivals[3]);
         QCOMPARE(at(QStringLiteral("gull")), 3.5);
     }
+}
+
+void TestTimingWindow::sceneDialogKeepsATimeCue()
+{
+    SceneLink link = *m_window->document()->project().scene;
+    SceneCue gull;
+    gull.name = QStringLiteral("gull");
+    gull.viaPoint = 0;
+    gull.time = 3.5;
+    link.cues.push_back(gull);
+    QVERIFY(m_window->document()->setScene(link));
+    SceneDialog dialog(m_window->document(), m_window.get());
+    QString error;
+    const auto edited = dialog.sceneLink(&error);
+    QVERIFY2(edited, qPrintable(error));
+    QCOMPARE(edited->cues.size(), std::size_t(3));
+    // OK without changes gives back the same cues: the time cue stays a time cue.
+    QCOMPARE(edited->cues[2].time.value_or(-1.0), 3.5);
+    QCOMPARE(edited->cues[2].viaPoint, 0);
+    QCOMPARE(edited->cues[0].viaPoint, 2);
+    QVERIFY(!edited->cues[0].time);
 }
 
 void TestTimingWindow::staleTimingIsGreyed()

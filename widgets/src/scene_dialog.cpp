@@ -1,10 +1,12 @@
 #include "scene_dialog.h"
 
+#include "model/cell_value.h"
 #include "model/document.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -29,6 +31,7 @@ enum CueColumn
 {
     kCueName,
     kCueViaPoint,
+    kCueTime, //!< a time instead of the via point (issue 9)
     kCueNode,
     kCueColumns
 };
@@ -84,7 +87,7 @@ SceneDialog::SceneDialog(Document *document, QWidget *parent)
 
     layout->addWidget(new QLabel(tr("Cues:")));
     m_cues = new QTableWidget(0, kCueColumns);
-    m_cues->setHorizontalHeaderLabels({tr("Name"), tr("Via point"), tr("Node")});
+    m_cues->setHorizontalHeaderLabels({tr("Name"), tr("Via point"), tr("Time [s]"), tr("Node")});
     m_cues->horizontalHeader()->setSectionResizeMode(kCueName, QHeaderView::Stretch);
     m_cues->horizontalHeader()->setSectionResizeMode(kCueNode, QHeaderView::Stretch);
     m_cues->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -217,6 +220,20 @@ int SceneDialog::addCue(const SceneCue &entry)
     viaPoint->setValue(entry.viaPoint);
     viaPoint->setToolTip(tr("The via point the cue fires at (1 to %1)").arg(viaPoints));
     m_cues->setCellWidget(row, kCueViaPoint, viaPoint);
+    // A cue fires on arrival at its via point, or at a time: the lowest value means "on arrival".
+    auto *time = new QDoubleSpinBox;
+    time->setRange(-1.0, kMaxTimingS);
+    time->setDecimals(2);
+    time->setSingleStep(0.5);
+    time->setSpecialValueText(tr("on arrival"));
+    time->setValue(entry.time ? *entry.time : -1.0);
+    time->setToolTip(tr("A time after the start the cue fires at (0 to %1 s), instead of on "
+                        "arrival at its via point")
+                         .arg(kMaxTimingS));
+    viaPoint->setEnabled(!entry.time);
+    connect(time, &QDoubleSpinBox::valueChanged, viaPoint,
+            [viaPoint](double t) { viaPoint->setEnabled(t < 0.0); });
+    m_cues->setCellWidget(row, kCueTime, time);
     auto *node = new QComboBox;
     fillNodeCombo(node, entry.node, true);
     connect(node, &QComboBox::currentIndexChanged, this, &SceneDialog::updateOkButton);
@@ -246,6 +263,11 @@ SceneCue SceneDialog::cue(int row) const
         c.name = item->text().trimmed();
     if (const auto *spin = qobject_cast<const QSpinBox *>(m_cues->cellWidget(row, kCueViaPoint)))
         c.viaPoint = spin->value();
+    if (const auto *time = qobject_cast<const QDoubleSpinBox *>(m_cues->cellWidget(row, kCueTime));
+        time && time->value() >= 0.0) {
+        c.time = time->value();
+        c.viaPoint = 0;
+    }
     if (const QComboBox *combo = cueNodeCombo(row))
         c.node = combo->currentData().toString();
     return c;
