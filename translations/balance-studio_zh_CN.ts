@@ -3422,7 +3422,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+0"/>
         <source>Time [s]</source>
-        <translation type="unfinished">时间 [s]</translation>
+        <translation>时间 [秒]</translation>
     </message>
     <message>
         <location line="+6"/>
