@@ -111,7 +111,6 @@ PlatformDialog::PlatformDialog(const PlatformSpec &platform, QWidget *parent)
                               "limit, 1 to 100 %, to keep headroom for the controller"));
     auto *limitUseForm = new QFormLayout;
     limitUseForm->addRow(tr("&Limit margin:"), m_limitUse);
-    limitsLayout->addLayout(limitUseForm);
     auto *uniformBox = new QWidget;
     uniformBox->setLayout(uniformForm);
     limitsLayout->addWidget(uniformBox);
@@ -121,6 +120,7 @@ PlatformDialog::PlatformDialog(const PlatformSpec &platform, QWidget *parent)
     m_limits->setVerticalHeaderLabels(rows);
     m_limits->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     limitsLayout->addWidget(m_limits);
+    limitsLayout->addLayout(limitUseForm);
     layout->addWidget(limits);
 
     m_problem = new QLabel;
