@@ -104,6 +104,17 @@ int worstCylinder(const planner::CylinderValues &excess)
     return worst;
 }
 
+planner::Limits planningLimits(const PlatformSpec &platform)
+{
+    planner::Limits limits = platform.limits;
+    const double share = platform.limitUsePercent / 100.0;
+    for (int j = 0; j < planner::kCylinders; ++j) {
+        limits.velocity[j] *= share;
+        limits.acceleration[j] *= share;
+    }
+    return limits;
+}
+
 std::optional<planner::PlanInput> toPlanInput(const Project &project, const QString &source,
                                               QString *error)
 {
@@ -121,7 +132,8 @@ std::optional<planner::PlanInput> toPlanInput(const Project &project, const QStr
     }
 
     planner::PlanInput input;
-    input.limits = limits;
+    input.limits = planningLimits(project.platform);
+    input.timing = project.timing;
     input.boundary = project.boundary;
     input.policy = project.policy;
     input.virtualKnots = project.virtualKnots;

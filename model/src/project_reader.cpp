@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <tuple>
 #include <utility>
 
 namespace bs::detail {
@@ -58,6 +59,8 @@ constexpr Rule kBoundarySpeed{Rule::Symmetric, kMaxRate, "mm/s"};
 constexpr Rule kBoundaryAcceleration{Rule::Symmetric, kMaxRate, "mm/s^2"};
 constexpr Rule kTime{Rule::Positive, kMaxTimeS, "s"};
 constexpr Rule kWeight{Rule::NonNegative, kMaxWeight, ""};
+constexpr Rule kPercent{Rule::Positive, 100.0, "%"};
+constexpr Rule kTimePoint{Rule::NonNegative, kMaxTimeS, "s"}; //!< a pin, a hold, a cue's time
 
 //! Text from the file, made safe for a one-line message: control characters become escapes.
 QString oneLine(const QString &text)
@@ -115,6 +118,15 @@ QString join(std::initializer_list<const char *> names)
     for (const char *n : names)
         list << QLatin1String(n);
     return list.join(QStringLiteral(", "));
+}
+
+//! "1, 2": every version from 1 to `newest`.
+QString supportedVersions(int newest)
+{
+    QStringList versions;
+    for (int v = 1; v <= newest; ++v)
+        versions << QString::number(v);
+    return versions.join(QStringLiteral(", "));
 }
 
 QString cylinderField(const QString &field, int index)
@@ -350,7 +362,7 @@ public:
         if (!onlyKnownKeys(object, path,
                            {"preset", "semi_regular", "base_joints_mm", "platform_joints_mm",
                             "home_height_mm", "stroke_mm", "velocity_limit_mm_s",
-                            "acceleration_limit_mm_s2", "min_speed_mm_s"}))
+                            "acceleration_limit_mm_s2", "min_speed_mm_s", "limit_use_percent"}))
             return false;
         auto field = [&path](const char *key) {
             return path + QLatin1Char('.') + QLatin1String(key);
@@ -434,6 +446,10 @@ public:
         if (has("min_speed_mm_s") && !readPerCylinder(at("min_speed_mm_s"), field("min_speed_mm_s"),
                                                       kSpeedLimit, limits.minSpeed))
             return false;
+        if (has("limit_use_percent") &&
+            !readNumber(at("limit_use_percent"), field("limit_use_percent"), kPercent,
+                        spec.limitUsePercent))
+            return false;
 
         const std::string problem = g.validate();
         if (!problem.empty())
@@ -498,14 +514,14 @@ public:
                         QCoreApplication::translate(
                             "bs::Project",
                             "the file is from a newer Balance Studio; supported versions: %1")
-                            .arg(version),
+                            .arg(supportedVersions(version)),
                         v);
         }
         if (d < 1) {
             return fail(versionKey,
                         QCoreApplication::translate("bs::Project",
                                                     "unsupported version; supported versions: %1")
-                            .arg(version),
+                            .arg(supportedVersions(version)),
                         v);
         }
         return true;
@@ -701,7 +717,7 @@ public:
                 QJsonObject cueObject;
                 if (!readObject(cues[i], cuePath, cueObject))
                     return false;
-                if (!onlyKnownKeys(cueObject, cuePath, {"name", "via_point", "node"}))
+                if (!onlyKnownKeys(cueObject, cuePath, {"name", "via_point", "time_s", "node"}))
                     return false;
                 auto cueField = [&cuePath](const char *key) {
                     return QStringLiteral("%1, %2").arg(cuePath, QLatin1String(key));
@@ -711,18 +727,25 @@ public:
                     return missing(cueField("name"));
                 if (!readName(cueObject.value(QLatin1String("name")), cueField("name"), cue.name))
                     return false;
-                if (!cueObject.contains(QLatin1String("via_point")))
-                    return missing(cueField("via_point"));
-                const QJsonValue via = cueObject.value(QLatin1String("via_point"));
-                const double v = via.toDouble(-1.0);
-                if (!via.isDouble() || v != std::floor(v) || v < 1.0 || v > double(viaPoints)) {
-                    return fail(cueField("via_point"),
-                                QCoreApplication::translate("bs::Project",
-                                                            "must be a via point from 1 to %1")
-                                    .arg(viaPoints),
-                                via);
+                const bool hasVia = cueObject.contains(QLatin1String("via_point"));
+                const bool hasTime = cueObject.contains(QLatin1String("time_s"));
+                if (hasVia == hasTime) {
+                    return fail(cuePath, QCoreApplication::translate(
+                                             "bs::Project",
+                                             "a cue needs exactly one of via_point and time_s"));
                 }
-                cue.viaPoint = int(v);
+                if (hasVia) {
+                    if (!readViaPointNumber(cueObject.value(QLatin1String("via_point")),
+                                            cueField("via_point"), viaPoints, cue.viaPoint))
+                        return false;
+                } else {
+                    double t = 0.0;
+                    if (!readNumber(cueObject.value(QLatin1String("time_s")), cueField("time_s"),
+                                    kTimePoint, t))
+                        return false;
+                    cue.viaPoint = 0;
+                    cue.time = t;
+                }
                 if (cueObject.contains(QLatin1String("node")) &&
                     !readName(cueObject.value(QLatin1String("node")), cueField("node"), cue.node))
                     return false;
@@ -730,6 +753,85 @@ public:
             }
         }
         out = link;
+        return true;
+    }
+
+    //! A via point as the user counts, 1 to `viaPoints`.
+    bool readViaPointNumber(const QJsonValue &value, const QString &field, std::size_t viaPoints,
+                            int &out)
+    {
+        const double v = value.toDouble(-1.0);
+        if (!value.isDouble() || v != std::floor(v) || v < 1.0 || v > double(viaPoints)) {
+            return fail(
+                field,
+                QCoreApplication::translate("bs::Project", "must be a via point from 1 to %1")
+                    .arg(viaPoints),
+                value);
+        }
+        out = int(v);
+        return true;
+    }
+
+    //! "via_point_timing": entries naming a via point (each at most once) and what it says about
+    //! time; `out` gets one entry per via point (free where the file names none).
+    bool readTiming(const QJsonValue &value, std::size_t viaPoints,
+                    std::vector<planner::ViaPointTiming> &out)
+    {
+        const QString path = QStringLiteral("via_point_timing");
+        if (!value.isArray()) {
+            return fail(path,
+                        QCoreApplication::translate("bs::Project",
+                                                    "must be a list such as [{\"via_point\": 3, "
+                                                    "\"arrival_s\": 4.0}]"),
+                        value);
+        }
+        const QJsonArray entries = value.toArray();
+        std::vector<planner::ViaPointTiming> timing(entries.isEmpty() ? 0 : viaPoints);
+        std::vector<int> entryOf(viaPoints, 0); // the entry (from 1) that named each via point
+        for (qsizetype i = 0; i < entries.size(); ++i) {
+            const QString entryPath = QStringLiteral("%1[%2]").arg(path).arg(i + 1);
+            auto field = [&entryPath](const char *key) {
+                return entryPath + QLatin1Char('.') + QLatin1String(key);
+            };
+            QJsonObject entry;
+            if (!readObject(entries[i], entryPath, entry))
+                return false;
+            if (!onlyKnownKeys(
+                    entry, entryPath,
+                    {"via_point", "arrival_s", "hold_s", "min_interval_s", "max_interval_s"}))
+                return false;
+            if (!entry.contains(QLatin1String("via_point")))
+                return missing(field("via_point"));
+            int via = 0;
+            if (!readViaPointNumber(entry.value(QLatin1String("via_point")), field("via_point"),
+                                    viaPoints, via))
+                return false;
+            if (const int earlier = entryOf[std::size_t(via - 1)]; earlier > 0) {
+                return fail(field("via_point"),
+                            QCoreApplication::translate("bs::Project",
+                                                        "via point %1 is timed already by %2[%3]")
+                                .arg(via)
+                                .arg(path)
+                                .arg(earlier),
+                            entry.value(QLatin1String("via_point")));
+            }
+            entryOf[std::size_t(via - 1)] = int(i + 1);
+            planner::ViaPointTiming &t = timing[std::size_t(via - 1)];
+            const std::tuple<const char *, const Rule *, double *> keys[] = {
+                {"arrival_s", &kTimePoint, &t.arrival},
+                {"hold_s", &kTimePoint, &t.hold},
+                {"min_interval_s", &kTimePoint, &t.minInterval},
+                {"max_interval_s", &kTime, &t.maxInterval}};
+            for (const auto &[key, rule, target] : keys) {
+                if (entry.contains(QLatin1String(key)) &&
+                    !readNumber(entry.value(QLatin1String(key)), field(key), *rule, *target))
+                    return false;
+            }
+        }
+        // Entries that say nothing (only "via_point") mean no timing, as no entry does.
+        if (planner::allFree(timing))
+            timing.clear();
+        out = std::move(timing);
         return true;
     }
 
@@ -878,6 +980,11 @@ std::optional<Project> readProject(const QByteArray &json, const QString &source
     if (!reader.readViaPoints(root.value(rowsKey), rowsKey, project.space, project.viaPoints))
         return failed();
 
+    const QString timingKey = QStringLiteral("via_point_timing");
+    if (root.contains(timingKey) &&
+        !reader.readTiming(root.value(timingKey), project.viaPoints.size(), project.timing))
+        return failed();
+
     const QString boundaryKey = QStringLiteral("boundary");
     if (root.contains(boundaryKey) &&
         !reader.readBoundary(root.value(boundaryKey), project.boundary))
@@ -911,6 +1018,7 @@ std::optional<Project> readProject(const QByteArray &json, const QString &source
                                platformKey,
                                workspaceKey,
                                jointKey,
+                               timingKey,
                                boundaryKey,
                                policyKey,
                                knotsKey,

@@ -76,6 +76,8 @@ QByteArray platformText(const PlatformSpec &spec, int level)
         m.emplace_back(QStringLiteral("acceleration_limit_mm_s2"), perCylinderText(l.acceleration));
     if (!base || l.minSpeed != base->limits.minSpeed)
         m.emplace_back(QStringLiteral("min_speed_mm_s"), perCylinderText(l.minSpeed));
+    if (spec.limitUsePercent != (base ? base->limitUsePercent : PlatformSpec().limitUsePercent))
+        m.emplace_back(QStringLiteral("limit_use_percent"), number(spec.limitUsePercent));
     return objectText(m, level);
 }
 
@@ -120,6 +122,41 @@ QByteArray viaPointsText(const std::vector<Row> &rows, int level)
     return out + pad(level) + "]";
 }
 
+//! "via_point_timing": one line per via point that says anything about time, only the keys it
+//! sets; "" when none does.
+QByteArray timingText(const std::vector<planner::ViaPointTiming> &timing, int level)
+{
+    const planner::ViaPointTiming free;
+    std::vector<QByteArray> entries;
+    for (std::size_t i = 0; i < timing.size(); ++i) {
+        const planner::ViaPointTiming &t = timing[i];
+        if (t.isFree())
+            continue;
+        QByteArray item = "{\"via_point\": " + number(double(i + 1));
+        if (t.pinned())
+            item += ", \"arrival_s\": " + number(t.arrival);
+        if (t.hold != free.hold)
+            item += ", \"hold_s\": " + number(t.hold);
+        if (t.minInterval != free.minInterval)
+            item += ", \"min_interval_s\": " + number(t.minInterval);
+        if (t.maxInterval != free.maxInterval)
+            item += ", \"max_interval_s\": " + number(t.maxInterval);
+        entries.push_back(item + "}");
+    }
+    return entries.empty() ? QByteArray() : detail::lines(entries, level);
+}
+
+//! Version 2 only for what version 1 cannot hold, so that older builds keep opening the rest.
+int formatVersion(const Project &project, const QByteArray &timing)
+{
+    bool timedCue = false;
+    if (project.scene)
+        for (const SceneCue &cue : project.scene->cues)
+            timedCue = timedCue || cue.time.has_value();
+    const bool margin = project.platform.limitUsePercent != PlatformSpec().limitUsePercent;
+    return timing.isEmpty() && !timedCue && !margin ? 1 : kProjectFormatVersion;
+}
+
 QByteArray sceneText(const SceneLink &scene, int level)
 {
     Members m;
@@ -132,8 +169,9 @@ QByteArray sceneText(const SceneLink &scene, int level)
         QByteArray cues = "[\n";
         for (std::size_t i = 0; i < scene.cues.size(); ++i) {
             const SceneCue &cue = scene.cues[i];
-            cues += pad(level + 2) + "{\"name\": " + scalar(QJsonValue(cue.name)) +
-                    ", \"via_point\": " + scalar(QJsonValue(cue.viaPoint));
+            cues += pad(level + 2) + "{\"name\": " + scalar(QJsonValue(cue.name));
+            cues += cue.time ? ", \"time_s\": " + number(*cue.time)
+                             : ", \"via_point\": " + scalar(QJsonValue(cue.viaPoint));
             if (!cue.node.isEmpty())
                 cues += ", \"node\": " + scalar(QJsonValue(cue.node));
             cues += i + 1 < scene.cues.size() ? "},\n" : "}\n";
@@ -147,16 +185,19 @@ QByteArray sceneText(const SceneLink &scene, int level)
 
 QByteArray serializeProject(const Project &project)
 {
+    const QByteArray timing = timingText(project.timing, 1);
     Members m;
     m.emplace_back(QStringLiteral("format"),
                    scalar(QJsonValue(QLatin1String(detail::kProjectFormat))));
-    m.emplace_back(QStringLiteral("version"), scalar(QJsonValue(kProjectFormatVersion)));
+    m.emplace_back(QStringLiteral("version"), scalar(QJsonValue(formatVersion(project, timing))));
     m.emplace_back(QStringLiteral("name"), scalar(QJsonValue(project.name)));
     m.emplace_back(QStringLiteral("platform"), platformText(project.platform, 1));
     m.emplace_back(project.space == ViaPointSpace::Workspace
                        ? QStringLiteral("via_points")
                        : QStringLiteral("joint_via_points_mm"),
                    viaPointsText(project.viaPoints, 1));
+    if (!timing.isEmpty())
+        m.emplace_back(QStringLiteral("via_point_timing"), timing);
     m.emplace_back(QStringLiteral("boundary"), boundaryText(project.boundary, 1));
     m.emplace_back(QStringLiteral("time_policy"), timePolicyText(project.policy, 1));
     m.emplace_back(QStringLiteral("virtual_knots"),

@@ -496,10 +496,11 @@ void ProjectTest::badInput_data()
     QTest::newRow("version missing")
         << issueWith({"version"}, QJsonValue::Undefined) << "version: a required key is missing";
     QTest::newRow("newer version")
-        << issueWith({"version"}, 2)
-        << "version: the file is from a newer Balance Studio; supported versions: 1, got 2";
-    QTest::newRow("version zero") << issueWith({"version"}, 0)
-                                  << "version: unsupported version; supported versions: 1, got 0";
+        << issueWith({"version"}, 3)
+        << "version: the file is from a newer Balance Studio; supported versions: 1, 2, got 3";
+    QTest::newRow("version zero")
+        << issueWith({"version"}, 0)
+        << "version: unsupported version; supported versions: 1, 2, got 0";
     QTest::newRow("version string")
         << issueWith({"version"}, "1") << "version: must be a whole number, got \"1\"";
     QTest::newRow("version fraction")
@@ -521,7 +522,7 @@ void ProjectTest::badInput_data()
         << issueWith({"platform", "velocity_limit"}, 50)
         << "platform.velocity_limit: unknown key; known keys here: preset, semi_regular, "
            "base_joints_mm, platform_joints_mm, home_height_mm, stroke_mm, velocity_limit_mm_s, "
-           "acceleration_limit_mm_s2, min_speed_mm_s";
+           "acceleration_limit_mm_s2, min_speed_mm_s, limit_use_percent";
 
     // Custom geometry.
     QTest::newRow("base joints missing")
@@ -751,7 +752,7 @@ void ProjectTest::badInput_data()
         << issueWith({"platform", "a\nb"}, "c\td")
         << "platform.a\\u000ab: unknown key; known keys here: preset, semi_regular, "
            "base_joints_mm, platform_joints_mm, home_height_mm, stroke_mm, velocity_limit_mm_s, "
-           "acceleration_limit_mm_s2, min_speed_mm_s";
+           "acceleration_limit_mm_s2, min_speed_mm_s, limit_use_percent";
     QTest::newRow("control characters in a value")
         << issueWith({"time_policy", "kind"}, "fixed\n")
         << "time_policy.kind: unknown kind; known kinds: fixed, weighted, min_speed, equal, got "

@@ -79,8 +79,11 @@ struct Project
     QJsonObject extra;
 };
 
-//! The project file format this build reads and writes ("format": "balance-studio-project").
-inline constexpr int kProjectFormatVersion = 1;
+//! The newest project file format this build reads and writes ("format":
+//! "balance-studio-project"); it reads every version from 1. Version 2 adds the timing (pins,
+//! holds, interval bounds, cues at a time, the limit margin); a project that uses none of it is
+//! written as version 1, so that older builds keep opening it (docs/project-format.md).
+inline constexpr int kProjectFormatVersion = 2;
 
 //! A workspace row (x, y, z [mm], roll, pitch, yaw [deg]) as the planner's pose (mm, rad).
 planner::Pose poseFromRow(const Row &row);
@@ -108,7 +111,13 @@ planner::CylinderValues strokeExcess(const planner::CylinderValues &lengths,
 //! via-point table and every message about an unreachable via point name.
 int worstCylinder(const planner::CylinderValues &excess);
 
-//! Converts the document into the planner's input: inverse kinematics for workspace rows and the
+//! The limits a plan is made against: velocity and acceleration scaled by limitUsePercent / 100;
+//! the stroke and the minimum speed of the min_speed policy are not scaled (the one is geometry,
+//! the other a floor, which a margin must not raise or lower).
+planner::Limits planningLimits(const PlatformSpec &platform);
+
+//! Converts the document into the planner's input (limits from planningLimits(), the timing as
+//! it is): inverse kinematics for workspace rows and the
 //! stroke check for every via point, naming its worstCylinder() ("via point 3, cylinder 2: length
 //! 812.4 mm is outside the stroke 500-800 mm"). `source` prefixes messages.
 std::optional<planner::PlanInput> toPlanInput(const Project &project, const QString &source,
