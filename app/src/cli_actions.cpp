@@ -43,17 +43,26 @@ PlanRequest planRequest(const CommandLineRequest &request)
     plan.projectPath = request.projectPath;
     plan.policy = request.policy;
     plan.totalTime = request.totalTime;
+    plan.findShortestTime = request.findShortestTime;
     return plan;
 }
 
 //! The command line's wording of overrides that do not fit the project (it names the options).
 QString overridesLine(const CommandLineRequest &request, const PlannedProject &planned)
 {
-    const planner::PolicyKind kind = planned.project.policy.kind;
-    if (request.totalTime)
+    // The checks of the pipeline's overrides, in its order, worded with the options.
+    const planner::TimePolicy &policy = planned.project.policy;
+    const planner::PolicyKind kind = policy.kind;
+    const bool usesTotalTime =
+        kind == planner::PolicyKind::Fixed || kind == planner::PolicyKind::Equal;
+    if (request.totalTime && !usesTotalTime)
         return CommandLine::tr(
                    "--total-time applies to the fixed and equal policies only, but the policy "
                    "is %1")
+            .arg(QLatin1String(planner::toString(kind)));
+    if (request.findShortestTime && !(request.policy && usesTotalTime && !(policy.totalTime > 0)))
+        return CommandLine::tr("--find-shortest-time searches the total time of the fixed "
+                               "policy, but the policy is %1; add --policy fixed")
             .arg(QLatin1String(planner::toString(kind)));
     return CommandLine::tr("--policy %1 needs --total-time SECONDS: %2 gives no total time")
         .arg(QLatin1String(planner::toString(kind)), request.projectPath);
@@ -99,9 +108,9 @@ int plan(const CommandLineRequest &request, QTextStream &out, QTextStream &err)
                        result.status == planner::PlanStatus::Infeasible;
     if (shown) {
         if (request.json)
-            writeJson(out, planJson(planned.project, request.projectPath, planned.input, result));
+            writeJson(out, planJson(planned, request.projectPath));
         else
-            out << planSummary(planned.project, request.projectPath, planned.input, result);
+            out << planSummary(planned, request.projectPath);
     }
     const QString reason =
         oneLine(CommandLine::tr("%1: %2").arg(request.projectPath, describePlanFailure(result)));
@@ -117,7 +126,7 @@ int plan(const CommandLineRequest &request, QTextStream &out, QTextStream &err)
     }
     err << reason << Qt::endl;
     if (request.json) {
-        QJsonObject object = planJson(planned.project, request.projectPath, planned.input, result);
+        QJsonObject object = planJson(planned, request.projectPath);
         object[u"status"_s] = u"error"_s;
         object[u"message"_s] = reason;
         writeJson(out, object);

@@ -54,6 +54,10 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
             "With --plan, --export or --report: the total time in seconds for the fixed and "
             "equal policies, instead of the project's."),
         CommandLine::tr("SECONDS"));
+    const QCommandLineOption shortestOption(
+        u"find-shortest-time"_s,
+        CommandLine::tr("With --plan and the fixed policy: also search the smallest total time "
+                        "with a feasible plan (keeping the pins and holds), to 1 %."));
     const QCommandLineOption exportOption(
         u"export"_s,
         CommandLine::tr(
@@ -98,9 +102,9 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
             "Open the window on PROJECT without a display, plan it, write the window to "
             "OUT.png and exit."),
         CommandLine::tr("OUT.png"));
-    parser.addOptions({planOption, jsonOption, policyOption, totalTimeOption, exportOption,
-                       projectOption, rateOption, formatOption, sceneOption, verifyOption,
-                       reportOption, screenshotOption});
+    parser.addOptions({planOption, jsonOption, policyOption, totalTimeOption, shortestOption,
+                       exportOption, projectOption, rateOption, formatOption, sceneOption,
+                       verifyOption, reportOption, screenshotOption});
     parser.addPositionalArgument(
         u"PROJECT"_s,
         CommandLine::tr("A project file (.json). With no option, the window opens on it."),
@@ -170,6 +174,8 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     };
     if (parser.isSet(jsonOption) && !plan && !verifying)
         return needs(jsonOption, u"--plan or --verify"_s);
+    if (parser.isSet(shortestOption) && !plan)
+        return needs(shortestOption, u"--plan"_s);
     for (const QCommandLineOption &option : {policyOption, totalTimeOption})
         if (parser.isSet(option) && !plan && !exporting && !reporting)
             return needs(option, u"--plan, --export or --report"_s);
@@ -184,6 +190,7 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
         return request;
     }
     request.json = parser.isSet(jsonOption);
+    request.findShortestTime = parser.isSet(shortestOption);
 
     if (verifying) {
         if (!request.projectPath.isEmpty())

@@ -53,6 +53,7 @@ struct CommandLineRequest
     bool json = false;                          //!< --json: one JSON object on stdout
     std::optional<planner::PolicyKind> policy;  //!< --policy: overrides the project's
     std::optional<double> totalTime;            //!< --total-time: overrides the project's [s]
+    bool findShortestTime = false;              //!< --find-shortest-time (with --plan)
     QString outputPath;                         //!< --export OUT / --report OUT / --screenshot OUT
     QString motionPath;                         //!< --verify MOTION
     double rateHz = kDefaultSampleRateHz;       //!< --rate [Hz], kMinSampleRateHz-kMaxSampleRateHz

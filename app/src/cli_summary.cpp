@@ -136,11 +136,50 @@ QString violationsText(const std::vector<planner::Violation> &violations)
     return text;
 }
 
+//! Arrival times [s]: each one when they are few, else their range.
+QString arrivalsText(const std::vector<double> &arrivals)
+{
+    if (arrivals.size() <= kMaxListedIntervals) {
+        QStringList values;
+        for (double t : arrivals)
+            values.append(fixed(t, 3));
+        return CommandLine::tr("%1 s").arg(values.join(QLatin1Char(' ')));
+    }
+    return CommandLine::tr("%n via points from %1 s to %2 s", nullptr,
+                           static_cast<int>(arrivals.size()))
+        .arg(fixed(arrivals.front(), 3), fixed(arrivals.back(), 3));
+}
+
+QString holdText(const planner::Hold &hold)
+{
+    return CommandLine::tr("via point %1 from %2 s to %3 s")
+        .arg(hold.viaPoint + 1)
+        .arg(fixed(hold.start, 3), fixed(hold.end, 3));
+}
+
+QString shortestText(const planner::ShortestTime &shortest)
+{
+    switch (shortest.status) {
+    case PlanStatus::Ok:
+        return CommandLine::tr("%1 s").arg(fixed(shortest.totalTime, 3));
+    case PlanStatus::InputError:
+        return shortest.inputError ? describeInputError(shortest.inputError)
+                                   : QString::fromStdString(shortest.message);
+    case PlanStatus::Infeasible:
+    case PlanStatus::Cancelled:
+        break;
+    }
+    return CommandLine::tr("not found");
+}
+
 } // namespace
 
-QJsonObject planJson(const Project &project, const QString &projectPath,
-                     const planner::PlanInput &input, const planner::PlanResult &result)
+QJsonObject planJson(const PlannedProject &planned, const QString &projectPath)
 {
+    const Project &project = planned.project;
+    const planner::PlanInput &input = planned.input;
+    const planner::PlanResult &result = planned.result;
+    const planner::Limits &trueLimits = project.platform.limits;
     const bool ok = result.status == PlanStatus::Ok;
     const bool infeasible = result.status == PlanStatus::Infeasible;
     QJsonObject o;
@@ -161,8 +200,18 @@ QJsonObject planJson(const Project &project, const QString &projectPath,
     o[u"baseline_feasible"_s] = result.baselineFeasible;
     o[u"max_velocity_mm_s"_s] = jsonArray(result.maxVelocity);
     o[u"max_acceleration_mm_s2"_s] = jsonArray(result.maxAcceleration);
-    o[u"velocity_limit_mm_s"_s] = jsonArray(input.limits.velocity);
-    o[u"acceleration_limit_mm_s2"_s] = jsonArray(input.limits.acceleration);
+    o[u"velocity_limit_mm_s"_s] = jsonArray(trueLimits.velocity);
+    o[u"acceleration_limit_mm_s2"_s] = jsonArray(trueLimits.acceleration);
+    o[u"limit_use_percent"_s] = project.platform.limitUsePercent;
+    o[u"planning_velocity_limit_mm_s"_s] = jsonArray(input.limits.velocity);
+    o[u"planning_acceleration_limit_mm_s2"_s] = jsonArray(input.limits.acceleration);
+    o[u"arrival_times_s"_s] = jsonArray(result.arrivalTimes);
+    QJsonArray holds;
+    for (const planner::Hold &hold : result.holds)
+        holds.append(QJsonObject{{u"via_point"_s, hold.viaPoint + 1},
+                                 {u"start_s"_s, jsonNumber(hold.start)},
+                                 {u"end_s"_s, jsonNumber(hold.end)}});
+    o[u"holds"_s] = holds;
     o[u"algorithm"_s] = QString::fromStdString(result.algorithm);
     o[u"windowed"_s] = result.windowed;
     o[u"iterations"_s] = result.evaluations;
@@ -178,14 +227,33 @@ QJsonObject planJson(const Project &project, const QString &projectPath,
         violations.append(item);
     }
     o[u"violations"_s] = violations;
-    if (infeasible)
+    if (infeasible) {
         o[u"min_feasible_time_s"_s] = jsonNumber(result.minFeasibleTime);
+        QJsonArray unmet;
+        for (const planner::UnmetPin &pin : result.unmetPins)
+            unmet.append(QJsonObject{{u"via_point"_s, pin.viaPoint + 1},
+                                     {u"pinned_s"_s, jsonNumber(pin.pinned)},
+                                     {u"earliest_s"_s, jsonNumber(pin.earliest)}});
+        o[u"unmet_pins"_s] = unmet;
+    }
+    if (planned.shortest) {
+        const planner::ShortestTime &shortest = *planned.shortest;
+        o[u"shortest_feasible_time_s"_s] = shortest.status == PlanStatus::Ok
+                                               ? jsonNumber(shortest.totalTime)
+                                               : QJsonValue(QJsonValue::Null);
+        o[u"shortest_feasible_time_evaluations"_s] = shortest.evaluations;
+    }
     return o;
 }
 
-QString planSummary(const Project &project, const QString &projectPath,
-                    const planner::PlanInput &input, const planner::PlanResult &result)
+QString planSummary(const PlannedProject &planned, const QString &projectPath)
 {
+    const Project &project = planned.project;
+    const planner::PlanInput &input = planned.input;
+    const planner::PlanResult &result = planned.result;
+    const planner::Limits &trueLimits = project.platform.limits;
+    const double percent = project.platform.limitUsePercent;
+    const bool margin = percent < 100.0;
     const bool ok = result.status == PlanStatus::Ok;
     Table facts({false, false});
     facts.addRow({CommandLine::tr("Project"), project.name});
@@ -199,7 +267,18 @@ QString planSummary(const Project &project, const QString &projectPath,
     facts.addRow({CommandLine::tr("T_min"), CommandLine::tr("%1 s (cylinder %2)")
                                                 .arg(fixed(result.tMin, 3))
                                                 .arg(result.tMinCylinder + 1)});
+    if (planned.shortest)
+        facts.addRow({CommandLine::tr("Shortest feasible time"), shortestText(*planned.shortest)});
     facts.addRow({CommandLine::tr("Intervals"), intervalsText(result.realIntervals)});
+    if (!result.arrivalTimes.empty())
+        facts.addRow({CommandLine::tr("Arrival times"), arrivalsText(result.arrivalTimes)});
+    for (std::size_t k = 0; k < result.holds.size(); ++k)
+        facts.addRow({k == 0 ? CommandLine::tr("Holds") : QString(), holdText(result.holds[k])});
+    if (margin)
+        facts.addRow({CommandLine::tr("Limit use"),
+                      CommandLine::tr("planned against %1 % of the velocity and acceleration "
+                                      "limits")
+                          .arg(QString::number(percent))});
     facts.addRow(
         {CommandLine::tr("Jerk"), CommandLine::tr("%1 mm^2/s^5").arg(scientific(result.jerk))});
     facts.addRow({CommandLine::tr("Baseline jerk"),
@@ -226,6 +305,9 @@ QString planSummary(const Project &project, const QString &projectPath,
         facts.addRow({CommandLine::tr("Reason"),
                       result.violations.empty() ? describePlanFailure(result)
                                                 : describeViolation(result.violations.front())});
+    for (std::size_t k = 0; !ok && k < result.unmetPins.size(); ++k)
+        facts.addRow({k == 0 ? CommandLine::tr("Unmet pins") : QString(),
+                      describeUnmetPin(result.unmetPins[k])});
     if (!ok)
         facts.addRow({CommandLine::tr("Smallest feasible total time"),
                       std::isfinite(result.minFeasibleTime)
@@ -236,19 +318,32 @@ QString planSummary(const Project &project, const QString &projectPath,
     facts.addRow(
         {CommandLine::tr("Solve time"), CommandLine::tr("%1 ms").arg(fixed(result.solveMs, 2))});
 
-    Table cylinders({true, true, true, true, true, true, true});
-    cylinders.addRow({CommandLine::tr("Cylinder"), CommandLine::tr("max |v| [mm/s]"),
-                      CommandLine::tr("limit [mm/s]"), CommandLine::tr("of limit"),
-                      CommandLine::tr("max |a| [mm/s^2]"), CommandLine::tr("limit [mm/s^2]"),
-                      CommandLine::tr("of limit")});
+    // Use of the true limits; with a margin also of the planning limits the plan keeps.
+    QList<bool> right(margin ? 9 : 7, true);
+    Table cylinders(right);
+    QStringList header{CommandLine::tr("Cylinder"), CommandLine::tr("max |v| [mm/s]"),
+                       CommandLine::tr("limit [mm/s]"), CommandLine::tr("of limit")};
+    if (margin)
+        header << CommandLine::tr("of margin");
+    header << CommandLine::tr("max |a| [mm/s^2]") << CommandLine::tr("limit [mm/s^2]")
+           << CommandLine::tr("of limit");
+    if (margin)
+        header << CommandLine::tr("of margin");
+    cylinders.addRow(header);
+    auto share = [](double value, double limit) {
+        return CommandLine::tr("%1 %").arg(fixed(percentOf(value, limit), 1));
+    };
     for (int j = 0; j < planner::kCylinders; ++j) {
-        const double vLimit = input.limits.velocity[j];
-        const double aLimit = input.limits.acceleration[j];
-        cylinders.addRow(
-            {QString::number(j + 1), fixed(result.maxVelocity[j], 1), fixed(vLimit, 1),
-             CommandLine::tr("%1 %").arg(fixed(percentOf(result.maxVelocity[j], vLimit), 1)),
-             fixed(result.maxAcceleration[j], 1), fixed(aLimit, 1),
-             CommandLine::tr("%1 %").arg(fixed(percentOf(result.maxAcceleration[j], aLimit), 1))});
+        const double v = result.maxVelocity[j], a = result.maxAcceleration[j];
+        QStringList row{QString::number(j + 1), fixed(v, 1), fixed(trueLimits.velocity[j], 1),
+                        share(v, trueLimits.velocity[j])};
+        if (margin)
+            row << share(v, input.limits.velocity[j]);
+        row << fixed(a, 1) << fixed(trueLimits.acceleration[j], 1)
+            << share(a, trueLimits.acceleration[j]);
+        if (margin)
+            row << share(a, input.limits.acceleration[j]);
+        cylinders.addRow(row);
     }
 
     QString text = facts.render() + QLatin1Char('\n') + cylinders.render();

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "model/motion_verify.h"
-#include "model/project.h"
+#include "model/pipeline.h"
 #include "planner/plan.h"
 
 #include <QJsonObject>
@@ -13,13 +13,12 @@ class QTextStream;
 
 namespace bs::app {
 
-//! The text summary of a plan of the project file `projectPath`.
-QString planSummary(const Project &project, const QString &projectPath,
-                    const planner::PlanInput &input, const planner::PlanResult &result);
+//! The text summary of a plan of the project file `projectPath`: limit use against the true
+//! limits, and against the planning limits too when the project keeps a margin.
+QString planSummary(const PlannedProject &planned, const QString &projectPath);
 
 //! The JSON object of a plan (README, "--json"): status, message and every figure.
-QJsonObject planJson(const Project &project, const QString &projectPath,
-                     const planner::PlanInput &input, const planner::PlanResult &result);
+QJsonObject planJson(const PlannedProject &planned, const QString &projectPath);
 
 //! The JSON object of a --verify run.
 QJsonObject verifyJson(const MotionCheck &check, const QString &path);

@@ -121,8 +121,93 @@ QString describeInputError(const planner::InputError &e)
                             "time a stop; use the fixed policy or remove the repeated via point")
             .arg(e.viaPoint)
             .arg(e.viaPoint + 1);
+    case C::TimingCount:
+        return Messages::tr("the timing has %1 entries for %2 via points: give one per via point "
+                            "or none")
+            .arg(n(e.value), n(e.limit));
+    case C::ArrivalNotValid:
+        return Messages::tr("via point %1: an arrival time must be a finite, non-negative number "
+                            "of seconds (0 on the first via point), got %2 s")
+            .arg(e.viaPoint)
+            .arg(n(e.value));
+    case C::PinOrder:
+        return Messages::tr("via point %1 is pinned at %2 s, not after via point %3, which is "
+                            "pinned at %4 s")
+            .arg(e.viaPoint)
+            .arg(n(e.value))
+            .arg(e.otherViaPoint)
+            .arg(n(e.limit));
+    case C::PinBeforeVelocityBound:
+        return Messages::tr("via point %1 is pinned at %2 s, before %3 s, the earliest arrival "
+                            "cylinder %4 allows at its velocity limit (eq. (23))")
+            .arg(e.viaPoint)
+            .arg(n(e.value), n(e.limit))
+            .arg(e.cylinder);
+    case C::PinAfterTotalTime:
+        return Messages::tr("via point %1 is pinned at %2 s, after the total time %3 s")
+            .arg(e.viaPoint)
+            .arg(n(e.value), n(e.limit));
+    case C::PinOnEqual:
+        return Messages::tr("via point %1: the equal policy does not optimise times, so it takes "
+                            "no pinned arrival and no interval bounds; use the fixed policy")
+            .arg(e.viaPoint);
+    case C::HoldNotValid:
+        return Messages::tr("via point %1: a hold must be a finite, non-negative number of "
+                            "seconds, got %2 s")
+            .arg(e.viaPoint)
+            .arg(n(e.value));
+    case C::HoldWhileMoving:
+        return Messages::tr("via point %1 cannot be held: the boundary velocity or acceleration "
+                            "of cylinder %2 there is %3, and a hold starts and ends at rest")
+            .arg(e.viaPoint)
+            .arg(e.cylinder)
+            .arg(n(e.value));
+    case C::HoldsExceedTotalTime:
+        return Messages::tr("the holds add up to %1 s, which leaves no time to move within the "
+                            "total time %2 s")
+            .arg(n(e.value), n(e.limit));
+    case C::IntervalBoundNotValid:
+        return Messages::tr("via point %1: an interval bound must be a finite, non-negative number "
+                            "of seconds on a via point that has a next one, got %2 s")
+            .arg(e.viaPoint)
+            .arg(n(e.value));
+    case C::IntervalBoundsOrder:
+        return Messages::tr("via point %1: the minimum interval %2 s is above the maximum "
+                            "interval %3 s")
+            .arg(e.viaPoint)
+            .arg(n(e.value), n(e.limit));
+    case C::MinIntervalAboveSpeedCap:
+        return Messages::tr("via point %1: the minimum interval %2 s is above %3 s, the longest "
+                            "interval the minimum speed allows (eq. (21))")
+            .arg(e.viaPoint)
+            .arg(n(e.value), n(e.limit));
+    case C::PinsAndIntervalBounds:
+        if (e.value < e.limit)
+            return Messages::tr("via points %1 and %2 are pinned %3 s apart, but the minimum "
+                                "intervals between them add up to %4 s")
+                .arg(e.otherViaPoint)
+                .arg(e.viaPoint)
+                .arg(n(e.value), n(e.limit));
+        return Messages::tr("via points %1 and %2 are pinned %3 s apart, but the maximum "
+                            "intervals between them add up to only %4 s")
+            .arg(e.otherViaPoint)
+            .arg(e.viaPoint)
+            .arg(n(e.value), n(e.limit));
     }
     return QString::fromStdString(e.message);
+}
+
+QString describeUnmetPin(const planner::UnmetPin &pin)
+{
+    if (!std::isfinite(pin.earliest))
+        return Messages::tr("via point %1 is pinned at %2 s; no arrival within the limits was "
+                            "found")
+            .arg(pin.viaPoint + 1)
+            .arg(fixed(pin.pinned, 2));
+    return Messages::tr("via point %1 is pinned at %2 s; the earliest arrival within the limits "
+                        "is %3 s")
+        .arg(pin.viaPoint + 1)
+        .arg(fixed(pin.pinned, 2), fixed(pin.earliest, 2));
 }
 
 QString quantityName(planner::Quantity quantity)
@@ -186,6 +271,9 @@ QString describePlanFailure(const planner::PlanResult &result)
     case planner::PlanStatus::Infeasible:
         break;
     }
+    if (!result.unmetPins.empty())
+        return Messages::tr("No plan within the limits: %1.")
+            .arg(describeUnmetPin(result.unmetPins.front()));
     if (result.violations.empty())
         return Messages::tr("No plan within the limits: the spline system cannot be solved for "
                             "these intervals.");

@@ -45,6 +45,10 @@ QString applyOverrides(const PlanRequest &request, Project &project)
         return PipelineText::tr("%1: the policy %2 needs a total time, and the project gives none")
             .arg(request.projectPath, QLatin1String(planner::toString(policy.kind)));
     }
+    if (request.findShortestTime && policy.kind != PolicyKind::Fixed)
+        return PipelineText::tr("the shortest feasible time is searched for the fixed policy "
+                                "only, but the policy is %1")
+            .arg(QLatin1String(planner::toString(policy.kind)));
     return QString();
 }
 
@@ -160,6 +164,16 @@ ExportCheck checkExportTarget(const ExportTarget &target, const Project &project
     return check;
 }
 
+planner::ShortestTime findShortestFeasibleTime(const planner::PlanInput &input,
+                                               const std::atomic<bool> *cancel)
+{
+    planner::PlanInput search = input;
+    search.policy.kind = planner::PolicyKind::Fixed;
+    search.policy.totalTime =
+        planner::minimumTotalTime(input.viaPoints, input.limits) + planner::totalHold(input.timing);
+    return planner::shortestFeasibleTime(search, {}, cancel);
+}
+
 PlannedProject loadAndPlan(const PlanRequest &request, const std::atomic<bool> *cancel)
 {
     PlannedProject planned;
@@ -198,6 +212,8 @@ PlannedProject loadAndPlan(const PlanRequest &request, const std::atomic<bool> *
     }
     planned.input = std::move(*input);
     planned.result = planner::plan(planned.input, {}, cancel);
+    if (request.findShortestTime && planned.result.status != planner::PlanStatus::InputError)
+        planned.shortest = findShortestFeasibleTime(planned.input, cancel);
     planned.failure = PlannedProject::Failure::None;
     planned.error.clear();
     return planned;

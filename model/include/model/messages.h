@@ -15,6 +15,10 @@ namespace bs {
 //! callers prefix the file, "paper.json: total time 1 s is below T_min = ...").
 QString describeInputError(const planner::InputError &error);
 
+//! A pin the limits do not allow, naming the via point from 1 (lower case, like the input
+//! errors): "via point 5 is pinned at 4.00 s; the earliest arrival within the limits is 5.37 s".
+QString describeUnmetPin(const planner::UnmetPin &pin);
+
 //! A quantity's name with its unit, for table columns: "velocity [mm/s]".
 QString quantityName(planner::Quantity quantity);
 
@@ -22,8 +26,9 @@ QString quantityName(planner::Quantity quantity);
 //! "Cylinder 6 is too fast at t = 1.20 s: 120.3 mm/s, its velocity limit is 100.0 mm/s."
 QString describeViolation(const planner::Violation &violation);
 
-//! Why a plan is not feasible: the input error, the worst violation with the smallest feasible
-//! total time when the search found one, or that it was cancelled. Empty when the plan is Ok.
+//! Why a plan is not feasible: the input error, the first pin the limits do not allow, the worst
+//! violation with the smallest feasible total time when the search found one, or that it was
+//! cancelled. Empty when the plan is Ok.
 QString describePlanFailure(const planner::PlanResult &result);
 
 //! What a value in a motion file breaks (docs/motion-format.md, "Verification").

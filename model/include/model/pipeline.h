@@ -58,6 +58,9 @@ struct PlanRequest
     //! The export the plan is for: checked before planning, so that a wrong folder or scene costs
     //! no planning time and a scene problem is an error rather than a warning.
     std::optional<ExportTarget> exportTarget;
+    //! Also search the smallest total time of a feasible fixed plan (shortestFeasibleTime()),
+    //! with the project's pins and holds. Needs the fixed policy (after the overrides).
+    bool findShortestTime = false;
 };
 
 struct PlannedProject
@@ -72,12 +75,24 @@ struct PlannedProject
     };
     Failure failure = Failure::Load;
     QString error; //!< one line naming the file, the field and the value, when failed
+    //! The project as planned (overrides applied); `project.platform.limits` are the platform's
+    //! true limits.
     Project project;
+    //! What was planned; `input.limits` are the planning limits (the true ones scaled by
+    //! `platform.limitUsePercent`, planningLimits()), which the plan keeps.
     planner::PlanInput input;
     planner::PlanResult result;
+    //! With `findShortestTime`, when the input could be planned: the search's outcome.
+    std::optional<planner::ShortestTime> shortest;
     QStringList warnings;                   //!< e.g. a missing or changed scene, when planning only
     std::optional<ExportCheck> exportCheck; //!< for `exportTarget`, when it passed
 };
+
+//! The smallest total time of a feasible fixed plan of `input` with its timing: the search of
+//! planner::shortestFeasibleTime() from T_min of eq. (23) plus the holds, below which nothing is
+//! feasible.
+planner::ShortestTime findShortestFeasibleTime(const planner::PlanInput &input,
+                                               const std::atomic<bool> *cancel = nullptr);
 
 //! Loads the project once, applies the overrides, checks the export target and plans.
 PlannedProject loadAndPlan(const PlanRequest &request, const std::atomic<bool> *cancel = nullptr);
