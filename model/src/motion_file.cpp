@@ -129,7 +129,8 @@ bool resolveMotionScene(const Project &project, const QString &projectPath,
     motionScene.sha256 = scene->sha256;
     motionScene.platformNode = link.platformNode;
     for (const SceneCue &cue : link.cues)
-        motionScene.cues.push_back({cue.name, cue.viaPoint, 0.0, cue.node});
+        motionScene.cues.push_back(
+            {cue.name, cue.time ? 0 : cue.viaPoint, cue.time.value_or(0.0), cue.node});
     out = motionScene;
     return true;
 }
@@ -202,7 +203,6 @@ std::optional<Motion> buildMotion(const Project &project, const planner::PlanInp
     motion.createdUtc = now.addMSecs(-now.time().msec());
     motion.projectName = project.name;
     motion.platform = project.platform;
-    motion.platform.limits = input.limits;
     motion.boundary = input.boundary;
     motion.policy = input.policy;
     motion.virtualKnots = input.virtualKnots;
@@ -224,20 +224,27 @@ std::optional<Motion> buildMotion(const Project &project, const planner::PlanInp
     }
     if (scene) {
         MotionScene linked = *scene;
-        // Cue times: via point v sits at the v-th real (non-virtual) knot.
-        std::vector<double> realKnots;
-        const auto &knots = result.spline.knots();
-        for (std::size_t k = 0; k < knots.size(); ++k)
-            if (!result.spline.isVirtualKnot(k))
-                realKnots.push_back(knots[k]);
+        // A cue on a via point fires on arrival (after a hold it would be late); a cue tied to a
+        // time keeps it, and it must lie within the motion.
+        const std::vector<double> arrivals = result.spline.arrivalTimes();
         for (MotionCue &cue : linked.cues) {
-            if (cue.viaPoint < 1 || std::size_t(cue.viaPoint) > realKnots.size()) {
+            if (cue.viaPoint == 0) {
+                if (!(cue.time >= 0.0 && cue.time <= total)) {
+                    return failed(QCoreApplication::translate(
+                                      "bs::Motion", "cue \"%1\" at %2 s is outside the motion, "
+                                                    "which lasts %3 s")
+                                      .arg(cue.name, QString::fromLatin1(number(cue.time)),
+                                           QString::number(total, 'f', 3)));
+                }
+                continue;
+            }
+            if (cue.viaPoint < 1 || std::size_t(cue.viaPoint) > arrivals.size()) {
                 return failed(QCoreApplication::translate("bs::Motion",
                                                           "cue \"%1\": via point %2 does not exist")
                                   .arg(cue.name)
                                   .arg(cue.viaPoint));
             }
-            cue.time = realKnots[std::size_t(cue.viaPoint - 1)];
+            cue.time = arrivals[std::size_t(cue.viaPoint - 1)];
         }
         motion.scene = linked;
     }
@@ -266,6 +273,7 @@ QByteArray serializeMotion(const Motion &motion, const QString &motionPath)
         {"stroke_mm", inlineArray(std::array<double, 2>{limits.strokeMin, limits.strokeMax})},
         {"velocity_limit_mm_s", inlineArray(limits.velocity)},
         {"acceleration_limit_mm_s2", inlineArray(limits.acceleration)},
+        {"limit_use_percent", number(motion.platform.limitUsePercent)},
     };
     Members boundary{
         {"start_velocity_mm_s", inlineArray(motion.boundary.startVelocity)},
@@ -292,8 +300,8 @@ QByteArray serializeMotion(const Motion &motion, const QString &motionPath)
         const MotionScene &scene = *motion.scene;
         std::vector<QByteArray> cues;
         for (const MotionCue &cue : scene.cues) {
-            QByteArray item = "{\"name\": " + string(cue.name) +
-                              ", \"via_point\": " + number(cue.viaPoint) +
+            QByteArray item = "{\"name\": " + string(cue.name) + ", \"via_point\": " +
+                              (cue.viaPoint > 0 ? number(cue.viaPoint) : QByteArray("null")) +
                               ", \"time_s\": " + number(cue.time);
             item += ", \"node\": " + (cue.node.isEmpty() ? QByteArray("null") : string(cue.node));
             cues.push_back(item + "}");
@@ -306,14 +314,17 @@ QByteArray serializeMotion(const Motion &motion, const QString &motionPath)
     }
 
     std::vector<QByteArray> knotLines;
-    int viaPoint = 0;
     for (std::size_t k = 0; k < knots.size(); ++k) {
-        const bool isVirtual = motion.spline.isVirtualKnot(k);
+        const int via = motion.spline.viaPointOfKnot(k);
         QByteArray item =
-            "{\"time_s\": " + number(knots[k]) + ", \"virtual\": " + (isVirtual ? "true" : "false");
-        item += ", \"via_point\": " + (isVirtual ? QByteArray("null") : number(++viaPoint));
+            "{\"time_s\": " + number(knots[k]) + ", \"virtual\": " + (via < 0 ? "true" : "false");
+        item += ", \"via_point\": " + (via < 0 ? QByteArray("null") : number(via + 1));
         knotLines.push_back(item + "}");
     }
+    std::vector<QByteArray> holdLines;
+    for (const planner::Hold &hold : motion.spline.holds())
+        holdLines.push_back("{\"via_point\": " + number(hold.viaPoint + 1) + ", \"start_s\": " +
+                            number(hold.start) + ", \"end_s\": " + number(hold.end) + "}");
     std::vector<QByteArray> viaLines;
     for (const planner::CylinderValues &row : motion.viaPoints)
         viaLines.push_back(inlineArray(row));
@@ -368,6 +379,7 @@ QByteArray serializeMotion(const Motion &motion, const QString &motionPath)
         {"total_time_s", number(motion.totalTime)},
         {"scene", sceneText},
         {"knots", lines(knotLines, 1)},
+        {"holds", lines(holdLines, 1)},
         {"via_points_mm", lines(viaLines, 1)},
         {"pieces", objectText(pieces, 1)},
         {"samples", objectText(samples, 1)},
@@ -402,6 +414,7 @@ QByteArray serializeMotionCsv(const Motion &motion, const QString &csvPath)
     header("stroke_mm", csvList(std::array<double, 2>{limits.strokeMin, limits.strokeMax}));
     header("velocity_limit_mm_s", csvList(limits.velocity));
     header("acceleration_limit_mm_s2", csvList(limits.acceleration));
+    header("limit_use_percent", number(motion.platform.limitUsePercent));
     if (motion.scene) {
         header("scene", headerText(relativeScenePath(*motion.scene, csvPath)));
         header("scene_sha256", motion.scene->sha256.toLatin1());
@@ -409,9 +422,10 @@ QByteArray serializeMotionCsv(const Motion &motion, const QString &csvPath)
         for (const MotionCue &cue : motion.scene->cues) {
             header("cue",
                    headerText(QStringLiteral("%1; via point %2; %3 s; node %4")
-                                  .arg(cue.name)
-                                  .arg(cue.viaPoint)
-                                  .arg(QString::fromLatin1(number(cue.time)),
+                                  .arg(cue.name,
+                                       cue.viaPoint > 0 ? QString::number(cue.viaPoint)
+                                                        : QStringLiteral("-"),
+                                       QString::fromLatin1(number(cue.time)),
                                        cue.node.isEmpty() ? QStringLiteral("-") : cue.node)));
         }
     } else {

@@ -85,6 +85,12 @@ public:
             return fail(badField(QStringLiteral("acceleration_limit_mm_s2"),
                                  MotionVerifyText::tr("must be 6 numbers")));
         std::copy(v.begin(), v.end(), m_limits.acceleration.begin());
+        if (header.contains("limit_use_percent")) {
+            if (!headerNumbers("limit_use_percent", 1, v))
+                v = {NAN};
+            if (auto r = applyLimitUse(QStringLiteral("limit_use_percent"), v[0]))
+                return *r;
+        }
 
         m_check.samplesSha256 =
             QString::fromLatin1(QCryptographicHash::hash(data, QCryptographicHash::Sha256).toHex());

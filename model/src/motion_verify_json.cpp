@@ -19,6 +19,11 @@ namespace bs::verify {
 
 namespace {
 
+//! A hold is still (issue 9): its length within 1e-6 mm of the via point (the samples' 6-decimal
+//! rounding is half of that), its velocity and acceleration within 1e-9 of zero.
+constexpr double kHoldLengthTol = 1e-6; // [mm]
+constexpr double kHoldRateTol = 1e-9;   // [mm/s], [mm/s^2]
+
 //! The verifier's own canonical form of a sample value (docs/motion-format.md): printf "%.6f",
 //! with "-0.000000" written as "0.000000".
 QByteArray canonical(double value)
@@ -115,6 +120,14 @@ private:
             if (!(m_limits.velocity[j] > 0.0) || !(m_limits.acceleration[j] > 0.0))
                 return fail(badField(QStringLiteral("platform"),
                                      MotionVerifyText::tr("limits must be positive")));
+        // A declared margin: the motion must keep within that share of the limits.
+        if (platform.contains(QLatin1String("limit_use_percent"))) {
+            double percent = 0.0;
+            if (!number(platform.value(QLatin1String("limit_use_percent")), percent))
+                percent = NAN;
+            if (auto r = applyLimitUse(QStringLiteral("platform.limit_use_percent"), percent))
+                return *r;
+        }
 
         const QJsonObject boundary = root.value(QLatin1String("boundary")).toObject();
         Values startV{}, endV{}, startA{}, endA{};
@@ -136,7 +149,12 @@ private:
         // Knots and pieces.
         const QJsonArray knotArray = root.value(QLatin1String("knots")).toArray();
         std::vector<double> knots;
-        std::vector<int> realKnots; // knot index of via point 1, 2, ...
+        // Real knots name their via point; a held via point names it twice, on consecutive
+        // knots (arrival and departure) joined by a hold piece. Every move between holds has two
+        // virtual knots (eq. (9)).
+        std::vector<int> realKnots; // knot index of the arrival at via point 1, 2, ...
+        m_viaOfKnot.clear();
+        m_holdPieces.clear();
         for (qsizetype k = 0; k < knotArray.size(); ++k) {
             const QJsonObject knot = knotArray[k].toObject();
             double t = 0.0;
@@ -149,14 +167,36 @@ private:
                                 MotionVerifyText::tr("is not after the previous knot"), t,
                                 knots.back(), QStringLiteral("s"));
             knots.push_back(t);
-            if (!knot.value(QLatin1String("virtual")).toBool())
+            if (knot.value(QLatin1String("virtual")).toBool()) {
+                m_viaOfKnot.push_back(-1);
+                continue;
+            }
+            const int next = int(realKnots.size()) + 1;
+            const QJsonValue named = knot.value(QLatin1String("via_point"));
+            // Files without via_point on a real knot (none of this build's) count them in order.
+            const int via = named.isDouble() ? named.toInt(0) : next;
+            const bool departure =
+                !m_viaOfKnot.empty() && m_viaOfKnot.back() == via - 1 && via == next - 1;
+            if (via != next && !departure)
+                return fail(badField(MotionVerifyText::tr("knots, knot %1").arg(k + 1),
+                                     MotionVerifyText::tr("via_point must be %1 (or %2 after a "
+                                                          "hold), got %3")
+                                         .arg(next)
+                                         .arg(next - 1)
+                                         .arg(num(named.toDouble(NAN)))));
+            if (departure)
+                m_holdPieces.push_back(std::size_t(k - 1));
+            else
                 realKnots.push_back(int(k));
+            m_viaOfKnot.push_back(via - 1);
         }
         const std::size_t pieceCount = knots.empty() ? 0 : knots.size() - 1;
-        if (pieceCount < 3 || realKnots.size() + 2 != knots.size())
+        const std::size_t virtualKnots = knots.size() - realKnots.size() - m_holdPieces.size();
+        if (pieceCount < 3 || virtualKnots != 2 * (m_holdPieces.size() + 1))
             return fail(
                 badField(QStringLiteral("knots"),
-                         MotionVerifyText::tr("need the real knots and two virtual knots")));
+                         MotionVerifyText::tr("need the real knots and two virtual knots per "
+                                              "move")));
         if (knots.front() != 0.0)
             return violated(QStringLiteral("knots"), knots.front(), 0, QStringLiteral("time"),
                             MotionVerifyText::tr("must start at"), knots.front(), 0.0,
@@ -268,7 +308,9 @@ private:
                                    samples.value(QLatin1String("sha256")).toString()))
             return *r;
 
-        if (auto r = checkPieces(via, realKnots, startV, endV, startA, endA))
+        if (auto r = checkHolds(root.value(QLatin1String("holds")), via))
+            return *r;
+        if (auto r = checkPieces(via, startV, endV, startA, endA))
             return *r;
         if (auto r = checkSampleTimes(kSampleRounding + 1e-12 * m_total))
             return *r;
@@ -310,8 +352,99 @@ private:
         return m_check;
     }
 
-    std::optional<MotionCheck> checkPieces(const std::vector<Values> &via,
-                                           const std::vector<int> &realKnots, const Values &startV,
+    //! The declared holds are the hold pieces of the knots, and each is still over its whole
+    //! span: in its pieces (closed form) and in every sample within it, the length within
+    //! kHoldLengthTol of the via point and the velocity and acceleration within kHoldRateTol of 0.
+    std::optional<MotionCheck> checkHolds(const QJsonValue &declared,
+                                          const std::vector<Values> &via)
+    {
+        const QJsonArray holds = declared.toArray();
+        if (std::size_t(holds.size()) != m_holdPieces.size())
+            return fail(badField(QStringLiteral("holds"),
+                                 MotionVerifyText::tr("%1 holds listed, the knots hold %2 times")
+                                     .arg(holds.size())
+                                     .arg(m_holdPieces.size())));
+        for (std::size_t h = 0; h < m_holdPieces.size(); ++h) {
+            const std::size_t piece = m_holdPieces[h];
+            const int v = m_viaOfKnot[piece];
+            const double start = m_knots[piece], end = m_knots[piece + 1];
+            const QString where =
+                MotionVerifyText::tr("holds, hold %1 at via point %2").arg(h + 1).arg(v + 1);
+            const QJsonObject item = holds[qsizetype(h)].toObject();
+            double declaredStart = NAN, declaredEnd = NAN;
+            if (item.value(QLatin1String("via_point")).toInt(0) != v + 1 ||
+                !number(item.value(QLatin1String("start_s")), declaredStart) ||
+                !number(item.value(QLatin1String("end_s")), declaredEnd) ||
+                std::abs(declaredStart - start) > 1e-9 * std::max(1.0, m_total) ||
+                std::abs(declaredEnd - end) > 1e-9 * std::max(1.0, m_total))
+                return fail(badField(where, MotionVerifyText::tr("must be {\"via_point\": %1, "
+                                                                 "\"start_s\": %2, \"end_s\": "
+                                                                 "%3}, as the knots give")
+                                                .arg(v + 1)
+                                                .arg(num(start), num(end))));
+            for (int j = 0; j < kCylinders; ++j) {
+                const auto [a, b, c, d] = m_pieces[std::size_t(j)][piece];
+                const double span = end - start;
+                const double hold = via[std::size_t(v)][j];
+                // Length: ends and the cubic's turning points; rates: ends and the vertex.
+                for (double s : {0.0, span / 2.0, span}) {
+                    const double x = ((a * s + b) * s + c) * s + d;
+                    const double rate[2] = {(3.0 * a * s + 2.0 * b) * s + c, 6.0 * a * s + 2.0 * b};
+                    if (std::abs(x - hold) > kHoldLengthTol)
+                        return violated(where, start + s, j + 1, QStringLiteral("length"),
+                                        MotionVerifyText::tr("leaves the hold, which stays at"), x,
+                                        hold, QStringLiteral("mm"));
+                    for (int q = 0; q < 2; ++q)
+                        if (std::abs(rate[q]) > kHoldRateTol)
+                            return violated(
+                                where, start + s, j + 1,
+                                q == 0 ? QStringLiteral("velocity")
+                                       : QStringLiteral("acceleration"),
+                                MotionVerifyText::tr("breaks the hold, which allows at most"),
+                                rate[q], kHoldRateTol,
+                                q == 0 ? QStringLiteral("mm/s") : QStringLiteral("mm/s^2"));
+                }
+                // A cubic that is still at three points and has no slope there is constant only
+                // if its coefficients are; check them too.
+                if (std::abs(a) > kHoldRateTol || std::abs(b) > kHoldRateTol)
+                    return violated(where, start, j + 1, QStringLiteral("acceleration"),
+                                    MotionVerifyText::tr("breaks the hold, which allows at most"),
+                                    std::abs(a) > std::abs(b) ? 6.0 * a * span : 2.0 * b,
+                                    kHoldRateTol, QStringLiteral("mm/s^2"));
+            }
+            for (std::size_t k = 0; k < m_samples.size(); ++k) {
+                const double t = nominalTime(k);
+                if (t < start || t > end)
+                    continue;
+                const Sample &sample = m_samples[k];
+                const QString at =
+                    MotionVerifyText::tr("samples, sample %1 in hold %2 at via point %3")
+                        .arg(k + 1)
+                        .arg(h + 1)
+                        .arg(v + 1);
+                for (int j = 0; j < kCylinders; ++j) {
+                    const double hold = via[std::size_t(v)][j];
+                    if (std::abs(sample.length[j] - hold) > kHoldLengthTol)
+                        return violated(at, t, j + 1, QStringLiteral("length"),
+                                        MotionVerifyText::tr("leaves the hold, which stays at"),
+                                        sample.length[j], hold, QStringLiteral("mm"));
+                    if (std::abs(sample.velocity[j]) > kHoldRateTol)
+                        return violated(
+                            at, t, j + 1, QStringLiteral("velocity"),
+                            MotionVerifyText::tr("breaks the hold, which allows at most"),
+                            sample.velocity[j], kHoldRateTol, QStringLiteral("mm/s"));
+                    if (std::abs(sample.acceleration[j]) > kHoldRateTol)
+                        return violated(
+                            at, t, j + 1, QStringLiteral("acceleration"),
+                            MotionVerifyText::tr("breaks the hold, which allows at most"),
+                            sample.acceleration[j], kHoldRateTol, QStringLiteral("mm/s^2"));
+                }
+            }
+        }
+        return std::nullopt;
+    }
+
+    std::optional<MotionCheck> checkPieces(const std::vector<Values> &via, const Values &startV,
                                            const Values &endV, const Values &startA,
                                            const Values &endA)
     {
@@ -401,19 +534,21 @@ private:
                             2.0 * b2, QStringLiteral("mm/s^2"));
                 }
             }
-            // Interpolation of the via points.
-            for (std::size_t r = 0; r < realKnots.size(); ++r) {
-                const std::size_t k = std::size_t(realKnots[r]);
+            // Interpolation of the via points, at every real knot (a held one's departure too).
+            for (std::size_t k = 0; k < m_viaOfKnot.size(); ++k) {
+                const int r = m_viaOfKnot[k];
+                if (r < 0)
+                    continue;
                 const double x = k < n ? pieces[k][3] : [&] {
                     const auto [a, b, c, d] = pieces[n - 1];
                     const double h = m_knots[n] - m_knots[n - 1];
                     return ((a * h + b) * h + c) * h + d;
                 }();
-                if (std::abs(x - via[r][j]) > posTol)
+                if (std::abs(x - via[std::size_t(r)][j]) > posTol)
                     return violated(MotionVerifyText::tr("pieces, via point %1").arg(r + 1),
                                     m_knots[k], j + 1, QStringLiteral("length"),
-                                    motionRuleText(MotionRule::MissesViaPoint), x, via[r][j],
-                                    QStringLiteral("mm"));
+                                    motionRuleText(MotionRule::MissesViaPoint), x,
+                                    via[std::size_t(r)][j], QStringLiteral("mm"));
             }
             // Boundary values (eq. (10)).
             const auto [a0, b0, c0, d0] = pieces.front();
@@ -487,14 +622,26 @@ private:
         const QJsonArray cues = scene.value(QLatin1String("cues")).toArray();
         for (qsizetype i = 0; i < cues.size(); ++i) {
             const QJsonObject cue = cues[i].toObject();
-            const int via = cue.value(QLatin1String("via_point")).toInt(0);
+            const QJsonValue viaValue = cue.value(QLatin1String("via_point"));
+            const int via = viaValue.toInt(0);
             double t = 0.0;
-            if (via < 1 || std::size_t(via) > realKnots.size() ||
-                !number(cue.value(QLatin1String("time_s")), t))
-                return fail(
-                    badField(MotionVerifyText::tr("scene.cues, cue %1").arg(i + 1),
-                             MotionVerifyText::tr("needs a via_point from 1 to %1 and a time_s")
-                                 .arg(realKnots.size())));
+            if (!number(cue.value(QLatin1String("time_s")), t) ||
+                (!viaValue.isNull() && (via < 1 || std::size_t(via) > realKnots.size())))
+                return fail(badField(MotionVerifyText::tr("scene.cues, cue %1").arg(i + 1),
+                                     MotionVerifyText::tr("needs a via_point from 1 to %1 (or "
+                                                          "null) and a time_s")
+                                         .arg(realKnots.size())));
+            if (viaValue.isNull()) {
+                // A cue tied to a time: it must fire within the motion.
+                if (t < 0.0 || t > m_total)
+                    return violated(MotionVerifyText::tr("scene.cues, cue %1").arg(i + 1), t, 0,
+                                    QStringLiteral("time"),
+                                    MotionVerifyText::tr("is outside the motion, which ends at"), t,
+                                    m_total, QStringLiteral("s"));
+                cueNodes << cue.value(QLatin1String("node")).toString();
+                continue;
+            }
+            // A cue on a via point fires on arrival: that via point's first knot.
             const double knotTime = m_knots[std::size_t(realKnots[std::size_t(via - 1)])];
             if (std::abs(t - knotTime) > 1e-9 * std::max(1.0, m_total))
                 return violated(MotionVerifyText::tr("scene.cues, cue %1").arg(i + 1), t, 0,
@@ -507,6 +654,8 @@ private:
     }
 
     std::vector<double> m_knots;
+    std::vector<int> m_viaOfKnot;          //!< per knot: via point (0-based), -1 virtual
+    std::vector<std::size_t> m_holdPieces; //!< the pieces between a held via point's two knots
     std::vector<std::vector<std::array<double, 4>>> m_pieces;
 };
 

@@ -33,6 +33,19 @@ QString SampleVerifier::badField(const QString &field, const QString &what)
     return MotionVerifyText::tr("%1: %2").arg(field, what);
 }
 
+std::optional<MotionCheck> SampleVerifier::applyLimitUse(const QString &field, double percent)
+{
+    if (!(percent > 0.0 && percent <= 100.0))
+        return fail(badField(field, MotionVerifyText::tr("must be a number above 0 and at most "
+                                                         "100, got %1")
+                                        .arg(num(percent))));
+    for (int j = 0; j < kCylinders; ++j) {
+        m_limits.velocity[j] *= percent / 100.0;
+        m_limits.acceleration[j] *= percent / 100.0;
+    }
+    return std::nullopt;
+}
+
 double SampleVerifier::nominalTime(std::size_t k) const
 {
     return k + 1 == m_samples.size() ? m_total : double(k) / m_rate;

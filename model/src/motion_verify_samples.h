@@ -72,6 +72,10 @@ public:
     //! "<field>: <what>".
     QString badField(const QString &field, const QString &what);
 
+    //! A declared limit margin (`field`, 0 < percent <= 100): the limits checked from here on
+    //! are that share of the stated ones, as the plan was made against them.
+    std::optional<MotionCheck> applyLimitUse(const QString &field, double percent);
+
     //! Nominal time of sample k: k / rate, the last one the total time.
     double nominalTime(std::size_t k) const;
 

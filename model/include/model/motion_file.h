@@ -32,8 +32,8 @@ inline constexpr int kSampleDecimals = 6;
 struct MotionCue
 {
     QString name;
-    int viaPoint = 1;  //!< 1-based
-    double time = 0.0; //!< [s], the time of that via point in the plan
+    int viaPoint = 1;  //!< 1-based; 0 for a cue tied to a time
+    double time = 0.0; //!< [s]: the arrival at that via point in the plan, or the cue's own time
     QString node;      //!< "" for none
 };
 
@@ -63,14 +63,16 @@ struct Motion
     QString writerVersion; //!< e.g. "0.1.0"
     QDateTime createdUtc;  //!< when it was built, UTC, whole seconds
     QString projectName;
-    PlatformSpec platform; //!< geometry [mm] and limits it was planned for
+    //! Geometry [mm], the platform's true limits and the share of them the plan was made
+    //! against (limitUsePercent: the planning limits are planningLimits(platform)).
+    PlatformSpec platform;
     planner::Boundary boundary;
     planner::TimePolicy policy;
     planner::VirtualKnots virtualKnots = planner::VirtualKnots::Midpoint;
     QString algorithm;
     double jerk = 0.0;                              //!< eq. (15) [mm^2/s^5]
     double totalTime = 0.0;                         //!< [s]
-    planner::JointSpline spline;                    //!< knots, pieces (eq. (8))
+    planner::JointSpline spline;                    //!< knots, pieces (eq. (8)), hold pieces
     std::vector<planner::CylinderValues> viaPoints; //!< joint via points [mm]
     //! Where forward kinematics starts (the first via point of a workspace project, else home).
     planner::Pose startPose;
