@@ -12,3 +12,6 @@ add_dependencies(tst_pipeline balance-studio)
 # rounding (Chinese from the .qm).
 bs_add_test(tst_wording SOURCES tst_wording.cpp plan_example.h test_files.h LIBS bs::model)
 add_dependencies(tst_wording balance-studio)
+# Issue 9's timing in the files: via_point_timing, the limit margin, cues at a time, the wording of
+# the timing's errors, holds in motion files and their independent verification.
+bs_add_test(tst_timing_files SOURCES tst_timing_files.cpp plan_example.h test_files.h LIBS bs::model)
