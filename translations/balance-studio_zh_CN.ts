@@ -4,17 +4,22 @@
 <context>
     <name>CommandLine</name>
     <message>
-        <location filename="../app/src/cli_parser.cpp" line="+32"/>
+        <location filename="../app/src/cli_parser.cpp" line="+27"/>
         <source>%1: %2 (see --help)</source>
         <translation>%1：%2（参见 --help）</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="+58"/>
+        <location filename="../app/src/cli_actions.cpp" line="+59"/>
         <source>--total-time applies to the fixed and equal policies only, but the policy is %1</source>
         <translation>--total-time 仅适用于 fixed 和 equal 策略，但当前策略为 %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
+        <source>--find-shortest-time searches the total time of the fixed policy, but the policy is %1; add --policy fixed</source>
+        <translation>--find-shortest-time 搜索的是 fixed 策略的总时长，但当前策略为 %1；请加上 --policy fixed</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>--policy %1 needs --total-time SECONDS: %2 gives no total time</source>
         <translation>--policy %1 需要 --total-time SECONDS：%2 未给出总时长</translation>
     </message>
@@ -30,7 +35,7 @@
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_summary.cpp" line="+194"/>
+        <location filename="../app/src/cli_summary.cpp" line="+259"/>
         <source>Project</source>
         <translation>项目</translation>
     </message>
@@ -60,14 +65,28 @@
         <translation>总时长</translation>
     </message>
     <message>
-        <location line="-84"/>
-        <location line="+84"/>
-        <location line="+34"/>
+        <location line="-152"/>
+        <location line="+32"/>
+        <location line="+18"/>
+        <location line="+102"/>
+        <location line="+48"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
+    <message numerus="yes">
+        <location line="-166"/>
+        <source>%n via points from %1 s to %2 s</source>
+        <translation>
+            <numerusform>%n 个途经点，%1 s 至 %2 s</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="-33"/>
+        <location line="+7"/>
+        <source>via point %1 from %2 s to %3 s</source>
+        <translation>途经点 %1，%2 s 至 %3 s</translation>
+    </message>
+    <message>
+        <location line="+112"/>
         <source>T_min</source>
         <translation>T_min</translation>
     </message>
@@ -77,12 +96,37 @@
         <translation>%1 s（电动缸 %2）</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
+        <source>Shortest feasible time</source>
+        <translation>最短可行时长</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Intervals</source>
         <translation>时间间隔</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>Arrival times</source>
+        <translation>到达时刻</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Holds</source>
+        <translation>停留</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Limit use</source>
+        <translation>限值使用</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>planned against %1 % of the velocity and acceleration limits</source>
+        <translation>按速度和加速度限值的 %1 % 规划</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Jerk</source>
         <translation>加加速度</translation>
     </message>
@@ -138,11 +182,17 @@
     </message>
     <message>
         <location line="+4"/>
+        <source>Unmet pins</source>
+        <translation>无法满足的固定到达时刻</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Smallest feasible total time</source>
         <translation>最小可行总时长</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-140"/>
+        <location line="+143"/>
         <source>not found</source>
         <translation>未找到</translation>
     </message>
@@ -167,8 +217,8 @@
         <translation>%1 ms</translation>
     </message>
     <message>
-        <location line="-112"/>
-        <location line="+115"/>
+        <location line="-194"/>
+        <location line="+199"/>
         <source>Cylinder</source>
         <translation>电动缸</translation>
     </message>
@@ -184,12 +234,18 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>of limit</source>
         <translation>占上限</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="-2"/>
+        <location line="+4"/>
+        <source>of margin</source>
+        <translation>占裕量限值</translation>
+    </message>
+    <message>
+        <location line="-3"/>
         <source>max |a| [mm/s^2]</source>
         <translation>最大 |a| [mm/s^2]</translation>
     </message>
@@ -199,13 +255,12 @@
         <translation>上限 [mm/s^2]</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location line="-149"/>
+        <location line="-232"/>
         <source>%1 (time weight %2 1/s, jerk weight %3 s^5/mm^2)</source>
         <translation>%1（时间权重 %2 1/s，加加速度权重 %3 s^5/mm^2）</translation>
     </message>
@@ -298,7 +353,7 @@
         <translation>%1：窗口需要显示器，但未设置（DISPLAY、WAYLAND_DISPLAY）；没有显示器时请使用 --plan、--export 或 --screenshot（参见 --help）</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_summary.cpp" line="+155"/>
+        <location filename="../app/src/cli_summary.cpp" line="+250"/>
         <source>%1: passed: %2 file, %3 samples at %4 Hz over %5 s</source>
         <translation>%1：校验通过：%2 文件，%3 个样本，采样率 %4 Hz，时长 %5 s</translation>
     </message>
@@ -354,6 +409,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+3"/>
+        <source>With --plan and the fixed policy: also search the smallest total time with a feasible plan (keeping the pins and holds), to 1 %.</source>
+        <translation>与 --plan 及 fixed 策略一起使用：同时搜索存在可行规划的最小总时长（保留固定到达时刻和停留），精度 1 %。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Plan --project PROJECT without a window or a display and write the motion to OUT.</source>
         <translation>不打开窗口、无需显示器，规划 --project PROJECT 并将运动写入 OUT。</translation>
     </message>
@@ -471,7 +531,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--%1 需要 %2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+25"/>
         <source>--verify takes no PROJECT, got %1</source>
         <translation>--verify 不接受 PROJECT，实际给出了 %1</translation>
     </message>
@@ -996,7 +1056,87 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>途经点 %1 和 %2 相同（停留）：最低速度策略无法为停顿分配时间；请使用“固定总时长”策略，或删除重复的途经点</translation>
     </message>
     <message>
+        <location line="+5"/>
+        <source>the timing has %1 entries for %2 via points: give one per via point or none</source>
+        <translation>时间设置有 %1 项，但途经点有 %2 个：请为每个途经点给出一项，或一项也不给</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>via point %1: an arrival time must be a finite, non-negative number of seconds (0 on the first via point), got %2 s</source>
+        <translation>途经点 %1：到达时刻必须是有限且非负的秒数（第一个途经点只能为 0），实际为 %2 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>via point %1 is pinned at %2 s, not after via point %3, which is pinned at %4 s</source>
+        <translation>途经点 %1 固定在 %2 s 到达，不晚于固定在 %4 s 到达的途经点 %3</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>via point %1 is pinned at %2 s, before %3 s, the earliest arrival cylinder %4 allows at its velocity limit (eq. (23))</source>
+        <translation>途经点 %1 固定在 %2 s 到达，早于 %3 s，即电动缸 %4 在其速度限值下允许的最早到达时刻（式 (23)）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>via point %1 is pinned at %2 s, after the total time %3 s</source>
+        <translation>途经点 %1 固定在 %2 s 到达，晚于总时长 %3 s</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>via point %1: the equal policy does not optimise times, so it takes no pinned arrival and no interval bounds; use the fixed policy</source>
+        <translation>途经点 %1：equal 策略不优化时间，因此不接受固定到达时刻和间隔上下限；请使用 fixed 策略</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>via point %1: a hold must be a finite, non-negative number of seconds, got %2 s</source>
+        <translation>途经点 %1：停留时长必须是有限且非负的秒数，实际为 %2 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>via point %1 cannot be held: the boundary velocity or acceleration of cylinder %2 there is %3, and a hold starts and ends at rest</source>
+        <translation>途经点 %1 无法停留：电动缸 %2 在该处的边界速度或加速度为 %3，而停留须在静止中开始和结束</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the holds add up to %1 s, which leaves no time to move within the total time %2 s</source>
+        <translation>停留合计 %1 s，在总时长 %2 s 内已没有运动的时间</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>via point %1: an interval bound must be a finite, non-negative number of seconds on a via point that has a next one, got %2 s</source>
+        <translation>途经点 %1：间隔上下限必须是有限且非负的秒数，且只能设在后面还有途经点的途经点上，实际为 %2 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>via point %1: the minimum interval %2 s is above the maximum interval %3 s</source>
+        <translation>途经点 %1：最小间隔 %2 s 大于最大间隔 %3 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>via point %1: the minimum interval %2 s is above %3 s, the longest interval the minimum speed allows (eq. (21))</source>
+        <translation>途经点 %1：最小间隔 %2 s 大于 %3 s，即最低速度允许的最长间隔（式 (21)）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>via points %1 and %2 are pinned %3 s apart, but the minimum intervals between them add up to %4 s</source>
+        <translation>途经点 %1 和 %2 的固定到达时刻相隔 %3 s，但两者之间的最小间隔合计为 %4 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>via points %1 and %2 are pinned %3 s apart, but the maximum intervals between them add up to only %4 s</source>
+        <translation>途经点 %1 和 %2 的固定到达时刻相隔 %3 s，但两者之间的最大间隔合计只有 %4 s</translation>
+    </message>
+    <message>
         <location line="+12"/>
+        <source>via point %1 is pinned at %2 s; no arrival within the limits was found</source>
+        <translation>途经点 %1 固定在 %2 s 到达；未找到在限值内的到达时刻</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>via point %1 is pinned at %2 s; the earliest arrival within the limits is %3 s</source>
+        <translation>途经点 %1 固定在 %2 s 到达；在限值内最早可在 %3 s 到达</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>position [mm]</source>
         <translation>位置 [mm]</translation>
     </message>
@@ -1052,6 +1192,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+5"/>
+        <source>No plan within the limits: %1.</source>
+        <translation>没有在限值内的规划：%1。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>No plan within the limits: the spline system cannot be solved for these intervals.</source>
         <translation>没有满足限制的规划：在这些区间下样条方程组无法求解。</translation>
     </message>
@@ -1189,7 +1334,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：scene：项目未关联场景，因此场景 %2 没有平台节点；请添加带有 &quot;platform_node&quot; 的 &quot;scene&quot; 对象</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+54"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -1214,7 +1359,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 s 按 %2 Hz 采样会超过 %3 个样本；请降低采样率</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+43"/>
+        <source>cue &quot;%1&quot; at %2 s is outside the motion, which lasts %3 s</source>
+        <translation>提示“%1”位于 %2 s，超出了时长为 %3 s 的运动</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>cue &quot;%1&quot;: via point %2 does not exist</source>
         <translation>提示 &quot;%1&quot;：途经点 %2 不存在</translation>
     </message>
@@ -1254,13 +1404,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_json.cpp" line="+72"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="+77"/>
         <source>must be &quot;%1&quot;, got %2</source>
         <translation>必须为 &quot;%1&quot;，实际为 %2</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+17"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="+30"/>
         <source>nothing</source>
         <translation>无</translation>
     </message>
@@ -1282,29 +1432,30 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+3"/>
         <location line="+4"/>
-        <location line="+16"/>
-        <location line="+49"/>
+        <location line="+24"/>
+        <location line="+76"/>
         <source>must be a list of 6 numbers</source>
         <translation>必须是含 6 个数字的列表</translation>
     </message>
     <message>
-        <location line="-61"/>
+        <location line="-96"/>
         <source>limits must be positive</source>
         <translation>限值必须为正数</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+24"/>
         <source>must be a positive number</source>
         <translation>必须是正数</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+16"/>
         <location line="+3"/>
+        <location line="+16"/>
         <source>knots, knot %1</source>
         <translation>knots，第 %1 个节点</translation>
     </message>
     <message>
-        <location line="-2"/>
+        <location line="-18"/>
         <source>time_s is missing</source>
         <translation>缺少 time_s</translation>
     </message>
@@ -1314,12 +1465,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>不晚于前一节点</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>need the real knots and two virtual knots</source>
-        <translation>需要全部实际节点和两个虚拟节点</translation>
+        <location line="+15"/>
+        <source>via_point must be %1 (or %2 after a hold), got %3</source>
+        <translation>via_point 必须为 %1（停留之后为 %2），实际为 %3</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+16"/>
+        <source>need the real knots and two virtual knots per move</source>
+        <translation>需要真实节点，且每段运动有两个虚拟节点</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <location filename="../model/src/motion_verify_samples.cpp" line="+22"/>
         <source>must start at</source>
         <translation>必须起始于</translation>
@@ -1391,37 +1547,81 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>第 %1 个值不是有限数</translation>
     </message>
     <message>
+        <location line="+341"/>
+        <source>needs a via_point from 1 to %1 (or null) and a time_s</source>
+        <translation>需要 1 到 %1 之间的 via_point（或 null）以及 time_s</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>is outside the motion, which ends at</source>
+        <translation>超出运动范围，运动结束于</translation>
+    </message>
+    <message>
         <location filename="../model/src/motion_verify_samples.cpp" line="-24"/>
         <source>the samples do not match their checksum (the file says %1, the samples give %2): the file is damaged or was edited</source>
         <translation>样本与其校验和不符（文件中为 %1，样本计算得 %2）：文件已损坏或被编辑过</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_json.cpp" line="+46"/>
-        <location line="+140"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="-301"/>
+        <location line="+233"/>
         <source>differs from the declared</source>
         <translation>不同于声明值</translation>
     </message>
     <message>
-        <location line="-87"/>
+        <location line="-207"/>
+        <source>%1 holds listed, the knots hold %2 times</source>
+        <translation>列出了 %1 次停留，节点中停留 %2 次</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>holds, hold %1 at via point %2</source>
+        <translation>停留，第 %1 次停留（途经点 %2）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>must be {&quot;via_point&quot;: %1, &quot;start_s&quot;: %2, &quot;end_s&quot;: %3}, as the knots give</source>
+        <translation>必须为 {&quot;via_point&quot;: %1, &quot;start_s&quot;: %2, &quot;end_s&quot;: %3}，与节点一致</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+34"/>
+        <source>leaves the hold, which stays at</source>
+        <translation>离开了停留位置，停留位置为</translation>
+    </message>
+    <message>
+        <location line="-26"/>
+        <location line="+8"/>
+        <location line="+23"/>
+        <location line="+5"/>
+        <source>breaks the hold, which allows at most</source>
+        <translation>破坏了停留，停留最多允许</translation>
+    </message>
+    <message>
+        <location line="-18"/>
+        <source>samples, sample %1 in hold %2 at via point %3</source>
+        <translation>样本，第 %1 个样本（第 %2 次停留，途经点 %3）</translation>
+    </message>
+    <message>
+        <location line="+61"/>
         <location line="+5"/>
         <location line="+13"/>
         <location line="+8"/>
         <location line="+11"/>
         <location line="+6"/>
         <location line="+6"/>
-        <location line="+37"/>
+        <location line="+39"/>
         <source>pieces</source>
         <translation>pieces</translation>
     </message>
     <message>
-        <location line="-47"/>
+        <location line="-49"/>
         <location line="+6"/>
         <location line="+6"/>
         <source>jumps: piece end vs next piece start</source>
         <translation>不连续：本段终点与下一段起点</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>pieces, via point %1</source>
         <translation>pieces，途经点 %1</translation>
     </message>
@@ -1457,7 +1657,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>与所属分段不符，分段给出</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+49"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="-56"/>
+        <source>must be a number above 0 and at most 100, got %1</source>
+        <translation>必须是大于 0 且不大于 100 的数字，实际为 %1</translation>
+    </message>
+    <message>
+        <location line="+105"/>
         <location line="+17"/>
         <source>samples %1-%2</source>
         <translation>样本 %1-%2</translation>
@@ -1485,17 +1690,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+10"/>
-        <location line="+5"/>
+        <location line="+7"/>
+        <location line="+10"/>
         <source>scene.cues, cue %1</source>
         <translation>scene.cues，第 %1 个提示</translation>
     </message>
     <message>
-        <location line="-4"/>
-        <source>needs a via_point from 1 to %1 and a time_s</source>
-        <translation>需要 1 到 %1 之间的 via_point 以及 time_s</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+2"/>
         <source>is not the time of via point %1:</source>
         <translation>不是途经点 %1 的时间：</translation>
     </message>
@@ -1536,7 +1737,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>必须为 6 个数字</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+32"/>
         <source>line %1 of the samples: must be 7 numbers (t, L1..L6)</source>
         <translation>样本第 %1 行：必须为 7 个数字（t, L1..L6）</translation>
     </message>
@@ -1635,6 +1836,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：策略 %2 需要总时间，但项目未给出</translation>
     </message>
     <message>
+        <location line="+4"/>
+        <source>the shortest feasible time is searched for the fixed policy only, but the policy is %1</source>
+        <translation>最短可行时长仅针对 fixed 策略搜索，但当前策略为 %1</translation>
+    </message>
+    <message>
         <location line="+17"/>
         <source>The export was cancelled; nothing was written.</source>
         <translation>导出已取消，未写入任何文件。</translation>
@@ -1665,12 +1871,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：glTF 导出需要场景，但项目未关联场景；请添加 &quot;scene&quot; 对象</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+26"/>
         <source>%1: this is %2, not a Balance Studio project</source>
         <translation>%1：这是%2，不是 Balance Studio 项目</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+44"/>
         <source>%1: the export failed: %2</source>
         <translation>%1：导出失败：%2</translation>
     </message>
@@ -1708,17 +1914,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>未知预设 &quot;%1&quot;；已知预设：%2</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+70"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../model/src/project_reader.cpp" line="+90"/>
+        <location filename="../model/src/project_reader.cpp" line="+93"/>
         <source>nothing</source>
         <translation>无</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+41"/>
         <source>%1, cylinder %2</source>
         <translation>%1，电动缸 %2</translation>
     </message>
@@ -1838,7 +2044,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>请给出 semi_regular，或给出 base_joints_mm 和 platform_joints_mm，不能同时给出</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+97"/>
         <source>must be &quot;%1&quot;</source>
         <translation>必须为 &quot;%1&quot;</translation>
     </message>
@@ -1913,12 +2119,27 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1，第 %2 个提示</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+19"/>
+        <source>a cue needs exactly one of via_point and time_s</source>
+        <translation>提示必须且只能给出 via_point 和 time_s 之一</translation>
+    </message>
+    <message>
+        <location line="+34"/>
         <source>must be a via point from 1 to %1</source>
         <translation>必须是 1 到 %1 之间的途经点编号</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+16"/>
+        <source>must be a list such as [{&quot;via_point&quot;: 3, &quot;arrival_s&quot;: 4.0}]</source>
+        <translation>必须是列表，例如 [{&quot;via_point&quot;: 3, &quot;arrival_s&quot;: 4.0}]</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>via point %1 is timed already by %2[%3]</source>
+        <translation>途经点 %1 已由 %2[%3] 设置了时间</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>must be &quot;midpoint&quot; or &quot;optimized&quot;</source>
         <translation>必须为 &quot;midpoint&quot; 或 &quot;optimized&quot;</translation>
     </message>
@@ -1968,7 +2189,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>缺少必需的键（或请给出 joint_via_points_mm）</translation>
     </message>
     <message>
-        <location filename="../model/src/project_writer.cpp" line="+178"/>
+        <location filename="../model/src/project_writer.cpp" line="+219"/>
         <source>%1 was not saved: it could not be opened again (%2)</source>
         <translation>%1 未保存：保存后将无法再次打开（%2）</translation>
     </message>
@@ -2942,7 +3163,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+133"/>
         <source>Planning: the curves appear with the solver&apos;s first step.</source>
         <translation>正在规划：求解器完成第一步后即显示曲线。</translation>
     </message>
@@ -2953,7 +3174,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 [%2]</translation>
     </message>
     <message>
-        <location line="-504"/>
+        <location line="-505"/>
         <source>L%1 equal</source>
         <translation>L%1 等间隔</translation>
     </message>
@@ -2963,7 +3184,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>L%1</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Drag to zoom in time, wheel to zoom, Shift+drag or the middle button to pan, double-click to show everything</source>
         <translation>拖动可在时间轴上放大，滚轮缩放，Shift+拖动或按住中键平移，双击显示全部</translation>
     </message>
@@ -3730,12 +3951,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::ViaPointEditor</name>
     <message>
-        <location filename="../widgets/src/via_point_editor.cpp" line="+185"/>
+        <location filename="../widgets/src/via_point_editor.cpp" line="+187"/>
         <source>The value was not changed: %1</source>
         <translation>数值未更改：%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+33"/>
         <source>Add</source>
         <translation>添加</translation>
     </message>
