@@ -19,3 +19,8 @@ add_dependencies(tst_cli_parser balance-studio)
 bs_add_test(tst_report_banner SOURCES tst_report_banner.cpp ${PROJECT_SOURCE_DIR}/app/src/report.cpp
             LIBS Qt6::Gui bs::widgets)
 target_include_directories(tst_report_banner PRIVATE ${PROJECT_SOURCE_DIR}/app/src)
+# Issue 9's timing on the command line: arrival times, holds, the margin, unmet pins,
+# --find-shortest-time, bad timing, and a timed export that passes --verify.
+bs_add_test(tst_timing_cli SOURCES tst_timing_cli.cpp app_run.h LIBS Qt6::Core)
+target_compile_definitions(tst_timing_cli PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
+add_dependencies(tst_timing_cli balance-studio)
