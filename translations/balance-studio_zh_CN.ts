@@ -409,8 +409,8 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+3"/>
-        <source>With --plan and the fixed policy: also search the smallest total time with a feasible plan (keeping the pins and holds), to 1 %.</source>
-        <translation>与 --plan 及 fixed 策略一起使用：同时搜索存在可行规划的最小总时长（保留固定到达时刻和停留），精度 1 %。</translation>
+        <source>With --plan and the fixed policy: also search the smallest total time with a feasible plan (keeping the pins and holds).</source>
+        <translation>与 --plan 及 fixed 策略一起使用：同时搜索存在可行规划的最小总时长（保留固定到达时刻和停留）。</translation>
     </message>
     <message>
         <location line="+4"/>

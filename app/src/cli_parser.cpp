@@ -57,7 +57,7 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     const QCommandLineOption shortestOption(
         u"find-shortest-time"_s,
         CommandLine::tr("With --plan and the fixed policy: also search the smallest total time "
-                        "with a feasible plan (keeping the pins and holds), to 1 %."));
+                        "with a feasible plan (keeping the pins and holds)."));
     const QCommandLineOption exportOption(
         u"export"_s,
         CommandLine::tr(
