@@ -91,6 +91,16 @@ Project timedProject()
     return *project;
 }
 
+//! Until the timing planner is merged, plan() ignores the timing: a held input gets no holds.
+bool plannerHonoursTiming()
+{
+    const QString path = example(QStringLiteral("surf-sync.json"));
+    QString error;
+    const auto project = loadProject(path, &error);
+    const auto input = project ? toPlanInput(*project, path, &error) : std::nullopt;
+    return input && !planner::plan(*input).holds.empty();
+}
+
 int writtenVersion(const QByteArray &json)
 {
     return QJsonDocument::fromJson(json).object().value(QLatin1String("version")).toInt();
@@ -496,10 +506,10 @@ void TestTimingFiles::plannerTimingErrorsSurfaceInToPlanInput()
     project.timing.assign(project.viaPoints.size(), {});
     project.timing[1] = pin(3.0);
     project.timing[2] = pin(2.0);
+    if (!plannerHonoursTiming())
+        QSKIP("needs the timing planner");
     QString error;
     const auto input = toPlanInput(project, kSource, &error);
-    if (input && !planner::checkInput(*input))
-        QSKIP("needs the timing planner");
     QVERIFY(!input);
     QCOMPARE(error, QStringLiteral("p.json: via point 3 is pinned at 2 s, not after via point 2, "
                                    "which is pinned at 3 s"));
