@@ -165,13 +165,14 @@ ExportCheck checkExportTarget(const ExportTarget &target, const Project &project
 }
 
 planner::ShortestTime findShortestFeasibleTime(const planner::PlanInput &input,
+                                               const planner::ProgressCallback &progress,
                                                const std::atomic<bool> *cancel)
 {
     planner::PlanInput search = input;
     search.policy.kind = planner::PolicyKind::Fixed;
     search.policy.totalTime =
         planner::minimumTotalTime(input.viaPoints, input.limits) + planner::totalHold(input.timing);
-    return planner::shortestFeasibleTime(search, {}, cancel);
+    return planner::shortestFeasibleTime(search, progress, cancel);
 }
 
 PlannedProject loadAndPlan(const PlanRequest &request, const std::atomic<bool> *cancel)
@@ -213,7 +214,7 @@ PlannedProject loadAndPlan(const PlanRequest &request, const std::atomic<bool> *
     planned.input = std::move(*input);
     planned.result = planner::plan(planned.input, {}, cancel);
     if (request.findShortestTime && planned.result.status != planner::PlanStatus::InputError)
-        planned.shortest = findShortestFeasibleTime(planned.input, cancel);
+        planned.shortest = findShortestFeasibleTime(planned.input, {}, cancel);
     planned.failure = PlannedProject::Failure::None;
     planned.error.clear();
     return planned;

@@ -90,8 +90,10 @@ struct PlannedProject
 
 //! The smallest total time of a feasible fixed plan of `input` with its timing: the search of
 //! planner::shortestFeasibleTime() from T_min of eq. (23) plus the holds, below which nothing is
-//! feasible.
+//! feasible. The window runs it on its worker (progress in the ShortestTimeSearch stage), the
+//! command line through loadAndPlan.
 planner::ShortestTime findShortestFeasibleTime(const planner::PlanInput &input,
+                                               const planner::ProgressCallback &progress = {},
                                                const std::atomic<bool> *cancel = nullptr);
 
 //! Loads the project once, applies the overrides, checks the export target and plans.
