@@ -14,3 +14,6 @@ bs_add_test(tst_wording SOURCES tst_wording.cpp plan_example.h test_files.h LIBS
 add_dependencies(tst_wording balance-studio)
 # The via points' timing in the document (issue 9): it follows every row edit, undo and redo.
 bs_add_test(tst_timing_document SOURCES tst_timing_document.cpp LIBS bs::model)
+# Issue 9's timing in the files: via_point_timing, the limit margin, cues at a time, the wording of
+# the timing's errors, holds in motion files and their independent verification.
+bs_add_test(tst_timing_files SOURCES tst_timing_files.cpp plan_example.h test_files.h LIBS bs::model)
