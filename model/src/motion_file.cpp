@@ -178,7 +178,7 @@ std::optional<Motion> buildMotion(const Project &project, const planner::PlanInp
     }
     // Never trust a status alone: the independent verification runs again on what is written.
     const planner::Verification check =
-        planner::verify(result.spline, input.viaPoints, input.limits, input.boundary);
+        planner::verify(result.spline, input); // the limits, and the pins, holds and bounds
     if (!check.ok) {
         return failed(QCoreApplication::translate(
                           "bs::Motion", "the plan fails verification and is not exported: %1")

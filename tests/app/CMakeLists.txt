@@ -24,3 +24,7 @@ target_include_directories(tst_report_banner PRIVATE ${PROJECT_SOURCE_DIR}/app/s
 bs_add_test(tst_timing_cli SOURCES tst_timing_cli.cpp app_run.h LIBS Qt6::Core)
 target_compile_definitions(tst_timing_cli PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
 add_dependencies(tst_timing_cli balance-studio)
+# --find-shortest-time against a bisection over --plan runs (issue 9).
+bs_add_test(tst_shortest_time_cli SOURCES tst_shortest_time_cli.cpp app_run.h LIBS Qt6::Core)
+target_compile_definitions(tst_shortest_time_cli PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
+add_dependencies(tst_shortest_time_cli balance-studio)

@@ -230,7 +230,8 @@ void TimePolicyPanel::recomputeTMin()
         for (int r = 0; r < m_model->rowCount(); ++r)
             lengths.push_back(m_model->reach(r).lengths);
         int cylinder = 0;
-        tMin = planner::minimumTotalTime(lengths, project.platform.limits, &cylinder);
+        // The limits the planner plans against: the margin applied (planningLimits).
+        tMin = planner::minimumTotalTime(lengths, planningLimits(project.platform), &cylinder);
         m_tMinCylinder = cylinder;
     }
     m_tMin = tMin;
