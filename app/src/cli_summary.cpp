@@ -293,11 +293,21 @@ QString planSummary(const PlannedProject &planned, const QString &projectPath)
         // baseline's equal intervals (the window's summary says the same).
         const bool capsBind =
             result.jerk > result.baselineJerk && result.policy == PolicyKind::MinSpeed;
+        // The baseline keeps the holds but not the pins or interval bounds, which may cost jerk.
+        const auto &timing = planned.project.timing;
+        const bool timingBinds =
+            result.jerk > result.baselineJerk &&
+            std::any_of(timing.begin(), timing.end(),
+                        [](const planner::ViaPointTiming &t) { return t.pinned() || t.bounded(); });
         facts.addRow({CommandLine::tr("Jerk / baseline"),
-                      capsBind ? CommandLine::tr("%1 (above the baseline: the min_speed interval "
-                                                 "caps bind, eq. 21)")
+                      capsBind ? CommandLine::tr("%1 (above the baseline: the min_speed "
+                                                 "interval caps bind, eq. 21)")
                                      .arg(ratio)
-                               : ratio});
+                      : timingBinds ? CommandLine::tr("%1 (above the baseline: the pins and "
+                                                      "interval bounds bind; the baseline keeps "
+                                                      "none)")
+                                          .arg(ratio)
+                                    : ratio});
     }
     facts.addRow({CommandLine::tr("Result"),
                   ok ? CommandLine::tr("feasible") : CommandLine::tr("infeasible")});

@@ -199,6 +199,14 @@ void SummaryStrip::showResult(const planner::PlanResult &r, const planner::PlanI
                 tr("The plan's jerk is above the equal baseline's: the min_speed policy caps every "
                    "interval so that each cylinder keeps its minimum speed (eq. 21), and where the "
                    "caps bind the plan cannot use the baseline's equal intervals."));
+        } else if (r.jerk > r.baselineJerk && std::any_of(input.timing.begin(), input.timing.end(),
+                                                          [](const planner::ViaPointTiming &t) {
+                                                              return t.pinned() || t.bounded();
+                                                          })) {
+            m_ratio->setText(tr("%1 % (pins bind)").arg(ratio));
+            m_ratio->setToolTip(
+                tr("The plan's jerk is above the equal baseline's: the baseline keeps the holds "
+                   "but not the pins and interval bounds, which the plan must meet."));
         } else if (r.jerk > r.baselineJerk) {
             m_ratio->setText(tr("%1 % (above the baseline)").arg(ratio));
             m_ratio->setToolTip(tr("The optimiser stopped at a plan with more jerk than the equal "
