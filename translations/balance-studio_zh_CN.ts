@@ -1123,6 +1123,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+4"/>
+        <source>via point %1 is the last one and is pinned at %2 s, but a fixed total time reaches it at %3 s (the total time less its hold); clear the pin or change the total time</source>
+        <translation>途经点 %1 是最后一个点，固定到达时刻为 %2 s，但在固定总时长下它在 %3 s（总时长减去其停留）到达；请清除该固定时刻或修改总时长</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>via point %1: the equal policy does not optimise times, so it takes no pinned arrival and no interval bounds; use the fixed policy</source>
         <translation>途经点 %1：equal 策略不优化时间，因此不接受固定到达时刻和间隔上下限；请使用 fixed 策略</translation>
     </message>
@@ -1484,12 +1489,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+3"/>
         <location line="+4"/>
         <location line="+24"/>
-        <location line="+76"/>
+        <location line="+82"/>
         <source>must be a list of 6 numbers</source>
         <translation>必须是含 6 个数字的列表</translation>
     </message>
     <message>
-        <location line="-96"/>
+        <location line="-102"/>
         <source>limits must be positive</source>
         <translation>限值必须为正数</translation>
     </message>
@@ -1521,7 +1526,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>via_point 必须为 %1（停留之后为 %2），实际为 %3</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+22"/>
         <source>need the real knots and two virtual knots per move</source>
         <translation>需要真实节点，且每段运动有两个虚拟节点</translation>
     </message>
@@ -2095,7 +2100,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>请给出 semi_regular，或给出 base_joints_mm 和 platform_joints_mm，不能同时给出</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+55"/>
+        <source>is a percentage from 1 to 100 (write 90 for 90 %), got %1</source>
+        <translation>应为 1 到 100 之间的百分数（90 % 写作 90），实际为 %1</translation>
+    </message>
+    <message>
+        <location line="+50"/>
         <source>must be &quot;%1&quot;</source>
         <translation>必须为 &quot;%1&quot;</translation>
     </message>

@@ -147,6 +147,12 @@ QString describeInputError(const planner::InputError &e)
         return Messages::tr("via point %1 is pinned at %2 s, after the total time %3 s")
             .arg(e.viaPoint)
             .arg(n(e.value), n(e.limit));
+    case C::LastPinNotTotalTime:
+        return Messages::tr("via point %1 is the last one and is pinned at %2 s, but a fixed total "
+                            "time reaches it at %3 s (the total time less its hold); clear the "
+                            "pin or change the total time")
+            .arg(e.viaPoint)
+            .arg(n(e.value), n(e.limit));
     case C::PinOnEqual:
         return Messages::tr("via point %1: the equal policy does not optimise times, so it takes "
                             "no pinned arrival and no interval bounds; use the fixed policy")

@@ -192,7 +192,13 @@ private:
         }
         const std::size_t pieceCount = knots.empty() ? 0 : knots.size() - 1;
         const std::size_t virtualKnots = knots.size() - realKnots.size() - m_holdPieces.size();
-        if (pieceCount < 3 || virtualKnots != 2 * (m_holdPieces.size() + 1))
+        // The holds cut the motion into moves: one more than the holds between moves (a hold on
+        // the first or the last via point is before the first or after the last move).
+        std::size_t moves = m_holdPieces.size() + 1;
+        for (std::size_t piece : m_holdPieces)
+            if (piece == 0 || piece + 1 == pieceCount)
+                --moves;
+        if (pieceCount < 3 || moves == 0 || virtualKnots != 2 * moves)
             return fail(
                 badField(QStringLiteral("knots"),
                          MotionVerifyText::tr("need the real knots and two virtual knots per "

@@ -450,6 +450,14 @@ public:
             !readNumber(at("limit_use_percent"), field("limit_use_percent"), kPercent,
                         spec.limitUsePercent))
             return false;
+        // A percentage below 1 is a fraction written where a percentage belongs (0.9 for 90 %):
+        // planned as it stands it would crawl at under 1 % of the limits.
+        if (has("limit_use_percent") && spec.limitUsePercent < 1.0)
+            return fail(field("limit_use_percent"),
+                        QCoreApplication::translate("bs::Project",
+                                                    "is a percentage from 1 to 100 (write 90 for "
+                                                    "90 %), got %1")
+                            .arg(spec.limitUsePercent));
 
         const std::string problem = g.validate();
         if (!problem.empty())

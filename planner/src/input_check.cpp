@@ -276,8 +276,26 @@ InputError checkTiming(const PlanInput &in)
         if (timing[v].pinned())
             anchors.push_back({v, timing[v].arrival, false});
     if (fixedTotal && std::isfinite(in.policy.totalTime) && in.policy.totalTime > 0.0) {
+        const double holds = totalHold(timing);
+        if (holds >= in.policy.totalTime) {
+            InputError e;
+            e.code = InputError::HoldsExceedTotalTime;
+            e.message = "the holds take " + number(holds) + " s, the whole total time " +
+                        number(in.policy.totalTime) + " s or more";
+            e.value = holds;
+            e.limit = in.policy.totalTime;
+            return e;
+        }
         const double end = in.policy.totalTime - timing[count - 1].hold;
-        if (timing[count - 1].pinned()) {
+        if (timing[count - 1].pinned() &&
+            std::abs(timing[count - 1].arrival - end) <= 1e-9 * std::max(1.0, end)) {
+            // The pin says what T says: nothing more to check here.
+        } else if (timing[count - 1].pinned() && timing[count - 1].arrival < end) {
+            return error(InputError::LastPinNotTotalTime,
+                         "the last via point is pinned at " + number(timing[count - 1].arrival) +
+                             " s, but the total time reaches it at " + number(end) + " s",
+                         count - 1, timing[count - 1].arrival, end);
+        } else if (timing[count - 1].pinned()) {
             if (timing[count - 1].arrival > end + 1e-12)
                 return error(InputError::PinAfterTotalTime,
                              "pinned at " + number(timing[count - 1].arrival) +

@@ -119,9 +119,10 @@ Candidate Planner::candidate(const std::vector<double> &h, PolicyKind kind, std:
     c.h = h;
     c.algorithm = std::move(algorithm);
     c.verification.worstExcess = std::numeric_limits<double>::infinity();
-    // The total time (eq. (22)) and the pins are part of the input: a solver's answer within its
-    // tolerance (1e-8) is scaled onto every anchor exactly, stretch by stretch; anything further
-    // off is no candidate.
+    // The total time (eq. (22)) and the pins are part of the input: a solver's answer is scaled
+    // onto every anchor exactly, stretch by stretch (within its tolerance, 1e-8, when it met
+    // them; further off when it stopped short, which the verification below then judges, so
+    // that an infeasible plan still comes back with its violations).
     for (const Stretch &st : m_stretches) {
         double sum = 0.0;
         for (std::size_t p = 0; p < c.h.size(); ++p) {
@@ -130,7 +131,7 @@ Candidate Planner::candidate(const std::vector<double> &h, PolicyKind kind, std:
                 sum += c.h[p];
         }
         const double ratio = st.budget / sum;
-        if (!(std::abs(ratio - 1.0) <= 1e-6))
+        if (!(ratio > 0.0) || !std::isfinite(ratio))
             return c;
         for (std::size_t p = 0; p < c.h.size(); ++p) {
             const int k = m_layout.intervalOfPiece(p);

@@ -219,6 +219,7 @@ private slots:
     void cueAtATimeKeepsItsTime();
     void cueOutsideTheMotionIsRefused();
     void plannedHoldsAndPinsExport();
+    void holdsAtTheEndsExportAFileThatVerifies();
 };
 
 void TestTimingFiles::timingRoundTrips()
@@ -391,6 +392,9 @@ void TestTimingFiles::badTimingIsNamed_data()
         << "platform.limit_use_percent: must be at most 100 %, got 120";
     QTest::newRow("margin zero") << text(with(paperJson(), {"platform", "limit_use_percent"}, 0))
                                  << "platform.limit_use_percent: must be positive, got 0";
+    QTest::newRow("margin as a fraction")
+        << text(with(paperJson(), {"platform", "limit_use_percent"}, 0.9))
+        << "platform.limit_use_percent: is a percentage from 1 to 100 (write 90 for 90 %), got 0.9";
     QTest::newRow("margin not a number")
         << text(with(paperJson(), {"platform", "limit_use_percent"}, "90%"))
         << "platform.limit_use_percent: must be a number, got \"90%\"";
@@ -889,6 +893,33 @@ void TestTimingFiles::plannedHoldsAndPinsExport()
             QVERIFY(std::abs(s.acceleration[j]) <=
                     0.9 * project.platform.limits.acceleration[j] + 1e-6);
         }
+}
+
+void TestTimingFiles::holdsAtTheEndsExportAFileThatVerifies()
+{
+    // A hold on the first and on the last via point lies before the first move and after the
+    // last: the verifier once counted a move per hold and refused what the writer had written.
+    const QString path = example(QStringLiteral("surf-sync.json"));
+    QString error;
+    Project project = *loadProject(path, &error);
+    project.timing.front().hold = 1.0;
+    project.timing.back().hold = 1.5;
+    project.policy.totalTime = 16.5;
+    const planner::PlanInput input = *toPlanInput(project, path, &error);
+    const planner::PlanResult result = planner::plan(input);
+    QVERIFY2(result.status == planner::PlanStatus::Ok, result.message.c_str());
+    QCOMPARE(result.holds.size(), std::size_t(3));
+    std::optional<MotionScene> scene;
+    QVERIFY2(resolveMotionScene(project, path, QString(), scene, &error), qPrintable(error));
+    const auto motion =
+        buildMotion(project, input, result, kDefaultSampleRateHz, scene, path, &error);
+    QVERIFY2(motion, qPrintable(error));
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const MotionCheck check =
+        verifyText(dir, QStringLiteral("m.json"),
+                   serializeMotion(*motion, dir.filePath(QStringLiteral("m.json"))));
+    QVERIFY2(check.ok, qPrintable(check.message));
 }
 
 QTEST_GUILESS_MAIN(TestTimingFiles)

@@ -334,6 +334,9 @@ private slots:
         QTest::newRow("first via point pinned late") << int(InputError::ArrivalNotValid) << 1 << 9;
         QTest::newRow("little time after the pin")
             << int(InputError::TotalTimeBelowMinimum) << 3 << 10;
+        QTest::newRow("last pin before T") << int(InputError::LastPinNotTotalTime) << 6 << 11;
+        QTest::newRow("holds longer than T, with a pin")
+            << int(InputError::HoldsExceedTotalTime) << 0 << 12;
     }
     void inconsistentTimingIsAnInputError()
     {
@@ -382,6 +385,13 @@ private slots:
             break;
         case 10:
             t[2].arrival = 7.9;
+            break;
+        case 11:
+            t[5].arrival = 7.0;
+            break;
+        case 12:
+            t[2].arrival = 4.0;
+            t[4].hold = 9.0;
             break;
         }
         const auto r = plan(in);

@@ -239,7 +239,7 @@ void TestMainWindow::infeasiblePlanOffersTheSmallestFeasibleTime()
     QCOMPARE(m_window->summary()->verdict(), QStringLiteral("\u2716 Infeasible"));
     const QString issue = m_window->issueText();
     QVERIFY2(issue.contains(QStringLiteral("Cylinder 5")) &&
-                 issue.contains(QStringLiteral("t = 6.47 s")) &&
+                 issue.contains(QStringLiteral("t = 6.22 s")) &&
                  issue.contains(QStringLiteral("acceleration limit is 100.0 mm/s\u00b2")),
              qPrintable(issue));
     QVERIFY2(issue.contains(QStringLiteral("9.40 s")), qPrintable(issue));

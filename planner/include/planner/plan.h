@@ -81,6 +81,8 @@ struct InputError
         MinIntervalAboveSpeedCap, //!< min_speed: value = min interval, limit = the cap of eq. (21)
         PinsAndIntervalBounds,    //!< between pins at otherViaPoint and viaPoint: value = the time
                                   //!< between them, limit = the sum of the bounds it breaks [s]
+        LastPinNotTotalTime, //!< fixed/equal: the last via point pinned at value, but the total
+                             //!< time reaches it at limit (T less its hold) [s]
     };
     Code code = None;
     int viaPoint = 0;      //!< counted from 1 (0: none)
