@@ -167,6 +167,13 @@ void TestWindowPolish::nearALimitIsAWarningNamingTheCylinder()
     strip.showResult(p.result, p.input);
     QCOMPARE(strip.verdict(), QStringLiteral("\u2714 Feasible"));
     const QString feasibleStyle = verdict->styleSheet();
+    // Out of date, the green goes with the rest to grey; back when the plan is current again.
+    QVERIFY(!feasibleStyle.isEmpty());
+    strip.setOutOfDate(true);
+    QVERIFY(verdict->styleSheet().isEmpty());
+    QVERIFY(!verdict->isEnabled());
+    strip.setOutOfDate(false);
+    QCOMPARE(verdict->styleSheet(), feasibleStyle);
 
     // 96 % of cylinder 3's velocity limit: feasible, but a warning that names it.
     p.result.maxVelocity[2] = above * limit;

@@ -315,8 +315,18 @@ void SummaryStrip::setOutOfDate(bool outOfDate)
         return;
     m_outOfDate = outOfDate;
     for (QLabel *l :
-         {m_total, m_tMin, m_jerk, m_baseline, m_ratio, m_velocity, m_acceleration, m_verdict})
+         {m_total, m_tMin, m_jerk, m_baseline, m_ratio, m_velocity, m_acceleration, m_verdict}) {
         l->setEnabled(!outOfDate);
+        // A colour style would outshine the disabled grey: a green "Feasible" over a plan that
+        // no longer matches the document looks current. It is put away until the plan is.
+        if (outOfDate) {
+            l->setProperty("liveStyle", l->styleSheet());
+            l->setStyleSheet(QString());
+        } else if (l->property("liveStyle").isValid()) {
+            l->setStyleSheet(l->property("liveStyle").toString());
+            l->setProperty("liveStyle", QVariant());
+        }
+    }
 }
 
 QString SummaryStrip::verdict() const
