@@ -360,15 +360,20 @@ void PlanChartView::drawForeground(QPainter *painter, const QRectF &rect)
         const QFontMetricsF fm(small);
         double lastLabelEnd = -1e9;
         for (const Cue &cue : m_cues) {
-            const double x = xAt(cue.time) + offset;
-            if (x < area.left() - 1 || x > area.right() + 1)
+            const double at = xAt(cue.time) + offset;
+            if (at < area.left() - 2 || at > area.right() + 2)
                 continue;
+            // A cue at the very end (the last via point) is drawn just inside the plot, its name
+            // to the left of its line where the right would run out of the plot.
+            const double x = std::clamp(at, area.left() + 1.0, area.right() - 1.0);
             painter->setPen(QPen(cueColour, 1, Qt::DashDotLine));
             painter->drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
-            if (x + 3 > lastLabelEnd) {
+            const double width = fm.horizontalAdvance(cue.name);
+            const double start = x + 3 + width <= area.right() ? x + 3 : x - 3 - width;
+            if (start > lastLabelEnd) {
                 painter->setPen(cueColour);
-                painter->drawText(QPointF(x + 3, area.top() + fm.ascent() + 1), cue.name);
-                lastLabelEnd = x + 3 + fm.horizontalAdvance(cue.name) + 6;
+                painter->drawText(QPointF(start, area.top() + fm.ascent() + 1), cue.name);
+                lastLabelEnd = start + width + 6;
             }
         }
     }
