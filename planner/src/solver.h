@@ -194,6 +194,11 @@ private:
     {
         return std::max(1e-3, 1e-4 * total / static_cast<double>(m_n));
     }
+    //! The terms of real interval k (sum_v columnSum(v) x_v over its variables) in `out`, with
+    //! the problem's indices; false when some of its variables lie outside [begin, end).
+    template <class Index>
+    bool intervalTerms(std::size_t k, std::size_t begin, std::size_t end, Index localIndex,
+                       detail::LinearConstraint &out) const;
     //! Adds the min_speed caps of the real intervals whose variables are all in [begin, end).
     template <class Index>
     void addCaps(detail::Subproblem &sp, std::size_t begin, std::size_t end, Index localIndex);
@@ -255,21 +260,25 @@ private:
 };
 
 template <class Index>
+bool Planner::intervalTerms(std::size_t k, std::size_t begin, std::size_t end, Index localIndex,
+                            detail::LinearConstraint &out) const
+{
+    for (std::size_t v = 0; v < m_base.columns.size(); ++v) {
+        if (m_base.realInterval[v] != k)
+            continue;
+        if (v < begin || v >= end)
+            return false;
+        out.terms.push_back({localIndex(v), m_base.columnSum(v)});
+    }
+    return !out.terms.empty();
+}
+
+template <class Index>
 void Planner::addCaps(detail::Subproblem &sp, std::size_t begin, std::size_t end, Index localIndex)
 {
     for (std::size_t k = 0; k < m_caps.size(); ++k) {
         detail::LinearConstraint cap;
-        bool complete = true;
-        for (std::size_t v = 0; v < m_base.columns.size(); ++v) {
-            if (m_base.realInterval[v] != k)
-                continue;
-            if (v < begin || v >= end) {
-                complete = false;
-                break;
-            }
-            cap.terms.push_back({localIndex(v), m_base.columnSum(v)});
-        }
-        if (!complete || cap.terms.empty())
+        if (!intervalTerms(k, begin, end, localIndex, cap))
             continue;
         // Real interval k is the sum of its knot intervals: sum_v columnSum(v) x_v.
         cap.bound = m_caps[k];
@@ -314,17 +323,7 @@ void Planner::addIntervalBounds(detail::Subproblem &sp, std::size_t begin, std::
         if (!(lo > 0.0) && std::isinf(hi))
             continue;
         detail::LinearConstraint sum;
-        bool complete = true;
-        for (std::size_t v = 0; v < m_base.columns.size(); ++v) {
-            if (m_base.realInterval[v] != k)
-                continue;
-            if (v < begin || v >= end) {
-                complete = false;
-                break;
-            }
-            sum.terms.push_back({localIndex(v), m_base.columnSum(v)});
-        }
-        if (!complete || sum.terms.empty())
+        if (!intervalTerms(k, begin, end, localIndex, sum))
             continue;
         if (m_base.perInterval()) {
             const std::size_t v = sum.terms.front().first;
