@@ -427,15 +427,9 @@ void MainWindow::readSettings()
         setGeometry(QStyle::alignedRect(Qt::LeftToRight, Qt::AlignCenter, size, free));
     }
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-    if (!m_splitter->restoreState(
-            settings.value(QStringLiteral("window/splitter")).toByteArray())) {
-        // 3 : 5 for the via points and the charts, at whatever width the window starts; wider,
-        // up to half, where that shows the timing columns without scrolling.
-        const int width = this->width();
-        const int left = std::clamp(m_editor->preferredWidth() + 30, width * 3 / 8,
-                                    std::max(width / 2, width * 3 / 8));
-        m_splitter->setSizes({left, width - left});
-    }
+    // First start: the splitter is sized when the window is shown, at its final width.
+    m_sizeSplitterOnShow =
+        !m_splitter->restoreState(settings.value(QStringLiteral("window/splitter")).toByteArray());
     m_baselineAction->setChecked(settings.value(QStringLiteral("charts/baseline"), false).toBool());
 }
 
@@ -446,6 +440,20 @@ void MainWindow::writeSettings()
     settings.setValue(QStringLiteral("window/state"), saveState());
     settings.setValue(QStringLiteral("window/splitter"), m_splitter->saveState());
     settings.setValue(QStringLiteral("charts/baseline"), m_baselineAction->isChecked());
+}
+
+void MainWindow::showEvent(QShowEvent *event)
+{
+    QMainWindow::showEvent(event);
+    if (!m_sizeSplitterOnShow)
+        return;
+    m_sizeSplitterOnShow = false;
+    // 3 : 5 for the via points and the charts; wider, up to half the window, where that shows
+    // the timing columns without scrolling.
+    const int width = m_splitter->width();
+    const int left = std::clamp(m_editor->preferredWidth() + 30, width * 3 / 8,
+                                std::max(width / 2, width * 3 / 8));
+    m_splitter->setSizes({left, width - left});
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

@@ -94,6 +94,7 @@ signals:
     void motionExported(bool ok, const QString &message);
 
 protected:
+    void showEvent(QShowEvent *event) override;
     void closeEvent(QCloseEvent *event) override;
 
 private:
@@ -172,7 +173,8 @@ private:
 
     std::optional<PlanOutcome> m_shown;
     std::unique_ptr<Preferences> m_preferences;
-    double m_fixTime = 0.0; //!< the total time the one-click fix sets [s]
+    double m_fixTime = 0.0;            //!< the total time the one-click fix sets [s]
+    bool m_sizeSplitterOnShow = false; //!< first start: size the splitter at the final width
 };
 
 } // namespace bs::widgets
