@@ -5,6 +5,7 @@
 #pragma once
 
 #include "model/project.h"
+#include "planner/forward_kinematics.h"
 #include "planner/plan.h"
 
 #include <QWidget>
@@ -48,6 +49,19 @@ public:
         KindCount
     };
 
+    //! The platform-pose charts, on their own page (tab) beside the cylinder charts.
+    enum PoseKind
+    {
+        PoseTranslation, //!< x, y, z [mm]
+        PoseRotation,    //!< roll, pitch, yaw [deg]
+        PoseKindCount
+    };
+    enum Page
+    {
+        CylinderPage,
+        PosePage
+    };
+
     explicit PlanCharts(QWidget *parent = nullptr);
     ~PlanCharts() override;
 
@@ -88,6 +102,18 @@ public:
     void setCylinderVisible(int cylinder, bool visible);
     bool isCylinderVisible(int cylinder) const { return m_cylinderVisible[cylinder]; }
 
+    //! The platform pose along the plan on display (forward kinematics of its lengths), for the
+    //! pose page; null clears it ("No pose yet" while a plan has none).
+    void setPoseTrack(std::shared_ptr<const planner::PoseTrack> track,
+                      const planner::Geometry &geometry);
+    void setPage(Page page);
+    Page page() const;
+    //! The clock's cursor, drawn on every chart of both pages (none: nullopt).
+    void setPlayhead(std::optional<double> seconds);
+    std::optional<double> playhead() const { return m_playhead; }
+    //! The pose at the playhead (exact, planner::poseAt), when there is a track and a playhead.
+    std::optional<planner::Pose> playheadPose() const;
+
     //! The four charts as one PNG.
     bool exportPng(const QString &path, QString *error) const;
 
@@ -97,6 +123,10 @@ public:
     //! The six cylinder series of one chart, cylinder 1 first.
     QList<QLineSeries *> cylinderSeries(Kind kind) const;
     QList<QLineSeries *> baselineSeries(Kind kind) const;
+    QChart *poseChart(PoseKind kind) const;
+    PlanChartView *poseChartView(PoseKind kind) const;
+    //! The three series of a pose chart (x, y, z or roll, pitch, yaw).
+    QList<QLineSeries *> poseSeries(PoseKind kind) const;
     //! Visible time range [s].
     std::pair<double, double> visibleRange() const;
     //! The hover read-out line ("" when the cursor is outside the charts).
@@ -107,6 +137,10 @@ signals:
     //! A click on a chart picked via points first..last (0-based): the via point under the
     //! cursor (or whose hold it is), else the two around the interval under it.
     void viaPointsPicked(int first, int last);
+    //! The user put the playhead at `seconds`: a click on a chart, or a drag of the playhead.
+    void timeRequested(double seconds);
+    //! The visible time range changed (zoom, pan, reset).
+    void visibleRangeChanged(double from, double to);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -143,6 +177,9 @@ private:
     bool m_baselineVisible = false;
     bool m_syncing = false;
     std::array<bool, planner::kCylinders> m_cylinderVisible{true, true, true, true, true, true};
+    std::optional<double> m_playhead;
+    std::shared_ptr<const planner::PoseTrack> m_poseTrack;
+    planner::Geometry m_geometry;
 };
 
 } // namespace bs::widgets
