@@ -29,7 +29,7 @@ find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
 # The window (widgets/, app/): Qt Widgets and Qt Charts.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Concurrent)
 find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
 # Scene files (glTF, FBX, OBJ, ...) are read and the glTF animation written through Assimp.
 find_package(assimp 5.2 REQUIRED CONFIG)

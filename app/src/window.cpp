@@ -2,6 +2,8 @@
 
 #include "translations.h"
 #include "widgets/main_window.h"
+#include "widgets/platform_view.h"
+#include "widgets/playback_clock.h"
 #include "widgets/summary_strip.h"
 
 #include <QApplication>
@@ -13,6 +15,8 @@
 #include <QTemporaryDir>
 #include <QTextStream>
 #include <QTimer>
+
+#include <functional>
 
 using namespace Qt::StringLiterals;
 
@@ -30,9 +34,32 @@ void setNames()
     QCoreApplication::setApplicationVersion(QStringLiteral(BS_VERSION));
 }
 
-int screenshot(widgets::MainWindow &window, const QString &path)
+//! Runs the event loop until `ready` holds, a signal of `sender` re-checking it, or `timeoutMs`
+//! passed. Returns `ready()`.
+template <typename Signal>
+bool waitFor(const QObject *sender, Signal signal, const std::function<bool()> &ready,
+             int timeoutMs)
+{
+    if (ready())
+        return true;
+    QEventLoop loop;
+    QObject::connect(sender, signal, &loop, [&] {
+        if (ready())
+            loop.quit();
+    });
+    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+    loop.exec();
+    return ready();
+}
+
+int screenshot(widgets::MainWindow &window, const CommandLineRequest &request)
 {
     QTextStream err(stderr);
+    const QString &path = request.outputPath;
+    auto fail = [&](const QString &message) {
+        err << message << Qt::endl;
+        return static_cast<int>(ExitCode::BadInput);
+    };
     window.resize(1600, 1000);
     window.show();
     QEventLoop loop;
@@ -45,14 +72,36 @@ int screenshot(widgets::MainWindow &window, const QString &path)
     const bool planning = window.plan();
     if (planning)
         loop.exec();
-    if (planning && !shown) {
-        err << QCoreApplication::translate("CommandLine",
-                                           "%1: the plan did not finish within %2 s; no "
-                                           "screenshot was written")
-                   .arg(QCoreApplication::applicationName())
-                   .arg(kScreenshotPlanTimeoutMs / 1000)
-            << Qt::endl;
-        return static_cast<int>(ExitCode::BadInput);
+    if (planning && !shown)
+        return fail(QCoreApplication::translate("CommandLine",
+                                                "%1: the plan did not finish within %2 s; no "
+                                                "screenshot was written")
+                        .arg(QCoreApplication::applicationName())
+                        .arg(kScreenshotPlanTimeoutMs / 1000));
+    // The pose charts and the 3D view: the pose track and the scene's mesh come from workers.
+    waitFor(
+        &window, &widgets::MainWindow::poseTrackShown, [&] { return !window.isPoseTrackPending(); },
+        kScreenshotPlanTimeoutMs);
+    waitFor(
+        window.platformView(), &widgets::PlatformView::sceneLoaded,
+        [&] { return !window.platformView()->isLoadingScene(); }, kScreenshotPlanTimeoutMs);
+    if (request.atSeconds) {
+        widgets::PlaybackClock *clock = window.clock();
+        const QLocale c = QLocale::c();
+        const QString who = request.projectPath.isEmpty() ? QCoreApplication::applicationName()
+                                                          : request.projectPath;
+        if (clock->duration() <= 0.0)
+            return fail(QCoreApplication::translate(
+                            "CommandLine", "%1: --at %2: there is no planned motion to put the "
+                                           "cursor on; no screenshot was written")
+                            .arg(who, c.toString(*request.atSeconds, 'g', 6)));
+        if (*request.atSeconds > clock->duration())
+            return fail(QCoreApplication::translate(
+                            "CommandLine", "%1: --at %2: the motion ends at %3 s; no screenshot "
+                                           "was written")
+                            .arg(who, c.toString(*request.atSeconds, 'g', 6),
+                                 c.toString(clock->duration(), 'f', 3)));
+        clock->setTime(*request.atSeconds);
     }
     QCoreApplication::processEvents();
     if (!window.grab().save(path, "PNG")) {
@@ -74,7 +123,10 @@ int screenshot(widgets::MainWindow &window, const QString &path)
 int runWindow(int &argc, char *argv[], const CommandLineRequest &request)
 {
     const bool headless = request.action == CommandLineRequest::Action::Screenshot;
-    if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+    // A screenshot under a display (Xvfb, a desktop) uses it, so that the 3D view is drawn;
+    // without one, Qt's offscreen platform (the 3D view then shows its placeholder).
+    if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
+        qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication application(argc, argv);
     setNames();
@@ -102,7 +154,7 @@ int runWindow(int &argc, char *argv[], const CommandLineRequest &request)
         }
     }
     if (headless)
-        return screenshot(window, request.outputPath);
+        return screenshot(window, request);
     window.show();
     return QApplication::exec();
 }

@@ -218,12 +218,7 @@ std::optional<Motion> buildMotion(const Project &project, const planner::PlanInp
     motion.totalTime = total;
     motion.spline = result.spline;
     motion.viaPoints = input.viaPoints;
-    if (project.space == ViaPointSpace::Workspace && !project.viaPoints.empty()) {
-        const Row &first = project.viaPoints.front();
-        const double rad = std::numbers::pi / 180.0;
-        motion.startPose = {first[0],       first[1],       first[2],
-                            first[3] * rad, first[4] * rad, first[5] * rad};
-    }
+    motion.startPose = motionStartPose(project);
     motion.rateHz = rateHz;
     for (double t : sampleTimes(total, rateHz)) {
         const planner::JointSpline::Sample s = result.spline.evaluate(t);

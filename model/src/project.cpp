@@ -35,6 +35,14 @@ planner::Pose poseFromRow(const Row &row)
             qDegreesToRadians(row[5])};
 }
 
+planner::Pose motionStartPose(const Project &project)
+{
+    if (project.segments.empty() && project.space == ViaPointSpace::Workspace &&
+        !project.viaPoints.empty())
+        return poseFromRow(project.viaPoints.front());
+    return {};
+}
+
 QStringList presetNames()
 {
     QStringList names;

@@ -55,3 +55,9 @@ bs_add_test(tst_session_window SOURCES tst_session_window.cpp window_fixture.h L
 target_include_directories(tst_session_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
                                                       ${PROJECT_SOURCE_DIR}/widgets/src)
 target_compile_definitions(tst_session_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
+# One clock in the window (issue 11): playhead, pose read-out and 3D view follow it; playback at 1x
+# over a 60 s script ends on time and stops when the plan changes.
+bs_add_test(tst_playback_window SOURCES tst_playback_window.cpp window_fixture.h LIBS bs::widgets)
+target_include_directories(tst_playback_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
+                                                       ${PROJECT_SOURCE_DIR}/widgets/src)
+target_compile_definitions(tst_playback_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})

@@ -14,10 +14,13 @@
 #include "scene_dialog.h"
 #include "widgets/plan_charts.h"
 #include "widgets/platform_dialog.h"
+#include "widgets/platform_view.h"
+#include "widgets/playback_clock.h"
 #include "widgets/segment_form.h"
 #include "widgets/session_timeline.h"
 #include "widgets/summary_strip.h"
 #include "widgets/time_policy_panel.h"
+#include "widgets/transport_bar.h"
 #include "widgets/via_point_editor.h"
 
 #include <QAction>
@@ -26,6 +29,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -47,6 +51,7 @@
 #include <QUndoStack>
 #include <QUndoView>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
 
@@ -55,6 +60,10 @@ namespace bs::widgets {
 namespace {
 
 constexpr int kMaxRecentFiles = 8;
+//! The pose track's largest step (100 samples a second, as a motion file's rate) [s], and its
+//! most samples (a longer motion is followed at a coarser step).
+constexpr double kPoseTrackStep = 0.01;
+constexpr double kMaxPoseTrackSamples = 200000;
 const QString kRecentKey = QStringLiteral("recentFiles");
 
 QString number(double v, int decimals)
@@ -75,6 +84,7 @@ MainWindow::MainWindow(QWidget *parent)
     m_replanTimer->setSingleShot(true);
     m_replanTimer->setInterval(m_preferences->autoReplanDelayMs);
     connect(m_replanTimer, &QTimer::timeout, this, [this] { plan(); });
+    m_clock = new PlaybackClock(this);
 
     buildActions();
     buildLayout();
@@ -86,6 +96,7 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::platformChanged, this, &MainWindow::updatePlatformSummary);
     connect(m_document, &Document::sceneChanged, this, &MainWindow::updateSceneSummary);
+    connect(m_document, &Document::sceneChanged, this, &MainWindow::updatePlatformView);
     connect(m_document, &Document::cuesRemoved, this, [this](const QStringList &names) {
         statusBar()->showMessage(tr("Removed the scene cues of the deleted via points: %1")
                                      .arg(names.join(QStringLiteral(", "))),
@@ -146,7 +157,11 @@ MainWindow::MainWindow(QWidget *parent)
     newFromPreset(presetNames().value(0, QStringLiteral("g-balance")));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    if (m_trackCancel)
+        m_trackCancel->store(true); // a pose track still being computed is no longer wanted
+}
 
 void MainWindow::buildActions()
 {
@@ -322,6 +337,8 @@ void MainWindow::buildLayout()
     rightLayout->addWidget(m_issue);
     m_timeline = new SessionTimeline(m_document);
     rightLayout->addWidget(m_timeline);
+    m_transport = new TransportBar(m_clock);
+    rightLayout->addWidget(m_transport);
     m_charts = new PlanCharts;
     rightLayout->addWidget(m_charts, 1);
 
@@ -330,6 +347,26 @@ void MainWindow::buildLayout()
     m_splitter->setStretchFactor(0, 0);
     m_splitter->setStretchFactor(1, 1);
     setCentralWidget(m_splitter);
+
+    // The platform in 3D at the clock's time, beside the charts; it can be closed, moved or
+    // floated like any dock.
+    auto *viewDock = new QDockWidget(tr("3D view"), this);
+    viewDock->setObjectName(QStringLiteral("platformView"));
+    m_view3d = new PlatformView;
+    viewDock->setWidget(m_view3d);
+    addDockWidget(Qt::RightDockWidgetArea, viewDock);
+    m_view3dAction = viewDock->toggleViewAction();
+    m_view3dAction->setText(tr("&3D view"));
+    m_view3dAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_3));
+
+    // One clock: the charts' playhead and the 3D view follow it; a click on a chart or a drag of
+    // the playhead moves it.
+    connect(m_clock, &PlaybackClock::timeChanged, this, [this](double t) {
+        if (m_clock->duration() > 0.0)
+            m_charts->setPlayhead(t);
+        m_view3d->setTime(t);
+    });
+    connect(m_charts, &PlanCharts::timeRequested, m_clock, &PlaybackClock::setTime);
 
     auto *dock = new QDockWidget(tr("Undo history"), this);
     dock->setObjectName(QStringLiteral("undoHistory"));
@@ -419,6 +456,11 @@ void MainWindow::buildMenus()
     view->addAction(m_baselineAction);
     view->addAction(m_resetZoomAction);
     view->addSeparator();
+    view->addAction(m_transport->playAction());
+    view->addAction(m_transport->stepBackwardAction());
+    view->addAction(m_transport->stepForwardAction());
+    view->addSeparator();
+    view->addAction(m_view3dAction);
     view->addAction(m_historyAction);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
@@ -551,6 +593,7 @@ void MainWindow::newFromPreset(const QString &preset)
     m_runner->cancel();
     m_shown.reset();
     m_charts->clear();
+    showMotion();
     m_timeline->setPlans({}, {});
     m_summary->clear();
     hideIssue();
@@ -568,6 +611,7 @@ bool MainWindow::openFile(const QString &path, QString *error)
     }
     m_shown.reset();
     m_charts->clear();
+    showMotion();
     m_timeline->setPlans({}, {});
     m_summary->clear();
     hideIssue();
@@ -930,9 +974,92 @@ QString MainWindow::statusText() const
 
 void MainWindow::markOutOfDate(const QString &reason)
 {
+    // Playback shows the plan on display; once it no longer matches the document it stops.
+    m_clock->pause();
     m_charts->setOutOfDate(reason);
     m_summary->setOutOfDate(true);
     m_statusLabel->setText(tr("The plan on display is out of date."));
+}
+
+void MainWindow::showMotion()
+{
+    if (m_trackCancel)
+        m_trackCancel->store(true);
+    m_trackCancel.reset();
+    m_track.reset();
+    ++m_trackRun;
+    std::shared_ptr<const planner::JointSpline> spline;
+    if (m_shown && m_shown->result && !m_shown->result->spline.empty())
+        spline =
+            std::shared_ptr<const planner::JointSpline>(m_shown->result, &m_shown->result->spline);
+    const planner::Geometry geometry = m_document->project().platform.geometry;
+    m_clock->setDuration(spline ? spline->totalTime() : 0.0);
+    m_charts->setPoseTrack(nullptr, geometry);
+    m_charts->setPlayhead(spline ? std::optional<double>(m_clock->time()) : std::nullopt);
+    m_view3d->setMotion(spline, nullptr);
+    m_view3d->setTime(m_clock->time());
+    if (!spline) {
+        m_trackPending = false;
+        emit poseTrackShown();
+        return;
+    }
+    // Forward kinematics at 100 samples a second costs about 6 us each: 60 s of motion take
+    // tens of milliseconds, too long for the GUI thread.
+    const planner::Pose start = motionStartPose(m_document->project());
+    const double maxStep = std::max(kPoseTrackStep, spline->totalTime() / kMaxPoseTrackSamples);
+    auto cancel = std::make_shared<std::atomic<bool>>(false);
+    m_trackCancel = cancel;
+    m_trackPending = true;
+    struct Tracked
+    {
+        std::optional<planner::PoseTrack> track;
+        double failedAt = 0.0;
+    };
+    auto *watcher = new QFutureWatcher<Tracked>(this);
+    connect(watcher, &QFutureWatcherBase::finished, this,
+            [this, watcher, run = m_trackRun, spline, geometry] {
+                watcher->deleteLater();
+                if (run != m_trackRun)
+                    return; // a later plan replaced it
+                m_trackPending = false;
+                m_trackCancel.reset();
+                Tracked tracked = watcher->result();
+                if (tracked.track) {
+                    m_track = std::make_shared<const planner::PoseTrack>(std::move(*tracked.track));
+                    m_charts->setPoseTrack(m_track, geometry);
+                    m_view3d->setMotion(spline, m_track);
+                    m_view3d->setTime(m_clock->time());
+                } else {
+                    statusBar()->showMessage(
+                        tr("No platform pose was found for the planned lengths at t = %1 s: the "
+                           "pose charts and the 3D view show none.")
+                            .arg(QLocale().toString(tracked.failedAt, 'f', 2)),
+                        8000);
+                }
+                emit poseTrackShown();
+            });
+    watcher->setFuture(QtConcurrent::run([geometry, spline, start, maxStep, cancel] {
+        Tracked tracked;
+        tracked.track =
+            planner::trackPoses(geometry, *spline, start, maxStep, &tracked.failedAt, cancel.get());
+        return tracked;
+    }));
+}
+
+void MainWindow::updatePlatformView()
+{
+    const Project &project = m_document->project();
+    m_view3d->setPlatform(project.platform.geometry, project.platform.limits);
+    QString path, node;
+    if (project.scene) {
+        path = resolveScenePath(*project.scene, m_document->filePath());
+        node = project.scene->platformNode;
+    }
+    if (path != m_viewScenePath || node != m_viewSceneNode) {
+        m_viewScenePath = path;
+        m_viewSceneNode = node;
+        m_view3d->setScene(path, node);
+    }
 }
 
 void MainWindow::onDocumentChanged()
@@ -951,6 +1078,7 @@ void MainWindow::onDocumentChanged()
     }
     updateExportAction();
     updatePlatformSummary();
+    updatePlatformView();
     if (m_autoReplanAction->isChecked() && m_policy->canPlan())
         m_replanTimer->start();
     else if (m_runner->isRunning())
@@ -1028,6 +1156,7 @@ void MainWindow::onFinished(const PlanOutcome &outcome)
         if (m_shown) {
             m_charts->setPlan(m_shown->result, m_shown->input);
             m_charts->setLimits(m_document->project().platform.limits);
+            showMotion();
             m_summary->showResult(*m_shown->result, *m_shown->input);
             m_model->setPlannedArrivals(m_shown->generation == m_document->generation()
                                             ? m_shown->result->arrivalTimes
@@ -1038,6 +1167,7 @@ void MainWindow::onFinished(const PlanOutcome &outcome)
         } else {
             m_charts->clear();
             m_charts->setLimits(m_document->project().platform.limits);
+            showMotion();
             m_summary->clear(tr("Cancelled"));
         }
         m_statusLabel->setText(tr("Planning cancelled."));
@@ -1053,6 +1183,7 @@ void MainWindow::onFinished(const PlanOutcome &outcome)
         m_shown = outcome;
         m_charts->setPlan(outcome.result, outcome.input);
         m_charts->setLimits(m_document->project().platform.limits);
+        showMotion();
         m_summary->showResult(r, *outcome.input);
         if (!outcome.segments)
             m_model->setPlannedArrivals(r.arrivalTimes);

@@ -94,6 +94,10 @@ inline constexpr int kProjectFormatVersion = 3;
 //! A workspace row (x, y, z [mm], roll, pitch, yaw [deg]) as the planner's pose (mm, rad).
 planner::Pose poseFromRow(const Row &row);
 
+//! Where the forward kinematics of a planned motion starts: the pose of the first via point of a
+//! workspace script, else home (a joint-space script, a session).
+planner::Pose motionStartPose(const Project &project);
+
 //! A named platform preset, read from the Qt resources (":/presets/<name>.json").
 QStringList presetNames();
 std::optional<PlatformSpec> loadPreset(const QString &name, QString *error = nullptr);

@@ -3,12 +3,14 @@
 #pragma once
 
 #include "model/session.h"
+#include "planner/forward_kinematics.h"
 #include "widgets/motion_exporter.h"
 #include "widgets/planning_runner.h"
 
 #include <QElapsedTimer>
 #include <QMainWindow>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 
@@ -30,10 +32,13 @@ class ViaPointModel;
 namespace bs::widgets {
 
 class PlanCharts;
+class PlatformView;
+class PlaybackClock;
 class SegmentForm;
 class SessionTimeline;
 class SummaryStrip;
 class TimePolicyPanel;
+class TransportBar;
 class ViaPointEditor;
 struct Preferences;
 
@@ -62,6 +67,16 @@ public:
     SessionTimeline *timeline() const { return m_timeline; }
     SegmentForm *segmentForm() const { return m_segmentForm; }
     SummaryStrip *summary() const { return m_summary; }
+    //! The one clock: the cursor time of the charts and the 3D view, and playback.
+    PlaybackClock *clock() const { return m_clock; }
+    TransportBar *transport() const { return m_transport; }
+    //! The 3D view, in its dock (View > 3D view).
+    PlatformView *platformView() const { return m_view3d; }
+    //! The platform pose along the plan on display, once computed off the GUI thread
+    //! (poseTrackShown() follows every plan shown); null without one.
+    std::shared_ptr<const planner::PoseTrack> poseTrack() const { return m_track; }
+    //! A pose track is being computed for the plan on display.
+    bool isPoseTrackPending() const { return m_trackPending; }
     PlanningRunner *runner() const { return m_runner; }
     //! The plan on display (the last finished one of a current document), if any.
     const std::optional<PlanOutcome> &shownPlan() const { return m_shown; }
@@ -100,6 +115,9 @@ public:
 signals:
     //! A run ended and its result is shown (not emitted for a dropped, stale result).
     void planShown();
+    //! The pose track of the plan on display is ready (also when it could not be computed, or
+    //! there is no motion): the pose charts and the 3D view show it.
+    void poseTrackShown();
     //! An export started by exportMotionTo() or the dialog ended.
     void motionExported(bool ok, const QString &message);
 
@@ -148,6 +166,11 @@ private:
     void onSearchFinished(const SearchOutcome &outcome);
     //! The plan on display no longer matches the document: greyed charts with `reason`.
     void markOutOfDate(const QString &reason);
+    //! The plan on display (m_shown) to the clock and the 3D view, and its pose track, computed
+    //! on a worker thread, to the pose charts and the 3D view.
+    void showMotion();
+    //! The platform, its limits and the linked scene to the 3D view.
+    void updatePlatformView();
     void showIssue(const QString &text, bool error, const QString &fixText = {});
     void hideIssue();
 
@@ -171,6 +194,16 @@ private:
     QLabel *m_issueText = nullptr;
     QPushButton *m_issueButton = nullptr;
     QSplitter *m_splitter = nullptr;
+    PlaybackClock *m_clock = nullptr;
+    TransportBar *m_transport = nullptr;
+    PlatformView *m_view3d = nullptr;
+    QAction *m_view3dAction = nullptr;
+    //! The pose track of the plan on display, the run computing it, and that run's cancel flag.
+    std::shared_ptr<const planner::PoseTrack> m_track;
+    quint64 m_trackRun = 0;
+    bool m_trackPending = false;
+    std::shared_ptr<std::atomic<bool>> m_trackCancel;
+    QString m_viewScenePath, m_viewSceneNode; //!< the scene given to the 3D view
     QUndoView *m_undoView = nullptr;
     QProgressBar *m_progress = nullptr;
     QLabel *m_statusLabel = nullptr;
