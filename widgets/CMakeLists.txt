@@ -6,6 +6,7 @@ add_library(widgets STATIC
   include/widgets/main_window.h
   include/widgets/motion_exporter.h
   include/widgets/plan_charts.h
+  include/widgets/playback_clock.h
   include/widgets/preferences.h
   include/widgets/planning_runner.h
   include/widgets/platform_dialog.h
@@ -13,6 +14,7 @@ add_library(widgets STATIC
   include/widgets/session_timeline.h
   include/widgets/summary_strip.h
   include/widgets/time_policy_panel.h
+  include/widgets/transport_bar.h
   include/widgets/via_point_editor.h
   src/boundary_dialog.cpp
   src/boundary_dialog.h
@@ -25,6 +27,7 @@ add_library(widgets STATIC
   src/plan_charts.cpp
   src/planning_runner.cpp
   src/platform_dialog.cpp
+  src/playback_clock.cpp
   src/preferences.cpp
   src/preferences_dialog.cpp
   src/preferences_dialog.h
@@ -34,6 +37,7 @@ add_library(widgets STATIC
   src/session_timeline.cpp
   src/summary_strip.cpp
   src/time_policy_panel.cpp
+  src/transport_bar.cpp
   src/via_point_editor.cpp
 )
 add_library(bs::widgets ALIAS widgets)

@@ -55,3 +55,6 @@ bs_add_test(tst_session_window SOURCES tst_session_window.cpp window_fixture.h L
 target_include_directories(tst_session_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
                                                       ${PROJECT_SOURCE_DIR}/widgets/src)
 target_compile_definitions(tst_session_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
+# The one clock and the transport bar (issue 11): 60 s at 1x ends at 60 s +- a frame with the event
+# loop free, 0.25x and 2x, late frames, pause, steps, the scrubber, the read-out, keys, language.
+bs_add_test(tst_playback SOURCES tst_playback.cpp LIBS bs::widgets)

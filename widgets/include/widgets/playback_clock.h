@@ -60,6 +60,8 @@ signals:
 
 private:
     void onFrame();
+    //! Sets the time and tells of a change; unlike setTime, keeps playback's anchor.
+    void moveTime(double seconds);
 
     QTimer *m_timer = nullptr;
     TimeSource m_source;
