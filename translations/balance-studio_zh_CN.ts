@@ -5596,6 +5596,82 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
 </context>
 <context>
+    <name>bs::widgets::TransportBar</name>
+    <message>
+        <location filename="../widgets/src/transport_bar.cpp" line="+34"/>
+        <source>%1 (%2)</source>
+        <extracomment>A button&apos;s tooltip: %1 what it does, %2 its key.</extracomment>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 s / %2 s</source>
+        <extracomment>The time read-out: %1 the time cursor, %2 the length of the motion, in seconds.</extracomment>
+        <translation>%1 s / %2 s</translation>
+    </message>
+    <message>
+        <location line="+98"/>
+        <source>Step back</source>
+        <translation>后退一步</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Step back %1 s</source>
+        <translation>后退 %1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Step forward</source>
+        <translation>前进一步</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Step forward %1 s</source>
+        <translation>前进 %1 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1×</source>
+        <extracomment>A playback speed: %1 times real time.</extracomment>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Playback speed relative to real time</source>
+        <translation>相对于实时的播放速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Playback speed</source>
+        <translation>播放速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Playback position: drag to move the time cursor</source>
+        <translation>播放位置：拖动以移动时间光标</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Playback position</source>
+        <translation>播放位置</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time cursor / length of the motion</source>
+        <translation>时间光标 / 运动时长</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Play</source>
+        <translation>播放</translation>
+    </message>
+</context>
+<context>
     <name>bs::widgets::ViaPointEditor</name>
     <message>
         <location filename="../widgets/src/via_point_editor.cpp" line="+222"/>

@@ -30,6 +30,7 @@ int scrubberUnits(double seconds)
 //! "Play (Space)": the action's name and its key, as the tooltip of its button.
 QString withShortcut(const QString &name, const QAction *action)
 {
+    //: A button's tooltip: %1 what it does, %2 its key.
     return TransportBar::tr("%1 (%2)").arg(name,
                                            action->shortcut().toString(QKeySequence::NativeText));
 }
@@ -37,6 +38,7 @@ QString withShortcut(const QString &name, const QAction *action)
 //! "12.34 s / 60.00 s".
 QString readout(const QLocale &locale, double time, double duration)
 {
+    //: The time read-out: %1 the time cursor, %2 the length of the motion, in seconds.
     return TransportBar::tr("%1 s / %2 s")
         .arg(locale.toString(time, 'f', 2), locale.toString(duration, 'f', 2));
 }
@@ -145,6 +147,7 @@ void TransportBar::retranslate()
     m_stepForwardAction->setIcon(style()->standardIcon(QStyle::SP_MediaSeekForward));
     m_playAction->setText(QString()); // sync() words it for the state it is in
     for (int i = 0; i < m_rate->count(); ++i)
+        //: A playback speed: %1 times real time.
         m_rate->setItemText(i, tr("%1\u00d7").arg(locale().toString(kRates[i])));
     m_rate->setToolTip(tr("Playback speed relative to real time"));
     m_rate->setAccessibleName(tr("Playback speed"));
