@@ -94,6 +94,7 @@ private slots:
     void controlsDisabledWithoutPlan();
     void scrubberFollowsTheClockWithoutEcho();
     void draggingTheScrubberSetsTheClock();
+    void clickInTheScrubberJumpsThere();
     void readoutInTheWindowsLocale();
     void rateBoxSetsTheRate();
     void playButtonAndKeys();
@@ -496,6 +497,24 @@ void TestPlayback::draggingTheScrubberSetsTheClock()
     scrubber->setSliderDown(false); // let go: the handle catches up with the clock
     QCOMPARE(scrubber->value(), 31000);
     QCOMPARE(bar.timeText(), QStringLiteral("31.00 s / 60.00 s"));
+}
+
+void TestPlayback::clickInTheScrubberJumpsThere()
+{
+    PlaybackClock clock;
+    TransportBar bar(&clock);
+    clock.setDuration(60.0);
+    bar.resize(800, bar.sizeHint().height());
+    bar.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&bar));
+    QSlider *scrubber = bar.scrubber();
+    const QPoint threeQuarters(scrubber->width() * 3 / 4, scrubber->height() / 2);
+    QTest::mouseClick(scrubber, Qt::LeftButton, {}, threeQuarters);
+    // Where the click was, within the handle's half-width; not one page (1 s) towards it.
+    QVERIFY2(std::abs(clock.time() - 45.0) < 60.0 * 20 / scrubber->width(),
+             qPrintable(QString::number(clock.time())));
+    QVERIFY(!scrubber->isSliderDown());
+    QCOMPARE(scrubber->value(), qRound(clock.time() * 1000));
 }
 
 void TestPlayback::readoutInTheWindowsLocale()

@@ -7,8 +7,10 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QSlider>
 #include <QStyle>
+#include <QStyleOptionSlider>
 #include <QToolButton>
 
 #include <array>
@@ -42,6 +44,33 @@ QString readout(const QLocale &locale, double time, double duration)
     return TransportBar::tr("%1 s / %2 s")
         .arg(locale.toString(time, 'f', 2), locale.toString(duration, 'f', 2));
 }
+
+//! A slider whose handle jumps to a click in its groove (a QSlider steps a page towards it), then
+//! follows the drag: what a scrubber of a player does.
+class Scrubber : public QSlider
+{
+public:
+    using QSlider::QSlider;
+
+protected:
+    void mousePressEvent(QMouseEvent *event) override
+    {
+        if (event->button() == Qt::LeftButton && maximum() > minimum()) {
+            QStyleOptionSlider option;
+            initStyleOption(&option);
+            const QRect handle =
+                style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, this);
+            const QRect groove =
+                style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderGroove, this);
+            const QPoint at = event->position().toPoint();
+            if (!handle.contains(at))
+                setValue(QStyle::sliderValueFromPosition(
+                    minimum(), maximum(), at.x() - groove.x() - handle.width() / 2,
+                    groove.width() - handle.width(), option.upsideDown));
+        }
+        QSlider::mousePressEvent(event); // the handle is under the pointer now: a drag begins
+    }
+};
 
 QToolButton *addButton(QHBoxLayout *layout, QAction *action)
 {
@@ -88,7 +117,7 @@ TransportBar::TransportBar(PlaybackClock *clock, QWidget *parent)
         m_rate->addItem(QString(), rate);
     layout->addWidget(m_rate);
 
-    m_scrubber = new QSlider(Qt::Horizontal);
+    m_scrubber = new Scrubber(Qt::Horizontal);
     m_scrubber->setSingleStep(scrubberUnits(PlaybackClock::kStepSeconds));
     m_scrubber->setPageStep(scrubberUnits(1.0));
     layout->addWidget(m_scrubber, 1);
