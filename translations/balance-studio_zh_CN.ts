@@ -449,11 +449,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+3"/>
+        <location line="+53"/>
         <source>SECONDS</source>
         <translation>SECONDS</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-50"/>
         <source>With --plan and the fixed policy: also search the smallest total time with a feasible plan (keeping the pins and holds).</source>
         <translation>与 --plan 及 fixed 策略一起使用：同时搜索存在可行规划的最小总时长（保留固定到达时刻和停留）。</translation>
     </message>
@@ -524,7 +525,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>OUT.png</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+3"/>
+        <source>With --screenshot: put the time cursor SECONDS into the motion (0 or more) before the window is written.</source>
+        <translation>与 --screenshot 一起使用：在写出窗口之前，把时间光标放在运动开始后 SECONDS 秒处（0 或更大）。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>A project file (.json). With no option, the window opens on it.</source>
         <translation>项目文件（.json）。不带选项时，窗口会打开该文件。</translation>
     </message>
@@ -538,20 +544,15 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <source>--%1 needs %2 right after it, got the option %3</source>
         <translation>--%1 后面必须紧跟 %2，但给出的是选项 %3</translation>
     </message>
-    <message>
-        <location line="+13"/>
-        <source>--screenshot OUT.png takes at most a PROJECT, and no other option</source>
-        <translation>--screenshot OUT.png 最多接受一个 PROJECT，且不能带其他选项</translation>
-    </message>
     <message numerus="yes">
-        <location line="-7"/>
+        <location line="+6"/>
         <source>one PROJECT file expected, got %n: %1</source>
         <translation>
             <numerusform>应为一个 PROJECT 文件，实际为 %n 个：%1</numerusform>
         </translation>
     </message>
     <message>
-        <location line="-74"/>
+        <location line="-79"/>
         <source>With --export: the sample rate in Hz, %1 to %2 (default %3).</source>
         <translation>与 --export 一起使用：采样率，单位 Hz，%1 到 %2（默认 %3）。</translation>
     </message>
@@ -561,12 +562,22 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>与 --export 一起使用：motion（JSON 运动文件）、csv（时间和六个长度）或 gltf（带平台动画的场景：OUT.glb 为二进制，OUT.gltf 为文本）；默认由 OUT 的扩展名决定，否则为 motion。</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+80"/>
+        <source>--screenshot OUT.png takes at most --at SECONDS and a PROJECT, and no other option</source>
+        <translation>--screenshot OUT.png 最多接受 --at SECONDS 和一个 PROJECT，且不能带其他选项</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>--screenshot needs an output file</source>
         <translation>--screenshot 需要一个输出文件</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+8"/>
+        <source>--at: expected a time in seconds, 0 or more, got &quot;%1&quot;</source>
+        <translation>--at：应为以秒计的时间（0 或更大），实际为 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 cannot be combined</source>
         <translation>%1 不能同时使用</translation>
     </message>
@@ -576,7 +587,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--%1 需要 %2</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>--verify takes no PROJECT, got %1</source>
         <translation>--verify 不接受 PROJECT，实际给出了 %1</translation>
     </message>
@@ -623,7 +634,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+7"/>
         <source>--format gltf: OUT must end with .glb (binary glTF) or .gltf (text glTF), got &quot;%1&quot;</source>
-        <translation>--format gltf：OUT 必须以 .glb（二进制 glTF）或 .gltf（文本 glTF）结尾，实际为“%1”</translation>
+        <translation>--format gltf：OUT 必须以 .glb（二进制 glTF）或 .gltf（文本 glTF）结尾，实际为 &quot;%1&quot;</translation>
     </message>
     <message>
         <location filename="../app/src/window.cpp" line="+49"/>
@@ -5598,7 +5609,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::TransportBar</name>
     <message>
-        <location filename="../widgets/src/transport_bar.cpp" line="+34"/>
+        <location filename="../widgets/src/transport_bar.cpp" line="+36"/>
         <source>%1 (%2)</source>
         <extracomment>A button&apos;s tooltip: %1 what it does, %2 its key.</extracomment>
         <translation>%1（%2）</translation>
@@ -5610,7 +5621,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 s / %2 s</translation>
     </message>
     <message>
-        <location line="+98"/>
+        <location line="+125"/>
         <source>Step back</source>
         <translation>后退一步</translation>
     </message>

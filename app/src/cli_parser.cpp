@@ -102,9 +102,14 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
             "Open the window on PROJECT without a display, plan it, write the window to "
             "OUT.png and exit."),
         CommandLine::tr("OUT.png"));
+    const QCommandLineOption atOption(
+        u"at"_s,
+        CommandLine::tr("With --screenshot: put the time cursor SECONDS into the motion (0 or "
+                        "more) before the window is written."),
+        CommandLine::tr("SECONDS"));
     parser.addOptions({planOption, jsonOption, policyOption, totalTimeOption, shortestOption,
                        exportOption, projectOption, rateOption, formatOption, sceneOption,
-                       verifyOption, reportOption, screenshotOption});
+                       verifyOption, reportOption, screenshotOption, atOption});
     parser.addPositionalArgument(
         u"PROJECT"_s,
         CommandLine::tr("A project file (.json). With no option, the window opens on it."),
@@ -133,7 +138,7 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     // `--verify --json FILE`: the parser takes "--json" as --verify's value; say so.
     for (const QCommandLineOption &option :
          {planOption, policyOption, totalTimeOption, exportOption, projectOption, rateOption,
-          formatOption, sceneOption, verifyOption, reportOption, screenshotOption}) {
+          formatOption, sceneOption, verifyOption, reportOption, screenshotOption, atOption}) {
         if (parser.isSet(option) && parser.value(option).startsWith(u"--"_s))
             return usageError(
                 CommandLine::tr("--%1 needs %2 right after it, got the option %3")
@@ -148,12 +153,24 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     request.projectPath = positional.value(0);
 
     if (parser.isSet(screenshotOption)) {
-        if (parser.optionNames().size() > 1)
-            return usageError(CommandLine::tr(
-                "--screenshot OUT.png takes at most a PROJECT, and no other option"));
+        const QStringList names = parser.optionNames();
+        if (names.size() > 1 + names.count(u"at"_s))
+            return usageError(CommandLine::tr("--screenshot OUT.png takes at most --at SECONDS "
+                                              "and a PROJECT, and no other option"));
         request.outputPath = parser.value(screenshotOption);
         if (request.outputPath.isEmpty())
             return usageError(CommandLine::tr("--screenshot needs an output file"));
+        if (parser.isSet(atOption)) {
+            // QString::toDouble, as for --total-time: C locale, so "1,5" is an error, not 15.
+            const QString text = parser.value(atOption);
+            bool ok = false;
+            const double seconds = text.toDouble(&ok);
+            if (!ok || !std::isfinite(seconds) || seconds < 0.0)
+                return usageError(
+                    CommandLine::tr("--at: expected a time in seconds, 0 or more, got \"%1\"")
+                        .arg(text));
+            request.atSeconds = seconds;
+        }
         request.action = Action::Screenshot;
         return request;
     }
@@ -176,6 +193,8 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
         return needs(jsonOption, u"--plan or --verify"_s);
     if (parser.isSet(shortestOption) && !plan)
         return needs(shortestOption, u"--plan"_s);
+    if (parser.isSet(atOption))
+        return needs(atOption, u"--screenshot"_s);
     for (const QCommandLineOption &option : {policyOption, totalTimeOption})
         if (parser.isSet(option) && !plan && !exporting && !reporting)
             return needs(option, u"--plan, --export or --report"_s);

@@ -1,7 +1,8 @@
 // The arguments of balance-studio, parsed once by QCommandLineParser (cli_parser.cpp), which also
 // decides whether a window is wanted. The window is `balance-studio [PROJECT]` and
-// `--screenshot OUT.png [PROJECT]`; `--plan`, `--export`, `--verify` and `--report` are headless
-// (cli_actions.cpp). README.md, "Command line", documents every option and exit status.
+// `--screenshot OUT.png [--at SECONDS] [PROJECT]`; `--plan`, `--export`, `--verify` and `--report`
+// are headless (cli_actions.cpp). README.md, "Command line", documents every option and exit
+// status.
 #pragma once
 
 #include "model/pipeline.h"
@@ -43,7 +44,7 @@ struct CommandLineRequest
         Verify,     //!< --verify MOTION: check a motion file independently
         Report,     //!< --report OUT.png|OUT.pdf --project PROJECT: the four charts
         Window,     //!< [PROJECT] with no action: the window
-        Screenshot, //!< --screenshot OUT.png [PROJECT]: the window, planned, to a PNG
+        Screenshot, //!< --screenshot OUT.png [PROJECT]: the window, planned, to a PNG (--at)
         Help,       //!< --help: the full help on stdout
         Version,    //!< --version
         UsageError, //!< `error` says what is wrong with the arguments
@@ -59,6 +60,7 @@ struct CommandLineRequest
     double rateHz = kDefaultSampleRateHz;       //!< --rate [Hz], kMinSampleRateHz-kMaxSampleRateHz
     ExportFormat format = ExportFormat::Motion; //!< --format, else from OUT's extension
     QString scenePath;                          //!< --scene FILE: overrides the project's scene
+    std::optional<double> atSeconds;            //!< --at (with --screenshot): the cursor [s], >= 0
     QString error;                              //!< one line, for UsageError
     QString helpText;                           //!< the full help, for --help
 

@@ -28,3 +28,9 @@ add_dependencies(tst_timing_cli balance-studio)
 bs_add_test(tst_shortest_time_cli SOURCES tst_shortest_time_cli.cpp app_run.h LIBS Qt6::Core)
 target_compile_definitions(tst_shortest_time_cli PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
 add_dependencies(tst_shortest_time_cli balance-studio)
+# --at SECONDS with --screenshot (issue 11): the parser in-process, its mistakes as a process.
+bs_add_test(tst_cli_at SOURCES tst_cli_at.cpp app_run.h ${PROJECT_SOURCE_DIR}/app/src/cli_parser.cpp
+            LIBS bs::model)
+target_include_directories(tst_cli_at PRIVATE ${PROJECT_SOURCE_DIR}/app/src)
+target_compile_definitions(tst_cli_at PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
+add_dependencies(tst_cli_at balance-studio)
