@@ -48,6 +48,13 @@ struct FakeSource
     double lastRead() const { return double(now - perReading) / 1e9; }
 };
 
+//! Moves the fake source to `ns` and waits for the frame that reads it.
+[[nodiscard]] bool frameAt(FakeSource &fake, QSignalSpy &times, qint64 ns)
+{
+    fake.now = ns;
+    return times.wait(kPlaybackTimeoutMs);
+}
+
 //! The clock's frame timer, made to fire at once: the fake source, not the wall, sets the pace.
 QTimer *speedUp(PlaybackClock &clock)
 {
@@ -229,24 +236,20 @@ void TestPlayback::lateFrameDoesNotDrift()
     QSignalSpy times(&clock, &PlaybackClock::timeChanged);
     clock.play();
 
-    fake.now = 500'000'000; // one frame came half a second late
-    QVERIFY(times.wait(kPlaybackTimeoutMs));
-    QCOMPARE(clock.time(), 6.0); // 5 s + 2 x 0.5 s, not 5 s + 2 x one frame
-    fake.now = 516'000'000;
-    QVERIFY(times.wait(kPlaybackTimeoutMs));
+    QVERIFY(frameAt(fake, times, 500'000'000)); // one frame came half a second late
+    QCOMPARE(clock.time(), 6.0);                // 5 s + 2 x 0.5 s, not 5 s + 2 x one frame
+    QVERIFY(frameAt(fake, times, 516'000'000));
     QVERIFY(std::abs(clock.time() - 6.032) < 1e-12);
 
     // Moving the cursor while playing: playback goes on from there.
     clock.setTime(10.0);
     QCOMPARE(clock.time(), 10.0);
-    fake.now = 1'016'000'000;
-    QVERIFY(times.wait(kPlaybackTimeoutMs));
+    QVERIFY(frameAt(fake, times, 1'016'000'000));
     QCOMPARE(clock.time(), 11.0);
 
     // A new speed while playing: what was played stays, the rest goes at the new speed.
     clock.setRate(0.25);
-    fake.now = 2'016'000'000;
-    QVERIFY(times.wait(kPlaybackTimeoutMs));
+    QVERIFY(frameAt(fake, times, 2'016'000'000));
     QCOMPARE(clock.time(), 11.25);
     QVERIFY(clock.isPlaying());
 }
@@ -259,8 +262,7 @@ void TestPlayback::pauseKeepsTheTime()
     clock.setDuration(60.0);
     QSignalSpy times(&clock, &PlaybackClock::timeChanged);
     clock.play();
-    fake.now = 3'000'000'000;
-    QVERIFY(times.wait(kPlaybackTimeoutMs));
+    QVERIFY(frameAt(fake, times, 3'000'000'000));
     QCOMPARE(clock.time(), 3.0);
 
     clock.pause();
@@ -272,8 +274,7 @@ void TestPlayback::pauseKeepsTheTime()
     QCOMPARE(times.count(), 0);
 
     clock.play(); // on from the paused time, not from where the source went meanwhile
-    fake.now = 14'000'000'000;
-    QVERIFY(times.wait(kPlaybackTimeoutMs));
+    QVERIFY(frameAt(fake, times, 14'000'000'000));
     QCOMPARE(clock.time(), 4.0);
 }
 
@@ -296,8 +297,7 @@ void TestPlayback::playAtTheEndRestartsAndNothingWithoutPlan()
     QVERIFY(clock.isPlaying());
     QCOMPARE(clock.time(), 0.0);
     QCOMPARE(times.count(), 1);
-    fake.now = 2'000'000'000;
-    QVERIFY(times.wait(kPlaybackTimeoutMs));
+    QVERIFY(frameAt(fake, times, 2'000'000'000));
     QCOMPARE(clock.time(), 2.0);
 }
 
@@ -490,8 +490,7 @@ void TestPlayback::draggingTheScrubberSetsTheClock()
     QCOMPARE(clock.time(), 30.0);
     QVERIFY(clock.isPlaying());
     QSignalSpy times(&clock, &PlaybackClock::timeChanged);
-    fake.now += 1'000'000'000;
-    QVERIFY(times.wait(kPlaybackTimeoutMs));
+    QVERIFY(frameAt(fake, times, fake.now + 1'000'000'000));
     QCOMPARE(clock.time(), 31.0);
     QCOMPARE(scrubber->value(), 30000);
     scrubber->setSliderDown(false); // let go: the handle catches up with the clock
@@ -581,6 +580,19 @@ void TestPlayback::playButtonAndKeys()
     play->trigger();
     QVERIFY(!clock.isPlaying());
     QCOMPARE(play->text(), QStringLiteral("Play"));
+
+    // The buttons, like a toolbar's, leave the focus where it was.
+    edit->setFocus();
+    QToolButton *playButton = nullptr;
+    for (QToolButton *button : bar->findChildren<QToolButton *>())
+        if (button->defaultAction() == play)
+            playButton = button;
+    QVERIFY(playButton);
+    QTest::mouseClick(playButton, Qt::LeftButton);
+    QVERIFY(clock.isPlaying());
+    QCOMPARE(QApplication::focusWidget(), edit);
+    QTest::mouseClick(playButton, Qt::LeftButton);
+    QVERIFY(!clock.isPlaying());
 
     // Space types into a field outside the bar; in the bar it plays and pauses.
     edit->setFocus();

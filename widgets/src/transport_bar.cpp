@@ -77,6 +77,9 @@ QToolButton *addButton(QHBoxLayout *layout, QAction *action)
     auto *button = new QToolButton;
     button->setDefaultAction(action);
     button->setAutoRaise(true);
+    // As in a toolbar: a click leaves the focus where it was (the table, a chart), and Space on a
+    // focused step button could only mean play, which would surprise.
+    button->setFocusPolicy(Qt::NoFocus);
     layout->addWidget(button);
     return button;
 }
