@@ -122,16 +122,20 @@ private slots:
         QVERIFY(planAndTrack(*m_window));
         PlaybackClock *clock = m_window->clock();
         QCOMPARE(clock->duration(), 60.0);
-        // The time source: one frame (kFrameMs) of "real time" per frame the clock's timer
-        // fires, counted from the clock's own time changes, so the test runs at the machine's
-        // speed and asserts no wall time.
+        // The time source: one frame (kFrameMs) of "real time" passes per reading (the clock
+        // reads it once a frame), and the frame timer runs flat out, so the test runs at the
+        // machine's speed and asserts no wall time.
+        const qint64 frameNs = qint64(PlaybackClock::kFrameMs) * 1000000;
         qint64 now = 0;
-        int frames = 0;
-        clock->setTimeSource([&now] { return now; });
-        connect(clock, &PlaybackClock::timeChanged, this, [&] {
-            ++frames;
-            now += qint64(PlaybackClock::kFrameMs) * 1000000;
+        int readings = 0;
+        clock->setTimeSource([&] {
+            ++readings;
+            return now += frameNs;
         });
+        auto *frameTimer = clock->findChild<QTimer *>();
+        QVERIFY(frameTimer);
+        QCOMPARE(frameTimer->interval(), PlaybackClock::kFrameMs);
+        frameTimer->setInterval(0);
         QSignalSpy finished(clock, &PlaybackClock::finished);
         int delivered = 0;
         auto *other = new QTimer(this); // something else the event loop must keep serving
@@ -139,20 +143,23 @@ private slots:
         other->start(0);
         clock->setTime(0.0);
         clock->play();
+        const qint64 started = now;
         QVERIFY(clock->isPlaying());
         QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), 600000);
         other->stop();
         QCOMPARE(clock->time(), 60.0);
         QVERIFY(!clock->isPlaying());
         const double frame = PlaybackClock::kFrameMs / 1000.0;
-        const double played = double(now) / 1e9; // source time from play() to the end
+        const double played = double(now - started) / 1e9; // source time from play() to the end
         QVERIFY2(played >= 60.0 - frame && played <= 60.0 + frame,
                  qPrintable(QString::number(played)));
-        QVERIFY(std::abs(frames - 60.0 / frame) <= 2);
+        const int frames = readings - 1; // the first reading was play()'s
+        QVERIFY2(std::abs(frames - 60.0 / frame) <= 1, qPrintable(QString::number(frames)));
         QVERIFY(delivered > frames / 2); // the loop served others between frames
         QCOMPARE(*m_window->charts()->playhead(), 60.0);
         QCOMPARE(m_window->platformView()->time(), 60.0);
         clock->setTimeSource({});
+        frameTimer->setInterval(PlaybackClock::kFrameMs);
     }
 
     // An edit while playing: the plan on display is out of date, and playback stops there.

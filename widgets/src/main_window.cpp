@@ -367,6 +367,11 @@ void MainWindow::buildLayout()
         m_view3d->setTime(t);
     });
     connect(m_charts, &PlanCharts::timeRequested, m_clock, &PlaybackClock::setTime);
+    // Space plays and pauses, Alt+Left and Alt+Right step, with the focus in the charts, the 3D
+    // view or the bar (not window-wide: Space types and toggles in the table and the fields).
+    for (QWidget *w : {static_cast<QWidget *>(m_charts), static_cast<QWidget *>(m_view3d)})
+        w->addActions({m_transport->playAction(), m_transport->stepBackwardAction(),
+                       m_transport->stepForwardAction()});
 
     auto *dock = new QDockWidget(tr("Undo history"), this);
     dock->setObjectName(QStringLiteral("undoHistory"));
