@@ -86,28 +86,21 @@ bool cancelled(const std::atomic<bool> *cancel)
 std::optional<std::vector<planner::Pose>> platformPoses(const Motion &motion, QString *error,
                                                         const std::atomic<bool> *cancel)
 {
-    std::vector<planner::Pose> poses;
-    poses.reserve(motion.samples.size());
-    planner::Pose previous = motion.startPose;
-    for (const MotionSample &s : motion.samples) {
-        if (cancelled(cancel)) {
-            if (error)
-                *error = GltfText::tr("cancelled");
-            return std::nullopt;
-        }
-        const auto pose =
-            planner::forwardKinematics(motion.platform.geometry, s.position, previous);
-        if (!pose) {
-            if (error) {
-                *error = GltfText::tr(
-                             "forward kinematics: no platform pose found for the lengths at t = "
+    std::vector<planner::CylinderValues> lengths;
+    lengths.reserve(motion.samples.size());
+    for (const MotionSample &s : motion.samples)
+        lengths.push_back(s.position);
+    std::size_t failedAt = 0;
+    auto poses = planner::followPoses(motion.platform.geometry, lengths, motion.startPose,
+                                      &failedAt, cancel);
+    if (!poses && error) {
+        if (cancelled(cancel))
+            *error = GltfText::tr("cancelled");
+        else
+            *error =
+                GltfText::tr("forward kinematics: no platform pose found for the lengths at t = "
                              "%1 s")
-                             .arg(s.time);
-            }
-            return std::nullopt;
-        }
-        poses.push_back(*pose);
-        previous = *pose;
+                    .arg(motion.samples[failedAt].time);
     }
     return poses;
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 
 namespace bs::planner {
@@ -72,6 +73,75 @@ std::optional<Pose> forwardKinematics(const Geometry &geometry, const CylinderVa
         x += lu.solve(residual);
     }
     return std::nullopt;
+}
+
+std::optional<std::vector<Pose>> followPoses(const Geometry &geometry,
+                                             std::span<const CylinderValues> lengths,
+                                             const Pose &start, std::size_t *failedAt,
+                                             const std::atomic<bool> *cancel)
+{
+    std::vector<Pose> poses;
+    poses.reserve(lengths.size());
+    Pose previous = start;
+    for (std::size_t k = 0; k < lengths.size(); ++k) {
+        if (cancel && cancel->load(std::memory_order_relaxed))
+            return std::nullopt;
+        const auto pose = forwardKinematics(geometry, lengths[k], previous);
+        if (!pose) {
+            if (failedAt)
+                *failedAt = k;
+            return std::nullopt;
+        }
+        poses.push_back(*pose);
+        previous = *pose;
+    }
+    return poses;
+}
+
+std::optional<PoseTrack> trackPoses(const Geometry &geometry, const JointSpline &spline,
+                                    const Pose &start, double maxStep, double *failedAt,
+                                    const std::atomic<bool> *cancel)
+{
+    PoseTrack track;
+    if (spline.empty() || !(maxStep > 0.0))
+        return track;
+    // Every knot is a sample (a via point's arrival among them, at exactly the time
+    // arrivalTimes() gives), with as few equal steps between two knots as keep them at most
+    // maxStep apart. Knot times are the track's: a spline starts at 0.
+    const std::vector<double> &knots = spline.knots();
+    track.times.push_back(knots.front());
+    for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+        const double h = knots[i + 1] - knots[i];
+        const auto steps = std::max<std::size_t>(1, std::size_t(std::ceil(h / maxStep)));
+        for (std::size_t s = 1; s < steps; ++s)
+            track.times.push_back(knots[i] + h * double(s) / double(steps));
+        track.times.push_back(knots[i + 1]);
+    }
+    std::vector<CylinderValues> lengths;
+    lengths.reserve(track.times.size());
+    for (double t : track.times)
+        lengths.push_back(spline.evaluate(t).position);
+    std::size_t failed = 0;
+    auto poses = followPoses(geometry, lengths, start, &failed, cancel);
+    if (!poses) {
+        if (failedAt && !(cancel && cancel->load(std::memory_order_relaxed)))
+            *failedAt = track.times[failed];
+        return std::nullopt;
+    }
+    track.poses = std::move(*poses);
+    return track;
+}
+
+std::optional<Pose> poseAt(const PoseTrack &track, const Geometry &geometry,
+                           const JointSpline &spline, double t)
+{
+    if (track.empty() || spline.empty())
+        return std::nullopt;
+    t = std::clamp(t, track.times.front(), track.times.back());
+    // The sample at or before t: Newton's method from there stays on the track's branch.
+    const auto after = std::upper_bound(track.times.begin(), track.times.end(), t);
+    const auto k = std::size_t(std::max<std::ptrdiff_t>(0, after - track.times.begin() - 1));
+    return forwardKinematics(geometry, spline.evaluate(t).position, track.poses[k]);
 }
 
 } // namespace bs::planner
