@@ -1017,19 +1017,19 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>Assimp 写出了一个不属于该 glTF 缓冲区的文件“%1”</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+132"/>
+        <location line="+28"/>
+        <location line="+122"/>
         <location line="+26"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-151"/>
+        <location line="-145"/>
         <source>forward kinematics: no platform pose found for the lengths at t = %1 s</source>
         <translation>正运动学：t = %1 s 时的缸长找不到对应的平台位姿</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+12"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -3708,12 +3708,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::PlanCharts</name>
     <message>
-        <location filename="../widgets/src/plan_charts.cpp" line="+92"/>
+        <location filename="../widgets/src/plan_charts.cpp" line="+174"/>
+        <location line="+2"/>
         <source>Position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>Velocity</source>
         <translation>速度</translation>
     </message>
@@ -3724,17 +3725,23 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+0"/>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Jerk</source>
         <translation>加加速度</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="-4"/>
+        <source>Orientation</source>
+        <translation>姿态</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
         <source>mm</source>
         <translation>mm</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>mm/s</source>
         <translation>mm/s</translation>
     </message>
@@ -3744,17 +3751,23 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>mm/s²</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>mm/s³</source>
         <translation>mm/s³</translation>
     </message>
     <message>
+        <location line="+0"/>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <location line="+1"/>
         <source>Pos.</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>Vel.</source>
         <translation>速度</translation>
     </message>
@@ -3764,48 +3777,68 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>加速度</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+1"/>
+        <source>Orient.</source>
+        <translation>姿态</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+201"/>
         <source>Planning: the curves appear with the solver&apos;s first step.</source>
         <translation>正在规划：求解器完成第一步后即显示曲线。</translation>
     </message>
     <message>
-        <location line="+485"/>
+        <location line="+593"/>
         <location line="+1"/>
         <source>%1 [%2]</source>
         <translation>%1 [%2]</translation>
     </message>
     <message>
-        <location line="-614"/>
+        <location line="-780"/>
         <source>L%1 equal</source>
         <translation>L%1 等间隔</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-69"/>
+        <source>Cylinders</source>
+        <translation>电动缸</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Platform pose</source>
+        <translation>平台位姿</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>No pose yet: the platform&apos;s pose follows the plan shortly.</source>
+        <translation>尚无位姿：平台位姿将在规划后随即算出。</translation>
+    </message>
+    <message>
+        <location line="+67"/>
         <source>L%1</source>
         <translation>L%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Drag to zoom in time, wheel to zoom, Shift+drag or the middle button to pan, double-click to show everything</source>
         <translation>拖动可在时间轴上放大，滚轮缩放，Shift+拖动或按住中键平移，双击显示全部</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+134"/>
         <source>No plan yet: press F5 to plan.</source>
         <translation>尚无规划：按 F5 开始规划。</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+60"/>
         <source>Planning: the curves show the solver&apos;s current step.</source>
         <translation>正在规划：曲线显示求解器的当前步骤。</translation>
     </message>
     <message>
-        <location line="+196"/>
+        <location line="+201"/>
         <source>Velocity limit</source>
         <translation>速度上限</translation>
     </message>
@@ -3815,12 +3848,27 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>加速度上限</translation>
     </message>
     <message>
-        <location line="+270"/>
+        <location line="+373"/>
         <source>t = %1 s, %2 [%3]: %4</source>
         <translation>t = %1 s，%2 [%3]：%4</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+15"/>
+        <source>t = %1 s: no pose yet</source>
+        <translation>t = %1 s：尚无位姿</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>t = %1 s: no platform pose has the lengths there</source>
+        <translation>t = %1 s：没有平台位姿具有此处的缸长</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>t = %1 s, position [mm]: %2, orientation [deg]: %3</source>
+        <translation>t = %1 s，位置 [mm]：%2，姿态 [°]：%3</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>%1: cannot write the image</source>
         <translation>%1：无法写入图像</translation>
     </message>

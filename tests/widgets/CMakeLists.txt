@@ -55,3 +55,8 @@ bs_add_test(tst_session_window SOURCES tst_session_window.cpp window_fixture.h L
 target_include_directories(tst_session_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
                                                       ${PROJECT_SOURCE_DIR}/widgets/src)
 target_compile_definitions(tst_session_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
+# The pose page and the playhead (issue 11): curves through the via points, the exact read-out,
+# zoom shared by both pages, the playhead drawn, dragged and set by a click.
+bs_add_test(tst_pose_charts SOURCES tst_pose_charts.cpp LIBS bs::widgets)
+target_include_directories(tst_pose_charts PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
+                                                   ${PROJECT_SOURCE_DIR}/widgets/src)

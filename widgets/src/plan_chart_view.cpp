@@ -35,7 +35,8 @@ PlanChartView::PlanChartView(QChart *chart, QWidget *parent)
     setMouseTracking(true);
     // Tab reaches every chart: arrows pan, +/- zoom, Home shows everything (keyPressEvent).
     setFocusPolicy(Qt::StrongFocus);
-    setMinimumHeight(100); // four of them and the rest of the window fit a 700 px screen
+    // Four of them, the page tabs above them and the rest of the window fit a 700 px screen.
+    setMinimumHeight(96);
     // With a fixed plot area (layoutPlotArea) Qt Charts no longer resizes the chart's background:
     // the view paints it instead, so that a window made larger than at its first layout shows no
     // grey band on the right.
@@ -72,6 +73,14 @@ void PlanChartView::setCursorTime(std::optional<double> t)
     if (m_cursor == t)
         return;
     m_cursor = t;
+    viewport()->update();
+}
+
+void PlanChartView::setPlayhead(std::optional<double> t)
+{
+    if (m_playhead == t)
+        return;
+    m_playhead = t;
     viewport()->update();
 }
 
@@ -147,12 +156,15 @@ void PlanChartView::layoutPlotArea()
         return;
     const QRectF area(kLeftMargin, m_top, r.width() - kLeftMargin - kRightMargin,
                       r.height() - m_top - m_bottom);
+    const bool resized = area.size() != chart()->plotArea().size();
     chart()->setPlotArea(area);
     // A legend of its own (detached) goes above the plot, as wide as it: attached, Qt Charts kept
     // the width of a larger window and cut off the last cylinders when the window shrank.
     if (QLegend *legend = chart()->legend(); !legend->isAttachedToChart())
         legend->setGeometry(QRectF(area.left(), 0, area.width(), m_top));
     chart()->layout()->invalidate();
+    if (resized)
+        emit plotAreaResized();
 }
 
 double PlanChartView::timeAt(double x) const
@@ -160,6 +172,21 @@ double PlanChartView::timeAt(double x) const
     const QRectF area = chart()->plotArea();
     const double from = visibleFrom(), to = visibleTo();
     return from + (x - area.left()) / std::max(area.width(), 1.0) * (to - from);
+}
+
+double PlanChartView::timeAtViewport(const QPointF &pos) const
+{
+    return timeAt(chart()->mapFromScene(mapToScene(pos.toPoint())).x());
+}
+
+bool PlanChartView::nearPlayhead(const QPointF &pos) const
+{
+    if (!m_playhead)
+        return false;
+    const QRectF area = chart()->plotArea();
+    const QPointF inChart = chart()->mapFromScene(mapToScene(pos.toPoint()));
+    return inChart.y() >= area.top() && inChart.y() <= area.bottom() &&
+           std::abs(inChart.x() - xAt(*m_playhead)) <= kPlayheadGrab;
 }
 
 double PlanChartView::xAt(double t) const
@@ -213,6 +240,13 @@ void PlanChartView::mousePressEvent(QMouseEvent *event)
     }
     if (event->button() == Qt::LeftButton)
         m_pressAt = event->position();
+    // On the playhead, the left button drags it (no rubber band).
+    if (event->button() == Qt::LeftButton && nearPlayhead(event->position())) {
+        m_draggingPlayhead = true;
+        setCursor(Qt::SizeHorCursor);
+        event->accept();
+        return;
+    }
     QChartView::mousePressEvent(event);
 }
 
@@ -225,8 +259,16 @@ void PlanChartView::mouseMoveEvent(QMouseEvent *event)
         m_panFrom = pos.toPoint();
         requestRange(visibleFrom() - dt, visibleTo() - dt);
         event->accept();
+    } else if (m_draggingPlayhead) {
+        emit playheadDragged(std::clamp(timeAtViewport(pos), m_limitFrom, m_limitTo));
+        event->accept();
     } else {
         QChartView::mouseMoveEvent(event);
+        // The playhead can be taken: say so with the cursor.
+        if (!event->buttons() && nearPlayhead(pos))
+            setCursor(Qt::SizeHorCursor);
+        else if (!event->buttons())
+            unsetCursor();
     }
     if (chart()->plotArea().contains(pos))
         emit hovered(timeAt(pos.x()));
@@ -243,8 +285,18 @@ void PlanChartView::mouseReleaseEvent(QMouseEvent *event)
         return;
     }
     const std::optional<QPointF> pressAt = std::exchange(m_pressAt, std::nullopt);
-    if (pressAt && event->button() == Qt::LeftButton &&
-        (event->position() - *pressAt).manhattanLength() < 4.0) {
+    const bool isClick = pressAt && event->button() == Qt::LeftButton &&
+                         (event->position() - *pressAt).manhattanLength() < 4.0;
+    if (std::exchange(m_draggingPlayhead, false) && event->button() == Qt::LeftButton) {
+        unsetCursor();
+        if (!isClick) { // dropped: a press on the playhead that did not move is a click
+            emit playheadDragged(
+                std::clamp(timeAtViewport(event->position()), m_limitFrom, m_limitTo));
+            event->accept();
+            return;
+        }
+    }
+    if (isClick) {
         // A click, not a drag: the rubber band ends where it began (no zoom), and the time under
         // the cursor is picked.
         QMouseEvent still(event->type(), *pressAt, event->globalPosition(), event->button(),
@@ -440,6 +492,20 @@ void PlanChartView::drawForeground(QPainter *painter, const QRectF &rect)
         const double x = xAt(*m_cursor) + offset;
         painter->setPen(QPen(QColor(0, 0, 0, 160), 1, Qt::DotLine));
         painter->drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+    }
+    // The playhead over everything: a solid line and a handle at the top to take it by.
+    if (m_playhead) {
+        const double x = std::round(xAt(*m_playhead) + offset);
+        painter->setPen(QPen(chart_style::kPlayheadColour, 2, Qt::SolidLine, Qt::FlatCap));
+        painter->drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+        painter->setRenderHint(QPainter::Antialiasing, true);
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(chart_style::kPlayheadColour);
+        const QPointF handle[] = {
+            {x - 5.0, area.top()}, {x + 5.0, area.top()}, {x, area.top() + 7.0}};
+        painter->drawPolygon(handle, 3);
+        painter->setBrush(Qt::NoBrush);
+        painter->setRenderHint(QPainter::Antialiasing, false);
     }
     painter->restore();
     if (hasFocus()) {

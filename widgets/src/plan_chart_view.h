@@ -1,7 +1,8 @@
-// One of the four stacked charts: a QChartView with wheel zoom and panning in time, a hover
-// position, a click that names a time, and the overlays Qt Charts has no series for (via-point
-// markers, the violating stretches, the hover line, the holds, pins and cues, the time span of the
-// selected rows) painted in drawForeground so that 1000 via points cost nothing.
+// One of the stacked charts (the cylinders' four, the pose's two): a QChartView with wheel zoom
+// and panning in time, a hover position, a click that names a time, a playhead that can be
+// dragged, and the overlays Qt Charts has no series for (via-point markers, the violating
+// stretches, the hover line, the playhead, the holds, pins and cues, the time span of the selected
+// rows) painted in drawForeground so that 1000 via points cost nothing.
 #pragma once
 
 #include "widgets/plan_charts.h"
@@ -19,7 +20,7 @@ class PlanChartView : public QChartView
     Q_OBJECT
 
 public:
-    //! Fixed plot-area margins [px], the same in all four charts so that their time axes align.
+    //! Fixed plot-area margins [px], the same in every chart so that their time axes align.
     static constexpr int kLeftMargin = 72;
     static constexpr int kRightMargin = 16;
 
@@ -48,6 +49,11 @@ public:
     void setMarkers(std::vector<double> viaPoints, std::vector<double> virtualKnots);
     void setHighlights(std::vector<Highlight> highlights);
     void setCursorTime(std::optional<double> t);
+    //! The clock's cursor [s] (none: nullopt): a solid line with a handle, which a left press
+    //! within kPlayheadGrab pixels drags (playheadDragged) instead of zooming.
+    void setPlayhead(std::optional<double> t);
+    std::optional<double> playhead() const { return m_playhead; }
+    static constexpr int kPlayheadGrab = 5; //!< [px] either side of the playhead
     //! Holds (shaded still stretches), pinned arrivals (marks on the time axis) and cues
     //! (labelled lines); `muted` greys them, as the curves of a plan that is out of date.
     void setTimingMarks(std::vector<Span> holds, std::vector<double> pins, std::vector<Cue> cues,
@@ -79,6 +85,11 @@ signals:
     void resetRequested();
     //! A click (not a drag) at time `t` [s]; `secondsPerPixel` for a tolerance around it.
     void clicked(double t, double secondsPerPixel);
+    //! The plot area got a new size (the chart's curves and value ticks follow it).
+    void plotAreaResized();
+    //! The playhead is being dragged to `t` [s] (within the time limits); sent on every move and
+    //! at the release.
+    void playheadDragged(double t);
 
 protected:
     void resizeEvent(QResizeEvent *event) override;
@@ -96,6 +107,9 @@ protected:
 private:
     void layoutPlotArea();
     double timeAt(double x) const;
+    //! The time under a viewport position (chart coordinates may differ from the viewport's).
+    double timeAtViewport(const QPointF &pos) const;
+    bool nearPlayhead(const QPointF &pos) const;
     double xAt(double t) const;
     void requestRange(double from, double to);
 
@@ -103,6 +117,8 @@ private:
     std::vector<double> m_viaPoints, m_virtualKnots;
     std::vector<Highlight> m_highlights;
     std::optional<double> m_cursor;
+    std::optional<double> m_playhead;
+    bool m_draggingPlayhead = false;
     double m_limitFrom = 0.0, m_limitTo = 1.0;
     std::optional<QPoint> m_panFrom;
     std::optional<QPointF> m_pressAt; //!< a left press that may turn out to be a click

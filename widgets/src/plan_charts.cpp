@@ -4,6 +4,7 @@
 #include "widgets/chart_style.h"
 
 #include "model/messages.h"
+#include "model/via_point_model.h"
 
 #include <QChart>
 #include <QEvent>
@@ -13,6 +14,8 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QStackedWidget>
+#include <QTabBar>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -20,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace bs::widgets {
 
@@ -27,6 +31,38 @@ namespace {
 
 using chart_style::kCylinderColours;
 using chart_style::kLimitColour;
+using chart_style::kPoseColours;
+
+constexpr double kDegree = std::numbers::pi / 180.0; //!< [rad]
+//! m_charts holds the cylinder charts (by Kind), then the pose charts (kFirstPose + PoseKind).
+constexpr int kFirstPose = int(PlanCharts::KindCount);
+constexpr int kChartCount = kFirstPose + int(PlanCharts::PoseKindCount);
+
+//! The colour of curve `j` of chart `chart` (a Kind, or kFirstPose + a PoseKind).
+QColor curveColour(int chart, int j)
+{
+    return chart < PlanCharts::KindCount ? kCylinderColours[std::size_t(j)]
+                                         : kPoseColours[std::size_t(j)];
+}
+
+//! Pose value `c` for the charts: x, y, z [mm], roll, pitch, yaw [deg].
+double poseValue(const planner::Pose &p, int c)
+{
+    switch (c) {
+    case 0:
+        return p.x;
+    case 1:
+        return p.y;
+    case 2:
+        return p.z;
+    case 3:
+        return p.roll / kDegree;
+    case 4:
+        return p.pitch / kDegree;
+    default:
+        return p.yaw / kDegree;
+    }
+}
 
 //! Value of one quantity of a sample.
 const planner::CylinderValues &quantity(const planner::JointSpline::Sample &s, int kind)
@@ -43,9 +79,25 @@ const planner::CylinderValues &quantity(const planner::JointSpline::Sample &s, i
     }
 }
 
-QString formatReadout(double v)
+//! A value of the hover read-out, in the user's locale.
+QString formatReadout(const QLocale &locale, double v)
 {
-    return QString::number(v, 'f', std::abs(v) >= 100 ? 1 : 2);
+    return locale.toString(v, 'f', std::abs(v) >= 100 ? 1 : 2);
+}
+
+//! Pose value `c` of the read-out: mm to 0.01, degrees to 0.001 (never "-0.00").
+QString formatPoseReadout(const QLocale &locale, const planner::Pose &pose, int c)
+{
+    const int decimals = c < 3 ? 2 : 3;
+    const double v = poseValue(pose, c);
+    const double scale = std::pow(10.0, decimals);
+    return locale.toString(std::round(v * scale) == 0.0 ? 0.0 : v, 'f', decimals);
+}
+
+//! Pixel columns to sample a plot `width` px wide with (a guess while it has no size yet).
+int pixelColumns(double width)
+{
+    return std::clamp(width > 10 ? static_cast<int>(width) : 800, 400, 4000);
 }
 
 } // namespace
@@ -56,7 +108,7 @@ struct PlanCharts::ChartParts
     PlanChartView *view = nullptr;
     QValueAxis *time = nullptr;
     QValueAxis *value = nullptr;
-    QList<QLineSeries *> cylinders;
+    QList<QLineSeries *> curves; //!< six cylinders, or three pose values
     QList<QLineSeries *> baseline;
     QList<QLineSeries *> limits; //!< +limit and -limit, one pair per distinct limit
     QString title;
@@ -89,11 +141,47 @@ void PlanCharts::buildCharts()
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
-    const char *titles[KindCount] = {QT_TR_NOOP("Position"), QT_TR_NOOP("Velocity"),
-                                     QT_TR_NOOP("Acceleration"), QT_TR_NOOP("Jerk")};
-    const QString units[KindCount] = {tr("mm"), tr("mm/s"), tr("mm/s\u00b2"), tr("mm/s\u00b3")};
-    const QString shortTitles[KindCount] = {tr("Pos."), tr("Vel."), tr("Accel."), tr("Jerk")};
-    for (int k = 0; k < KindCount; ++k) {
+    m_tabs = new QTabBar(this);
+    m_tabs->setObjectName(QStringLiteral("chartPages"));
+    m_tabs->setDocumentMode(true);
+    m_tabs->setExpanding(false);
+    m_tabs->addTab(tr("Cylinders"));
+    m_tabs->addTab(tr("Platform pose"));
+    layout->addWidget(m_tabs);
+    m_pages = new QStackedWidget(this);
+    layout->addWidget(m_pages, 1);
+    auto *cylinderPage = new QWidget(m_pages);
+    auto *cylinderLayout = new QVBoxLayout(cylinderPage);
+    auto *posePage = new QWidget(m_pages);
+    auto *poseLayout = new QVBoxLayout(posePage);
+    for (QVBoxLayout *page : {cylinderLayout, poseLayout}) {
+        page->setContentsMargins(0, 0, 0, 0);
+        page->setSpacing(0);
+    }
+    m_pages->addWidget(cylinderPage);
+    m_pages->addWidget(posePage);
+    m_noPose =
+        new QLabel(tr("No pose yet: the platform's pose follows the plan shortly."), posePage);
+    m_noPose->setObjectName(QStringLiteral("noPose"));
+    m_noPose->setStyleSheet(m_outOfDate->styleSheet());
+    m_noPose->setVisible(false);
+    poseLayout->addWidget(m_noPose);
+    connect(m_tabs, &QTabBar::currentChanged, this, [this](int index) {
+        m_pages->setCurrentIndex(index);
+        onLeave();
+    });
+
+    const char *titles[kChartCount] = {QT_TR_NOOP("Position"),     QT_TR_NOOP("Velocity"),
+                                       QT_TR_NOOP("Acceleration"), QT_TR_NOOP("Jerk"),
+                                       QT_TR_NOOP("Position"),     QT_TR_NOOP("Orientation")};
+    const QString units[kChartCount] = {tr("mm"),         tr("mm/s"), tr("mm/s\u00b2"),
+                                        tr("mm/s\u00b3"), tr("mm"),   tr("deg")};
+    const QString shortTitles[kChartCount] = {tr("Pos."), tr("Vel."), tr("Accel."),
+                                              tr("Jerk"), tr("Pos."), tr("Orient.")};
+    for (int k = 0; k < kChartCount; ++k) {
+        const bool pose = k >= KindCount;
+        const bool top = k == Position || k == kFirstPose + PoseTranslation;
+        const bool bottom = k == Jerk || k == kFirstPose + PoseRotation;
         auto parts = std::make_unique<ChartParts>();
         parts->title = tr(titles[k]);
         parts->shortTitle = shortTitles[k];
@@ -110,7 +198,7 @@ void PlanCharts::buildCharts()
         parts->time->setLabelFormat(QStringLiteral("%g"));
         parts->time->setTickCount(9);
         parts->time->setLabelsFont(small);
-        if (k == Jerk) {
+        if (bottom) {
             parts->time->setTitleText(tr("Time [s]"));
             parts->time->setTitleFont(small);
         }
@@ -121,7 +209,7 @@ void PlanCharts::buildCharts()
         chart->addAxis(parts->time, Qt::AlignBottom);
         chart->addAxis(parts->value, Qt::AlignLeft);
 
-        for (int j = 0; j < planner::kCylinders; ++j) {
+        for (int j = 0; !pose && j < planner::kCylinders; ++j) {
             auto *baseline = new QLineSeries;
             QColor light = kCylinderColours[j];
             light.setAlpha(150);
@@ -133,25 +221,33 @@ void PlanCharts::buildCharts()
             baseline->attachAxis(parts->value);
             parts->baseline << baseline;
         }
-        for (int j = 0; j < planner::kCylinders; ++j) {
+        const int curves = pose ? int(kPoseColours.size()) : planner::kCylinders;
+        for (int j = 0; j < curves; ++j) {
             auto *series = new QLineSeries;
-            series->setPen(QPen(kCylinderColours[j], 1.6));
-            series->setName(tr("L%1").arg(j + 1));
+            series->setPen(QPen(curveColour(k, j), 1.6));
+            // The pose values by the via-point table's names for them.
+            series->setName(
+                pose ? ViaPointModel::columnName(ViaPointSpace::Workspace, 3 * (k - KindCount) + j)
+                     : tr("L%1").arg(j + 1));
             chart->addSeries(series);
             series->attachAxis(parts->time);
             series->attachAxis(parts->value);
-            parts->cylinders << series;
+            parts->curves << series;
         }
 
         QLegend *legend = chart->legend();
-        if (k == Position) {
+        if (top || pose) {
             legend->setAlignment(Qt::AlignTop);
             legend->setFont(small);
             legend->detachFromChart(); // placed above the plot by PlanChartView::layoutPlotArea
+        } else {
+            legend->hide();
+        }
+        if (k == Position) {
             const auto markers = legend->markers();
             for (QLegendMarker *marker : markers) {
                 const int j = static_cast<int>(
-                    parts->cylinders.indexOf(qobject_cast<QLineSeries *>(marker->series())));
+                    parts->curves.indexOf(qobject_cast<QLineSeries *>(marker->series())));
                 if (j < 0) {
                     marker->setVisible(false);
                     continue;
@@ -159,15 +255,13 @@ void PlanCharts::buildCharts()
                 connect(marker, &QLegendMarker::clicked, this,
                         [this, j] { setCylinderVisible(j, !m_cylinderVisible[j]); });
             }
-        } else {
-            legend->hide();
         }
 
-        parts->view = new PlanChartView(chart, this);
-        parts->view->setVerticalMargins(k == Position ? 30 : 8, k == Jerk ? 40 : 22);
+        parts->view = new PlanChartView(chart, pose ? posePage : cylinderPage);
+        parts->view->setVerticalMargins(top || pose ? 30 : 8, bottom ? 40 : 22);
         parts->view->setToolTip(tr("Drag to zoom in time, wheel to zoom, Shift+drag or the "
                                    "middle button to pan, double-click to show everything"));
-        layout->addWidget(parts->view, 1);
+        (pose ? poseLayout : cylinderLayout)->addWidget(parts->view, 1);
 
         connect(parts->time, &QValueAxis::rangeChanged, this, [this](qreal from, qreal to) {
             if (!m_syncing)
@@ -178,6 +272,8 @@ void PlanCharts::buildCharts()
         connect(parts->view, &PlanChartView::hovered, this, [this, k](double t) { onHover(k, t); });
         connect(parts->view, &PlanChartView::left, this, &PlanCharts::onLeave);
         connect(parts->view, &PlanChartView::clicked, this, &PlanCharts::onClicked);
+        connect(parts->view, &PlanChartView::playheadDragged, this, &PlanCharts::timeRequested);
+        connect(parts->view, &PlanChartView::plotAreaResized, this, &PlanCharts::scheduleResample);
         m_charts.push_back(std::move(parts));
     }
     m_readout = new QLabel(this);
@@ -200,12 +296,60 @@ PlanChartView *PlanCharts::chartView(Kind kind) const
 
 QList<QLineSeries *> PlanCharts::cylinderSeries(Kind kind) const
 {
-    return m_charts[kind]->cylinders;
+    return m_charts[kind]->curves;
 }
 
 QList<QLineSeries *> PlanCharts::baselineSeries(Kind kind) const
 {
     return m_charts[kind]->baseline;
+}
+
+QChart *PlanCharts::poseChart(PoseKind kind) const
+{
+    return m_charts[kFirstPose + kind]->chart;
+}
+
+PlanChartView *PlanCharts::poseChartView(PoseKind kind) const
+{
+    return m_charts[kFirstPose + kind]->view;
+}
+
+QList<QLineSeries *> PlanCharts::poseSeries(PoseKind kind) const
+{
+    return m_charts[kFirstPose + kind]->curves;
+}
+
+void PlanCharts::setPage(Page page)
+{
+    m_tabs->setCurrentIndex(page);
+}
+
+PlanCharts::Page PlanCharts::page() const
+{
+    return m_tabs->currentIndex() == PosePage ? PosePage : CylinderPage;
+}
+
+void PlanCharts::setPoseTrack(std::shared_ptr<const planner::PoseTrack> track,
+                              const planner::Geometry &geometry)
+{
+    m_poseTrack = std::move(track);
+    m_geometry = geometry;
+    resamplePoses();
+    fitValueAxes();
+}
+
+void PlanCharts::setPlayhead(std::optional<double> seconds)
+{
+    m_playhead = seconds;
+    for (auto &parts : m_charts)
+        parts->view->setPlayhead(seconds);
+}
+
+std::optional<planner::Pose> PlanCharts::playheadPose() const
+{
+    if (!m_playhead || !m_poseTrack || !m_spline)
+        return std::nullopt;
+    return planner::poseAt(*m_poseTrack, m_geometry, *m_spline, *m_playhead);
 }
 
 std::pair<double, double> PlanCharts::visibleRange() const
@@ -223,8 +367,9 @@ void PlanCharts::clear()
     m_spline.reset();
     m_result.reset();
     m_input.reset();
+    m_poseTrack.reset();
     for (auto &parts : m_charts) {
-        for (QLineSeries *s : std::as_const(parts->cylinders))
+        for (QLineSeries *s : std::as_const(parts->curves))
             s->clear();
         for (QLineSeries *s : std::as_const(parts->baseline))
             s->clear();
@@ -246,6 +391,7 @@ void PlanCharts::clear()
         parts->low = -1.0;
         parts->high = 1.0;
     }
+    resamplePoses();
     fitValueAxes();
     m_readout->setText(tr("No plan yet: press F5 to plan."));
     setOutOfDate({});
@@ -262,6 +408,8 @@ void PlanCharts::setPlan(std::shared_ptr<const planner::PlanResult> result,
 {
     const bool sameSpan =
         m_spline && result && std::abs(m_spline->totalTime() - result->spline.totalTime()) < 1e-9;
+    if (result != m_result)
+        m_poseTrack.reset(); // the track of another plan
     m_result = std::move(result);
     m_input = std::move(input);
     m_limits = m_input ? m_input->limits : planner::Limits{};
@@ -295,6 +443,7 @@ void PlanCharts::showIterate(std::shared_ptr<const planner::JointSpline> spline,
         return;
     const bool sameSpan = m_spline && std::abs(m_spline->totalTime() - spline->totalTime()) < 1e-6;
     m_result.reset();
+    m_poseTrack.reset();
     m_spline = std::move(spline);
     m_limits = limits;
     for (auto &parts : m_charts) {
@@ -315,12 +464,12 @@ void PlanCharts::setOutOfDate(const QString &reason)
 {
     m_outOfDate->setText(reason);
     m_outOfDate->setVisible(!reason.isEmpty());
-    for (auto &parts : m_charts) {
-        for (int j = 0; j < planner::kCylinders; ++j) {
-            QColor colour = kCylinderColours[j];
-            if (!reason.isEmpty()) // greyed: the hue kept faintly, so the cylinders stay apart
+    for (int k = 0; k < int(m_charts.size()); ++k) {
+        for (int j = 0; j < int(m_charts[k]->curves.size()); ++j) {
+            QColor colour = curveColour(k, j);
+            if (!reason.isEmpty()) // greyed: the hue kept faintly, so the curves stay apart
                 colour = QColor::fromHslF(colour.hslHueF(), 0.15f, 0.7f);
-            parts->cylinders[j]->setPen(QPen(colour, 1.6));
+            m_charts[k]->curves[j]->setPen(QPen(colour, 1.6));
         }
     }
     updateTimingMarks(); // greyed with the curves: not shown as the document's timing
@@ -408,6 +557,7 @@ void PlanCharts::onClicked(double t, double secondsPerPixel)
 {
     if (!m_spline)
         return;
+    emit timeRequested(std::clamp(t, 0.0, m_spline->totalTime()));
     const std::vector<double> arrivals = m_spline->arrivalTimes();
     if (arrivals.empty())
         return;
@@ -465,9 +615,13 @@ void PlanCharts::updateMarkers()
             }
         }
     }
-    for (int k = 0; k < KindCount; ++k) {
+    // The pose charts show where a limit is broken too, as another quantity's (weak).
+    std::vector<PlanChartView::Highlight> weak = highlights[Position];
+    for (PlanChartView::Highlight &h : weak)
+        h.strong = false;
+    for (int k = 0; k < int(m_charts.size()); ++k) {
         m_charts[k]->view->setMarkers(real, virtuals);
-        m_charts[k]->view->setHighlights(highlights[k]);
+        m_charts[k]->view->setHighlights(k < KindCount ? highlights[k] : weak);
     }
     updateTimingMarks();
 }
@@ -512,7 +666,7 @@ void PlanCharts::setBaselineVisible(bool visible)
 {
     m_baselineVisible = visible;
     for (auto &parts : m_charts)
-        for (int j = 0; j < planner::kCylinders; ++j)
+        for (int j = 0; j < int(parts->baseline.size()); ++j)
             parts->baseline[j]->setVisible(visible && m_cylinderVisible[j]);
     hideBaselineMarkers();
     resample();
@@ -521,13 +675,13 @@ void PlanCharts::setBaselineVisible(bool visible)
 void PlanCharts::setCylinderVisible(int cylinder, bool visible)
 {
     m_cylinderVisible[cylinder] = visible;
-    for (auto &parts : m_charts) {
-        parts->cylinders[cylinder]->setVisible(visible);
-        parts->baseline[cylinder]->setVisible(visible && m_baselineVisible);
+    for (int k = 0; k < KindCount; ++k) {
+        m_charts[k]->curves[cylinder]->setVisible(visible);
+        m_charts[k]->baseline[cylinder]->setVisible(visible && m_baselineVisible);
     }
     hideBaselineMarkers();
     // A hidden series hides its legend entry too; keep it, faded, so that it can be clicked back.
-    QLineSeries *series = m_charts[Position]->cylinders[cylinder];
+    QLineSeries *series = m_charts[Position]->curves[cylinder];
     const auto markers = m_charts[Position]->chart->legend()->markers(series);
     for (QLegendMarker *marker : markers) {
         marker->setVisible(true);
@@ -585,6 +739,10 @@ void PlanCharts::applyRange(double from, double to)
     }
     m_syncing = false;
     scheduleResample();
+    if (m_announcedRange != std::pair{from, to}) {
+        m_announcedRange = {from, to};
+        emit visibleRangeChanged(from, to);
+    }
 }
 
 void PlanCharts::scheduleResample()
@@ -596,14 +754,16 @@ void PlanCharts::scheduleResample()
 void PlanCharts::resample()
 {
     m_resampleTimer->stop();
+    resamplePoses();
     if (!m_spline || m_spline->empty()) {
         fitValueAxes();
         return;
     }
     const double from = m_charts[0]->time->min();
     const double to = m_charts[0]->time->max();
-    const double width = m_charts[0]->chart->plotArea().width();
-    const int buckets = std::clamp(width > 10 ? static_cast<int>(width) : 800, 400, 4000);
+    // Both pages have the same width; the one not shown yet may not know it.
+    const int buckets = pixelColumns(std::max(m_charts[0]->chart->plotArea().width(),
+                                              m_charts[kFirstPose]->chart->plotArea().width()));
     constexpr int kSub = 4; // samples per pixel column; its minimum and maximum are drawn
 
     std::array<double, KindCount> low, high;
@@ -672,7 +832,7 @@ void PlanCharts::resample()
         }
         appendSample(to);
         for (int k = 0; k < KindCount; ++k) {
-            auto &series = isBaseline ? m_charts[k]->baseline : m_charts[k]->cylinders;
+            auto &series = isBaseline ? m_charts[k]->baseline : m_charts[k]->curves;
             for (int j = 0; j < planner::kCylinders; ++j)
                 series[j]->replace(points[k][j]);
         }
@@ -706,6 +866,100 @@ void PlanCharts::resample()
         m_charts[k]->high = hi + pad;
     }
     fitValueAxes();
+}
+
+void PlanCharts::resamplePoses()
+{
+    constexpr int kValues = 3 * PoseKindCount; // x, y, z, roll, pitch, yaw
+    const bool shown = m_spline && m_poseTrack && !m_poseTrack->empty();
+    m_noPose->setVisible(m_spline && !shown);
+    std::array<QList<QPointF>, kValues> points;
+    std::array<double, PoseKindCount> low, high;
+    low.fill(std::numeric_limits<double>::infinity());
+    high.fill(-std::numeric_limits<double>::infinity());
+    if (shown) {
+        const planner::PoseTrack &track = *m_poseTrack;
+        const std::vector<double> &times = track.times;
+        const double from = m_charts[0]->time->min();
+        const double to = m_charts[0]->time->max();
+        const int columns = pixelColumns(std::max(m_charts[0]->chart->plotArea().width(),
+                                                  m_charts[kFirstPose]->chart->plotArea().width()));
+        auto add = [&](int c, double t, double v) {
+            points[c].append({t, v});
+            low[c / 3] = std::min(low[c / 3], v);
+            high[c / 3] = std::max(high[c / 3], v);
+        };
+        // The ends of the visible range: linear between the track's samples around them.
+        auto addInterpolated = [&](double t) {
+            const auto after =
+                std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+            const std::size_t i = std::clamp<std::size_t>(after, 1, times.size() - 1);
+            const double h = times.size() > 1 ? times[i] - times[i - 1] : 0.0;
+            const double w = h > 0 ? std::clamp((t - times[i - 1]) / h, 0.0, 1.0) : 0.0;
+            const planner::Pose &a = track.poses[i - 1], &b = track.poses[times.size() > 1 ? i : 0];
+            for (int c = 0; c < kValues; ++c)
+                add(c, t, (1 - w) * poseValue(a, c) + w * poseValue(b, c));
+        };
+        struct Extreme
+        {
+            double min, tMin, max, tMax;
+        };
+        std::array<Extreme, kValues> ex;
+        int column = -1;
+        auto flush = [&] {
+            if (column < 0)
+                return;
+            for (int c = 0; c < kValues; ++c) {
+                const Extreme &e = ex[c];
+                if (e.tMin == e.tMax) {
+                    add(c, e.tMin, e.min);
+                } else if (e.tMin < e.tMax) {
+                    add(c, e.tMin, e.min);
+                    add(c, e.tMax, e.max);
+                } else {
+                    add(c, e.tMax, e.max);
+                    add(c, e.tMin, e.min);
+                }
+            }
+        };
+        addInterpolated(from);
+        // One pass over the samples in view from the first after `from` (a binary search): the
+        // extremes of every pixel column, in time order.
+        for (auto k =
+                 std::size_t(std::upper_bound(times.begin(), times.end(), from) - times.begin());
+             k < times.size() && times[k] < to; ++k) {
+            const int at = std::min(columns - 1, int((times[k] - from) / (to - from) * columns));
+            if (at != column) {
+                flush();
+                column = at;
+                ex.fill({std::numeric_limits<double>::infinity(), 0.0,
+                         -std::numeric_limits<double>::infinity(), 0.0});
+            }
+            for (int c = 0; c < kValues; ++c) {
+                const double v = poseValue(track.poses[k], c);
+                Extreme &e = ex[c];
+                if (v < e.min)
+                    e.min = v, e.tMin = times[k];
+                if (v > e.max)
+                    e.max = v, e.tMax = times[k];
+            }
+        }
+        flush();
+        addInterpolated(to);
+    }
+    for (int c = 0; c < kValues; ++c)
+        m_charts[kFirstPose + c / 3]->curves[c % 3]->replace(points[c]);
+    for (int k = 0; k < PoseKindCount; ++k) {
+        double lo = low[k], hi = high[k];
+        if (!std::isfinite(lo) || !std::isfinite(hi)) {
+            lo = -1;
+            hi = 1;
+        }
+        // A value that stands still (z of a flat motion) still gets an axis a unit tall.
+        const double pad = std::max((hi - lo) * 0.06, 0.5);
+        m_charts[kFirstPose + k]->low = lo - pad;
+        m_charts[kFirstPose + k]->high = hi + pad;
+    }
 }
 
 void PlanCharts::fitValueAxes()
@@ -760,23 +1014,49 @@ void PlanCharts::onHover(int chart, double t)
 {
     if (!m_spline)
         return;
-    const auto sample = m_spline->evaluate(t);
-    const auto &values = quantity(sample, chart);
-    QStringList parts;
-    for (int j = 0; j < planner::kCylinders; ++j) {
-        parts << QStringLiteral("<span style=\"color:%1\"><b>L%2</b></span> %3")
-                     .arg(kCylinderColours[j].name())
-                     .arg(j + 1)
-                     .arg(formatReadout(values[j]));
+    QString text;
+    if (chart >= KindCount) {
+        text = poseReadout(t);
+    } else {
+        const auto sample = m_spline->evaluate(t);
+        const auto &values = quantity(sample, chart);
+        QStringList parts;
+        for (int j = 0; j < planner::kCylinders; ++j) {
+            parts << QStringLiteral("<span style=\"color:%1\"><b>L%2</b></span> %3")
+                         .arg(kCylinderColours[j].name())
+                         .arg(j + 1)
+                         .arg(formatReadout(locale(), values[j]));
+        }
+        text = tr("t = %1 s, %2 [%3]: %4")
+                   .arg(locale().toString(t, 'f', 3), m_charts[chart]->title.toLower(),
+                        m_charts[chart]->unit.toHtmlEscaped(),
+                        parts.join(QStringLiteral("&nbsp;&nbsp;")));
     }
-    const QString text =
-        tr("t = %1 s, %2 [%3]: %4")
-            .arg(QString::number(t, 'f', 3), m_charts[chart]->title.toLower(),
-                 m_charts[chart]->unit.toHtmlEscaped(), parts.join(QStringLiteral("&nbsp;&nbsp;")));
     m_readout->setText(text);
     for (auto &p : m_charts)
         p->view->setCursorTime(t);
     emit readoutChanged(text);
+}
+
+QString PlanCharts::poseReadout(double t) const
+{
+    const QString time = locale().toString(t, 'f', 3);
+    if (!m_poseTrack)
+        return tr("t = %1 s: no pose yet").arg(time);
+    // Exact at t (the forward kinematics of the lengths there), not read off the curves.
+    const auto pose = planner::poseAt(*m_poseTrack, m_geometry, *m_spline, t);
+    if (!pose)
+        return tr("t = %1 s: no platform pose has the lengths there").arg(time);
+    QStringList values[PoseKindCount];
+    for (int c = 0; c < 3 * PoseKindCount; ++c) {
+        values[c / 3] << QStringLiteral("<span style=\"color:%1\"><b>%2</b></span> %3")
+                             .arg(kPoseColours[std::size_t(c % 3)].name(),
+                                  ViaPointModel::columnName(ViaPointSpace::Workspace, c),
+                                  formatPoseReadout(locale(), *pose, c));
+    }
+    const QString gap = QStringLiteral("&nbsp;&nbsp;");
+    return tr("t = %1 s, position [mm]: %2, orientation [deg]: %3")
+        .arg(time, values[PoseTranslation].join(gap), values[PoseRotation].join(gap));
 }
 
 void PlanCharts::onLeave()

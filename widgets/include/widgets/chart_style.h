@@ -1,6 +1,6 @@
-// The look the window's charts (PlanCharts) and the --report pages share: the cylinder colours,
-// the limit, via-point and violation colours, and the tick steps. Qt GUI only (QColor), so that
-// the report renders without widgets.
+// The look the window's charts (PlanCharts) and the --report pages share: the cylinder and pose
+// colours, the playhead, the limit, via-point and violation colours, and the tick steps. Qt GUI
+// only (QColor), so that the report renders without widgets.
 #pragma once
 
 #include "planner/types.h"
@@ -18,6 +18,13 @@ namespace bs::widgets::chart_style {
 inline const std::array<QColor, planner::kCylinders> kCylinderColours{
     QColor(0x00, 0x72, 0xB2), QColor(0xE6, 0x9F, 0x00), QColor(0x00, 0x9E, 0x73),
     QColor(0xCC, 0x79, 0xA7), QColor(0x56, 0xB4, 0xE9), QColor(0xD5, 0x5E, 0x00)};
+
+//! The platform pose's x, y, z (and roll, pitch, yaw, in the same order): Paul Tol's indigo,
+//! olive and a near-black, none of them a cylinder's colour, so that x is never read as L1.
+inline const std::array<QColor, 3> kPoseColours{QColor(0x33, 0x22, 0x88), QColor(0x88, 0x88, 0x22),
+                                                QColor(0x40, 0x40, 0x40)};
+//! The clock's cursor (the playhead): solid, 2 px, with a handle; no curve or mark has it.
+inline const QColor kPlayheadColour(139, 0, 0);
 
 //! The velocity, acceleration and stroke limits (dashed lines).
 inline const QColor kLimitColour(170, 20, 20);

@@ -1,7 +1,9 @@
-// The four stacked charts of a plan, sharing one time axis: position, velocity, acceleration and
-// jerk of the six cylinders (the paper's Figures 8-11). Curves are sampled from the spline to the
-// plot's pixel width (a minimum and a maximum per pixel column), so that a plan of 1000 via points
-// draws as fast as one of six; series are replaced in bulk.
+// The charts of a plan, sharing one time axis, on two pages (tabs): position, velocity,
+// acceleration and jerk of the six cylinders (the paper's Figures 8-11), and the platform's pose
+// (position and orientation, by forward kinematics). Curves are sampled to the plot's pixel width
+// (a minimum and a maximum per pixel column), so that a plan of 1000 via points draws as fast as
+// one of six; series are replaced in bulk. Zoom, hover, marks and the clock's playhead are the
+// same on both pages.
 #pragma once
 
 #include "model/project.h"
@@ -15,6 +17,8 @@
 class QChart;
 class QLabel;
 class QLineSeries;
+class QStackedWidget;
+class QTabBar;
 class QTimer;
 
 namespace bs::widgets {
@@ -103,7 +107,8 @@ public:
     bool isCylinderVisible(int cylinder) const { return m_cylinderVisible[cylinder]; }
 
     //! The platform pose along the plan on display (forward kinematics of its lengths), for the
-    //! pose page; null clears it ("No pose yet" while a plan has none).
+    //! pose page; null clears it ("No pose yet" while a plan has none). A new plan or iterate
+    //! clears it too: set the track after setPlan().
     void setPoseTrack(std::shared_ptr<const planner::PoseTrack> track,
                       const planner::Geometry &geometry);
     void setPage(Page page);
@@ -114,7 +119,7 @@ public:
     //! The pose at the playhead (exact, planner::poseAt), when there is a track and a playhead.
     std::optional<planner::Pose> playheadPose() const;
 
-    //! The four charts as one PNG.
+    //! The visible page's charts (with the tabs and the read-out) as one PNG.
     bool exportPng(const QString &path, QString *error) const;
 
     // For tests and the window.
@@ -151,6 +156,8 @@ private:
     void applyRange(double from, double to);
     void scheduleResample();
     void resample();
+    //! The pose curves from the track: a binary search for the visible range, then one pass.
+    void resamplePoses();
     //! Value-axis ticks and titles that fit each chart's height.
     void fitValueAxes();
     void updateMarkers();
@@ -160,10 +167,14 @@ private:
     void onClicked(double t, double secondsPerPixel);
     void hideBaselineMarkers();
     void onHover(int chart, double t);
+    QString poseReadout(double t) const;
     void onLeave();
 
     struct ChartParts;
     std::vector<std::unique_ptr<ChartParts>> m_charts;
+    QTabBar *m_tabs = nullptr;
+    QStackedWidget *m_pages = nullptr;
+    QLabel *m_noPose = nullptr; //!< "No pose yet" on the pose page while a plan has no track
     QLabel *m_readout = nullptr;
     QLabel *m_outOfDate = nullptr; //!< the reason above the charts while they are out of date
     QTimer *m_resampleTimer = nullptr;
@@ -176,6 +187,7 @@ private:
     QList<int> m_selectedRows;
     bool m_baselineVisible = false;
     bool m_syncing = false;
+    std::pair<double, double> m_announcedRange{0.0, 0.0}; //!< last visibleRangeChanged
     std::array<bool, planner::kCylinders> m_cylinderVisible{true, true, true, true, true, true};
     std::optional<double> m_playhead;
     std::shared_ptr<const planner::PoseTrack> m_poseTrack;
