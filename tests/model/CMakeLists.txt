@@ -28,3 +28,5 @@ bs_add_test(tst_session_files SOURCES tst_session_files.cpp project_compare.h te
 # Issue 10's sessions exported: a sine's spectrum through forward kinematics, fit to limits, and
 # the bundled sessions' joins in the written pieces.
 bs_add_test(tst_session_export SOURCES tst_session_export.cpp LIBS bs::model)
+# The glTF export's poses follow the motion through planner::followPoses (issue 11).
+bs_add_test(tst_platform_poses SOURCES tst_platform_poses.cpp LIBS bs::model)
