@@ -58,3 +58,8 @@ target_compile_definitions(tst_session_window PRIVATE BS_TEST_TIME_SCALE=${bs_te
 # The one clock and the transport bar (issue 11): 60 s at 1x ends at 60 s +- a frame with the event
 # loop free, 0.25x and 2x, late frames, pause, steps, the scrubber, the read-out, keys, language.
 bs_add_test(tst_playback SOURCES tst_playback.cpp LIBS bs::widgets)
+# The pose page and the playhead (issue 11): curves through the via points, the exact read-out,
+# zoom shared by both pages, the playhead drawn, dragged and set by a click.
+bs_add_test(tst_pose_charts SOURCES tst_pose_charts.cpp LIBS bs::widgets)
+target_include_directories(tst_pose_charts PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
+                                                   ${PROJECT_SOURCE_DIR}/widgets/src)
