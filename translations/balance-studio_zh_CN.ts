@@ -5669,7 +5669,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 s / %2 s</translation>
     </message>
     <message>
-        <location line="+125"/>
+        <location line="+128"/>
         <source>Step back</source>
         <translation>后退一步</translation>
     </message>
