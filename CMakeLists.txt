@@ -30,6 +30,8 @@ find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
 # The window (widgets/, app/): Qt Widgets and Qt Charts.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts)
+# The 3D view (widgets/): Qt Quick 3D embedded with QQuickWidget.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Quick QuickWidgets Quick3D)
 find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
 # Scene files (glTF, FBX, OBJ, ...) are read and the glTF animation written through Assimp.
 find_package(assimp 5.2 REQUIRED CONFIG)

@@ -46,6 +46,7 @@ target_sources(model PRIVATE
   include/model/motion_file.h
   include/model/motion_verify.h
   include/model/scene_link.h
+  include/model/scene_mesh.h
   include/model/gltf_export.h
   include/model/curves_csv.h
   src/curves_csv.cpp
@@ -57,6 +58,7 @@ target_sources(model PRIVATE
   src/motion_verify_csv.cpp
   src/motion_verify_gltf.cpp
   src/scene_link.cpp
+  src/scene_mesh.cpp
   src/gltf_export.cpp
 )
 target_link_libraries(model PRIVATE assimp::assimp)

@@ -40,3 +40,20 @@ add_library(bs::widgets ALIAS widgets)
 target_include_directories(widgets PUBLIC include PRIVATE src)
 target_link_libraries(widgets PUBLIC bs::model Qt6::Widgets Qt6::Charts PRIVATE bs_warnings)
 target_compile_definitions(widgets PRIVATE QT_NO_CAST_FROM_ASCII)
+
+# The 3D view (issue 11): Qt Quick 3D in a QQuickWidget, its QML scene in a resource. For a static
+# library Qt compiles the resource into an object library linked into every executable using
+# `widgets` (so its initialiser runs there, no Q_INIT_RESOURCE).
+target_sources(widgets PRIVATE
+  include/widgets/platform_view.h
+  src/platform_view.cpp
+  src/platform_scene.h
+  src/platform_geometry.h
+  src/platform_geometry.cpp
+)
+qt_add_resources(widgets "platform_view_qml"
+  PREFIX "/bs"
+  BASE src
+  FILES src/platform_view.qml
+)
+target_link_libraries(widgets PUBLIC Qt6::QuickWidgets PRIVATE Qt6::Quick Qt6::Quick3D)
