@@ -73,8 +73,10 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # dpkg-shlibdeps derives the library dependencies (Qt 6, NLopt, LAPACK, Assimp) from the binary.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# Loaded at run time, so invisible to dpkg-shlibdeps: Qt's platform plugins (xcb, wayland).
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
+# Loaded at run time, so invisible to dpkg-shlibdeps: Qt's platform plugins (xcb, wayland) and
+# the QML modules the 3D view imports (QtQuick, its QtQml.WorkerScript, QtQuick3D).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "qt6-qpa-plugins, qml6-module-qtquick, qml6-module-qtqml-workerscript, qml6-module-quick3d")
 # Qt's own strings in Chinese, and a font that has the characters.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n, fonts-noto-cjk")
 # The program stripped, its debug symbols apart in balance-studio-dbgsym (.ddeb); this strips by

@@ -12,6 +12,11 @@ cpack -G DEB -B "$root/out" > "$root/cpack.log" 2>&1 || { cat "$root/cpack.log";
 deb=$(ls "$root"/out/*.deb)
 echo "package: $(basename "$deb")"
 dpkg-deb --field "$deb" Package Version Depends
+# The 3D view's QML modules are loaded at run time: dpkg-shlibdeps cannot see them.
+depends=$(dpkg-deb --field "$deb" Depends)
+for module in qml6-module-qtquick qml6-module-qtqml-workerscript qml6-module-quick3d; do
+  grep -qw "$module" <<< "$depends" || { echo "the package does not depend on $module"; exit 1; }
+done
 # Debian's own checker: 0 errors and 0 warnings (infos and pedantic tags are allowed).
 command -v lintian > /dev/null || { echo "lintian is not installed: run .ci/setup"; exit 1; }
 lintian --fail-on error,warning "$deb" > "$root/lintian.log" 2>&1 \
