@@ -1017,19 +1017,19 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>Assimp 写出了一个不属于该 glTF 缓冲区的文件“%1”</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+132"/>
+        <location line="+28"/>
+        <location line="+122"/>
         <location line="+26"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-151"/>
+        <location line="-145"/>
         <source>forward kinematics: no platform pose found for the lengths at t = %1 s</source>
         <translation>正运动学：t = %1 s 时的缸长找不到对应的平台位姿</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+12"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -2623,6 +2623,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+28"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+72"/>
         <source>%1: cannot read the scene: %2</source>
         <translation>%1：无法读取场景：%2</translation>
     </message>
@@ -2649,6 +2650,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+8"/>
         <location line="+8"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+16"/>
         <source>the scene has no node named %1</source>
         <translation>场景中没有名为 %1 的节点</translation>
     </message>
@@ -2656,6 +2658,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="-1"/>
         <source>scene.cues, cue %1, node</source>
         <translation>scene.cues，第 %1 个提示，node</translation>
+    </message>
+    <message>
+        <location filename="../model/src/scene_mesh.cpp" line="-11"/>
+        <source>the file does not exist</source>
+        <translation>文件不存在</translation>
     </message>
 </context>
 <context>
@@ -4003,6 +4010,79 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+111"/>
         <source>The shortest cylinder length must be below the longest.</source>
         <translation>电动缸的最短长度必须小于最长长度。</translation>
+    </message>
+</context>
+<context>
+    <name>bs::widgets::PlatformView</name>
+    <message>
+        <location filename="../widgets/src/platform_view.cpp" line="+107"/>
+        <source>Front</source>
+        <translation>前视</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Side</source>
+        <translation>侧视</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Top</source>
+        <translation>俯视</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>3D</source>
+        <translation>三维</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reset view</source>
+        <translation>重置视图</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The platform from the front, facing the trainee</source>
+        <translation>从前方看平台，面向训练者</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The platform from the trainee&apos;s right</source>
+        <translation>从训练者右侧看平台</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The platform from above, forward up</source>
+        <translation>从上方看平台，前方朝上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The platform from the front left, above</source>
+        <translation>从左前上方看平台</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Back to the default view and distance (or double-click the view)</source>
+        <translation>恢复默认视角和距离（或双击视图）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Drag to turn the view, scroll to zoom, double-click to reset</source>
+        <translation>拖动旋转视图，滚动缩放，双击重置</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>3D view needs OpenGL, which this display does not offer.</source>
+        <translation>三维视图需要 OpenGL，而此显示环境不提供。</translation>
+    </message>
+    <message>
+        <location line="+141"/>
+        <source>Scene %1 shown on the platform</source>
+        <translation>场景 %1 已显示在平台上</translation>
+    </message>
+    <message>
+        <location line="+271"/>
+        <source>t = %1 s  x %2 y %3 z %4 mm  roll %5 pitch %6 yaw %7 deg</source>
+        <translation>t = %1 秒  x %2 y %3 z %4 毫米  横滚 %5 俯仰 %6 偏航 %7 度</translation>
     </message>
 </context>
 <context>

@@ -206,10 +206,10 @@ private slots:
         QVERIFY(!m_view->isLoadingScene());
         const QImage with = frame();
         // The board's material, linear (0.95, 0.75, 0.2) as glTF says: a light yellow on screen
-        // (sRGB about (250, 225, 124)), unlike the cylinders' greens and oranges.
+        // (sRGB about (250, 225, 124)), drawn partly see-through, unlike anything else here.
         const QColor board = QColor::fromRgbF(0.95f, 0.75f, 0.2f);
-        const int before = pixelsOfHue(without, board, 5, 60);
-        const int after = pixelsOfHue(with, board, 5, 60);
+        const int before = pixelsOfHue(without, board, 8, 40);
+        const int after = pixelsOfHue(with, board, 8, 40);
         QVERIFY2(
             after > before + 5000,
             qPrintable(QStringLiteral("board pixels %1 with, %2 without").arg(after).arg(before)));

@@ -88,6 +88,18 @@ private slots:
         for (int i = 0; i < 6; ++i)
             QVERIFY(std::abs(lengths[i] - s.position[i]) < 1e-6);
 
+        // With the pose track (what the window gives): the same poses.
+        const auto track = bs::planner::trackPoses(paper::geometry(), *spline, Pose{}, 0.1);
+        QVERIFY(track);
+        view.setMotion(spline, std::make_shared<const bs::planner::PoseTrack>(*track));
+        view.setTime(4.0);
+        QVERIFY(std::abs(view.pose().x - 40.0) < 1e-6);
+        QVERIFY(std::abs(view.pose().yaw - view_fixture::deg(5.0)) < 1e-9);
+        view.setTime(2.0);
+        const auto tracked = bs::planner::legLengths(paper::geometry(), view.pose());
+        for (int i = 0; i < 6; ++i)
+            QVERIFY(std::abs(tracked[i] - s.position[i]) < 1e-6);
+
         // No motion: home again.
         view.setMotion(nullptr, nullptr);
         QCOMPARE(view.pose().x, 0.0);

@@ -192,15 +192,12 @@ void PlatformView::Private::updatePose()
         lengths = s.position;
         speeds = s.velocity;
         accelerations = s.acceleration;
-        // The exact pose at t: the forward kinematics of the lengths, Newton's method from the
-        // track's sample at or before t (planner::poseAt), else from the pose shown before.
-        planner::Pose start = q->m_pose;
-        if (track && !track->empty()) {
-            const auto after = std::upper_bound(track->times.begin(), track->times.end(), t);
-            start = track->poses[std::size_t(
-                std::max<std::ptrdiff_t>(0, std::distance(track->times.begin(), after) - 1))];
-        }
-        if (const auto pose = planner::forwardKinematics(geometry, lengths, start))
+        // The exact pose at t (planner::poseAt: the forward kinematics of the lengths from the
+        // track's sample at or before t); before the track is there, from the pose shown last.
+        const std::optional<planner::Pose> pose =
+            track && !track->empty() ? planner::poseAt(*track, geometry, *spline, t)
+                                     : planner::forwardKinematics(geometry, lengths, q->m_pose);
+        if (pose)
             q->m_pose = *pose;
     } else {
         q->m_pose = planner::Pose{};
@@ -373,15 +370,12 @@ PlatformView::PlatformView(QWidget *parent)
         layout->addWidget(d->placeholder, 1);
     }
 
-    auto *row = new QHBoxLayout;
-    row->setContentsMargins(4, 0, 4, 0);
-    d->caption = new QLabel(this);
-    d->caption->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    row->addWidget(d->caption, 1);
+    // The standard views over the view (hidden with the placeholder), the caption under it.
     d->buttons = new QWidget(this);
     auto *buttonRow = new QHBoxLayout(d->buttons);
-    buttonRow->setContentsMargins(0, 0, 0, 0);
+    buttonRow->setContentsMargins(4, 0, 4, 0);
     buttonRow->setSpacing(2);
+    buttonRow->addStretch(1);
     for (QAction *action : std::as_const(d->viewActions)) {
         auto *button = new QToolButton(d->buttons);
         button->setDefaultAction(action);
@@ -389,8 +383,11 @@ PlatformView::PlatformView(QWidget *parent)
         buttonRow->addWidget(button);
     }
     d->buttons->setVisible(d->quick != nullptr);
-    row->addWidget(d->buttons);
-    layout->addLayout(row);
+    layout->insertWidget(0, d->buttons);
+    d->caption = new QLabel(this);
+    d->caption->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    d->caption->setContentsMargins(4, 0, 4, 2);
+    layout->addWidget(d->caption);
 
     d->retranslate();
     d->caption->setText(caption());

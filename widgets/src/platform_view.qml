@@ -26,7 +26,7 @@ Item {
             ambientColor: Qt.rgba(0.35, 0.35, 0.37, 1)
             castsShadow: true
             shadowMapQuality: Light.ShadowMapQualityHigh
-            shadowFactor: 35
+            shadowFactor: 25
         }
         DirectionalLight {
             eulerRotation: Qt.vector3d(-30, 150, 0)
@@ -113,10 +113,12 @@ Item {
                 Model {
                     visible: root.scene.hasSceneMesh
                     geometry: root.scene.hasSceneMesh ? root.scene.sceneMesh : null
+                    // Mostly see-through, so that a room or a vehicle does not hide the cylinders' colours.
                     materials: DefaultMaterial {
                         vertexColorsEnabled: true
                         diffuseColor: "white"
                         specularAmount: 0
+                        opacity: 0.4
                     }
                 }
             }
