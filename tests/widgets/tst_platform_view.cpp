@@ -4,11 +4,14 @@
 #include "platform_view_fixture.h"
 #include "widgets/platform_view.h"
 
+#include <QApplication>
 #include <QColor>
 #include <QImage>
+#include <QQuickWidget>
 #include <QSignalSpy>
 #include <QTest>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 
 #include <cmath>
 
@@ -179,6 +182,34 @@ private slots:
         QVERIFY(low > 0 && high > 0);
         QVERIFY2(low - high > 5,
                  qPrintable(QStringLiteral("deck top %1 -> %2").arg(low).arg(high)));
+    }
+
+    void dragOrbitsWheelZoomsDoubleClickResets()
+    {
+        auto *quick = m_view->findChild<QQuickWidget *>();
+        QVERIFY(quick);
+        const QImage home = frame();
+        const QPoint centre = quick->rect().center();
+        QTest::mousePress(quick, Qt::LeftButton, {}, centre);
+        QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(120, 0)),
+                         quick->mapToGlobal(QPointF(centre + QPoint(120, 0))), Qt::NoButton,
+                         Qt::LeftButton, {});
+        QApplication::sendEvent(quick, &move);
+        QTest::mouseRelease(quick, Qt::LeftButton, {}, centre + QPoint(120, 0));
+        const QImage turned = frame();
+        QVERIFY(turned != home);
+
+        // Zooming in: the cylinders take more of the frame.
+        const int before = pixelsOfHue(turned, PlatformView::colourForUse(0.0));
+        QWheelEvent wheel(QPointF(centre), quick->mapToGlobal(QPointF(centre)), QPoint(),
+                          QPoint(0, 360), Qt::NoButton, {}, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(quick, &wheel);
+        const int after = pixelsOfHue(frame(), PlatformView::colourForUse(0.0));
+        QVERIFY2(after > before * 1.2,
+                 qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
+
+        QTest::mouseDClick(quick, Qt::LeftButton, {}, centre);
+        QCOMPARE(frame(), home);
     }
 
     void theSameTimeGivesTheSameFrame()
