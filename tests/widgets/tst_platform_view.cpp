@@ -119,6 +119,14 @@ private slots:
         const QImage window = m_window->grab().toImage().convertToFormat(QImage::Format_RGB32);
         const int calm = pixelsOfHue(window, PlatformView::colourForUse(0.0));
         QVERIFY2(calm > 500, qPrintable(QStringLiteral("calm-coloured pixels: %1").arg(calm)));
+        // A grab right after a change, with no event processed between, shows the change.
+        bs::planner::Limits atLimit;
+        atLimit.strokeMin = 657.0 - 300.0;
+        atLimit.strokeMax = 657.0;
+        m_view->setPlatform(paper::geometry(), atLimit);
+        const QImage warned = m_window->grab().toImage().convertToFormat(QImage::Format_RGB32);
+        QVERIFY(pixelsOfHue(warned, PlatformView::colourForUse(1.0)) > 500);
+        QCOMPARE(pixelsOfHue(warned, PlatformView::colourForUse(0.0)), 0);
     }
 
     void cylinderAtItsStrokeLimitIsDrawnInTheWarningColour()

@@ -5,22 +5,18 @@
 #include "platform_scene.h"
 
 #include <QAction>
-#include <QContextMenuEvent>
 #include <QEvent>
 #include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
-#include <QMenu>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QPointer>
 #include <QQmlContext>
 #include <QQuick3D>
-#include <QQuickItem>
 #include <QQuickWidget>
-#include <QSurfaceFormat>
 #include <QThread>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -28,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace bs::widgets {
