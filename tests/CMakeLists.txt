@@ -11,6 +11,27 @@ function(bs_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
+# A test that needs a display with OpenGL (the 3D view): run through xvfb-run, Mesa's software
+# renderer, on the xcb platform. .ci/setup installs xvfb-run; without it the test fails and says so.
+find_program(XVFB_RUN xvfb-run)
+function(bs_add_display_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ARGS" ${ARGN})
+  qt_add_executable(${name} ${ARG_SOURCES})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_link_libraries(${name} PRIVATE Qt6::Test bs_warnings ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    BS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(XVFB_RUN)
+    add_test(NAME ${name}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:${name}> ${ARG_ARGS})
+  else()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo
+             "xvfb-run is not installed: run .ci/setup (packages xvfb, xauth)")
+    set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endfunction()
+
 add_subdirectory(planner)
 add_subdirectory(model)
 add_subdirectory(app)

@@ -63,24 +63,10 @@ bs_add_test(tst_playback SOURCES tst_playback.cpp LIBS bs::widgets)
 bs_add_test(tst_pose_charts SOURCES tst_pose_charts.cpp LIBS bs::widgets)
 target_include_directories(tst_pose_charts PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
                                                    ${PROJECT_SOURCE_DIR}/widgets/src)
-# The 3D view (issue 11) drawn: under Xvfb with Mesa's software OpenGL, through xvfb-run (which
-# .ci/setup installs); without xvfb-run the test fails and says so.
-find_program(XVFB_RUN xvfb-run)
-qt_add_executable(tst_platform_view tst_platform_view.cpp platform_view_fixture.h)
-set_target_properties(tst_platform_view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-target_link_libraries(tst_platform_view PRIVATE Qt6::Test bs_warnings bs::widgets)
+# The 3D view (issue 11) drawn, under Xvfb (bs_add_display_test).
+bs_add_display_test(tst_platform_view SOURCES tst_platform_view.cpp platform_view_fixture.h
+                    LIBS bs::widgets)
 target_include_directories(tst_platform_view PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
-target_compile_definitions(tst_platform_view PRIVATE
-  BS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BS_BINARY_DIR="${CMAKE_BINARY_DIR}")
-if(XVFB_RUN)
-  add_test(NAME tst_platform_view
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tst_platform_view>)
-else()
-  add_test(NAME tst_platform_view COMMAND ${CMAKE_COMMAND} -E echo
-           "xvfb-run is not installed: run .ci/setup (packages xvfb, xauth)")
-  set_tests_properties(tst_platform_view PROPERTIES WILL_FAIL TRUE)
-endif()
-set_tests_properties(tst_platform_view PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 # The 3D view offscreen (issue 11): the placeholder; pose, limit use and caption without drawing.
 bs_add_test(tst_platform_view_offscreen
   SOURCES tst_platform_view_offscreen.cpp platform_view_fixture.h LIBS bs::widgets)
