@@ -1028,19 +1028,19 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>Assimp 写出了一个不属于该 glTF 缓冲区的文件“%1”</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+132"/>
+        <location line="+28"/>
+        <location line="+122"/>
         <location line="+26"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-151"/>
+        <location line="-145"/>
         <source>forward kinematics: no platform pose found for the lengths at t = %1 s</source>
         <translation>正运动学：t = %1 s 时的缸长找不到对应的平台位姿</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+12"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -2634,6 +2634,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+28"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+72"/>
         <source>%1: cannot read the scene: %2</source>
         <translation>%1：无法读取场景：%2</translation>
     </message>
@@ -2660,6 +2661,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+8"/>
         <location line="+8"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+16"/>
         <source>the scene has no node named %1</source>
         <translation>场景中没有名为 %1 的节点</translation>
     </message>
@@ -2667,6 +2669,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="-1"/>
         <source>scene.cues, cue %1, node</source>
         <translation>scene.cues，第 %1 个提示，node</translation>
+    </message>
+    <message>
+        <location filename="../model/src/scene_mesh.cpp" line="-11"/>
+        <source>the file does not exist</source>
+        <translation>文件不存在</translation>
     </message>
 </context>
 <context>
@@ -3719,12 +3726,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::PlanCharts</name>
     <message>
-        <location filename="../widgets/src/plan_charts.cpp" line="+92"/>
+        <location filename="../widgets/src/plan_charts.cpp" line="+174"/>
+        <location line="+2"/>
         <source>Position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>Velocity</source>
         <translation>速度</translation>
     </message>
@@ -3735,17 +3743,23 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+0"/>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Jerk</source>
         <translation>加加速度</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="-4"/>
+        <source>Orientation</source>
+        <translation>姿态</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
         <source>mm</source>
         <translation>mm</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>mm/s</source>
         <translation>mm/s</translation>
     </message>
@@ -3755,17 +3769,23 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>mm/s²</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>mm/s³</source>
         <translation>mm/s³</translation>
     </message>
     <message>
+        <location line="+0"/>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <location line="+1"/>
         <source>Pos.</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>Vel.</source>
         <translation>速度</translation>
     </message>
@@ -3775,48 +3795,68 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>加速度</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+1"/>
+        <source>Orient.</source>
+        <translation>姿态</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+201"/>
         <source>Planning: the curves appear with the solver&apos;s first step.</source>
         <translation>正在规划：求解器完成第一步后即显示曲线。</translation>
     </message>
     <message>
-        <location line="+485"/>
+        <location line="+593"/>
         <location line="+1"/>
         <source>%1 [%2]</source>
         <translation>%1 [%2]</translation>
     </message>
     <message>
-        <location line="-614"/>
+        <location line="-780"/>
         <source>L%1 equal</source>
         <translation>L%1 等间隔</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-69"/>
+        <source>Cylinders</source>
+        <translation>电动缸</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Platform pose</source>
+        <translation>平台位姿</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>No pose yet: the platform&apos;s pose follows the plan shortly.</source>
+        <translation>尚无位姿：平台位姿将在规划后随即算出。</translation>
+    </message>
+    <message>
+        <location line="+67"/>
         <source>L%1</source>
         <translation>L%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Drag to zoom in time, wheel to zoom, Shift+drag or the middle button to pan, double-click to show everything</source>
         <translation>拖动可在时间轴上放大，滚轮缩放，Shift+拖动或按住中键平移，双击显示全部</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+134"/>
         <source>No plan yet: press F5 to plan.</source>
         <translation>尚无规划：按 F5 开始规划。</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+60"/>
         <source>Planning: the curves show the solver&apos;s current step.</source>
         <translation>正在规划：曲线显示求解器的当前步骤。</translation>
     </message>
     <message>
-        <location line="+196"/>
+        <location line="+201"/>
         <source>Velocity limit</source>
         <translation>速度上限</translation>
     </message>
@@ -3826,12 +3866,27 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>加速度上限</translation>
     </message>
     <message>
-        <location line="+270"/>
+        <location line="+373"/>
         <source>t = %1 s, %2 [%3]: %4</source>
         <translation>t = %1 s，%2 [%3]：%4</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+15"/>
+        <source>t = %1 s: no pose yet</source>
+        <translation>t = %1 s：尚无位姿</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>t = %1 s: no platform pose has the lengths there</source>
+        <translation>t = %1 s：没有平台位姿具有此处的缸长</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>t = %1 s, position [mm]: %2, orientation [deg]: %3</source>
+        <translation>t = %1 s，位置 [mm]：%2，姿态 [°]：%3</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>%1: cannot write the image</source>
         <translation>%1：无法写入图像</translation>
     </message>
@@ -4014,6 +4069,79 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+111"/>
         <source>The shortest cylinder length must be below the longest.</source>
         <translation>电动缸的最短长度必须小于最长长度。</translation>
+    </message>
+</context>
+<context>
+    <name>bs::widgets::PlatformView</name>
+    <message>
+        <location filename="../widgets/src/platform_view.cpp" line="+107"/>
+        <source>Front</source>
+        <translation>前视</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Side</source>
+        <translation>侧视</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Top</source>
+        <translation>俯视</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>3D</source>
+        <translation>三维</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reset view</source>
+        <translation>重置视图</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The platform from the front, facing the trainee</source>
+        <translation>从前方看平台，面向训练者</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The platform from the trainee&apos;s right</source>
+        <translation>从训练者右侧看平台</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The platform from above, forward up</source>
+        <translation>从上方看平台，前方朝上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The platform from the front left, above</source>
+        <translation>从左前上方看平台</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Back to the default view and distance (or double-click the view)</source>
+        <translation>恢复默认视角和距离（或双击视图）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Drag to turn the view, scroll to zoom, double-click to reset</source>
+        <translation>拖动旋转视图，滚动缩放，双击重置</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>3D view needs OpenGL, which this display does not offer.</source>
+        <translation>三维视图需要 OpenGL，而此显示环境不提供。</translation>
+    </message>
+    <message>
+        <location line="+141"/>
+        <source>Scene %1 shown on the platform</source>
+        <translation>场景 %1 已显示在平台上</translation>
+    </message>
+    <message>
+        <location line="+271"/>
+        <source>t = %1 s  x %2 y %3 z %4 mm  roll %5 pitch %6 yaw %7 deg</source>
+        <translation>t = %1 秒  x %2 y %3 z %4 毫米  横滚 %5 俯仰 %6 偏航 %7 度</translation>
     </message>
 </context>
 <context>
@@ -5621,7 +5749,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 s / %2 s</translation>
     </message>
     <message>
-        <location line="+125"/>
+        <location line="+128"/>
         <source>Step back</source>
         <translation>后退一步</translation>
     </message>

@@ -64,3 +64,21 @@ target_compile_definitions(tst_playback_window PRIVATE BS_TEST_TIME_SCALE=${bs_t
 # The one clock and the transport bar (issue 11): 60 s at 1x ends at 60 s +- a frame with the event
 # loop free, 0.25x and 2x, late frames, pause, steps, the scrubber, the read-out, keys, language.
 bs_add_test(tst_playback SOURCES tst_playback.cpp LIBS bs::widgets)
+# The pose page and the playhead (issue 11): curves through the via points, the exact read-out,
+# zoom shared by both pages, the playhead drawn, dragged and set by a click.
+bs_add_test(tst_pose_charts SOURCES tst_pose_charts.cpp LIBS bs::widgets)
+target_include_directories(tst_pose_charts PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
+                                                   ${PROJECT_SOURCE_DIR}/widgets/src)
+# The 3D view (issue 11) drawn, under Xvfb (bs_add_display_test).
+bs_add_display_test(tst_platform_view SOURCES tst_platform_view.cpp platform_view_fixture.h
+                    LIBS bs::widgets)
+target_include_directories(tst_platform_view PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
+# The 3D view offscreen (issue 11): the placeholder; pose, limit use and caption without drawing.
+bs_add_test(tst_platform_view_offscreen
+  SOURCES tst_platform_view_offscreen.cpp platform_view_fixture.h LIBS bs::widgets)
+target_include_directories(tst_platform_view_offscreen PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
+# The 3D view in the window (issue 11), under Xvfb: the window's grab (what --screenshot writes)
+# shows it, another clock time another picture, the same time the same pixels.
+bs_add_display_test(tst_window_3d SOURCES tst_window_3d.cpp window_fixture.h LIBS bs::widgets)
+target_include_directories(tst_window_3d PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
+target_compile_definitions(tst_window_3d PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
