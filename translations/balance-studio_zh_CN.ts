@@ -637,12 +637,22 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--format gltf：OUT 必须以 .glb（二进制 glTF）或 .gltf（文本 glTF）结尾，实际为 &quot;%1&quot;</translation>
     </message>
     <message>
-        <location filename="../app/src/window.cpp" line="+49"/>
+        <location filename="../app/src/window.cpp" line="+76"/>
         <source>%1: the plan did not finish within %2 s; no screenshot was written</source>
         <translation>%1：规划未在 %2 s 内完成；未写入截图</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+18"/>
+        <source>%1: --at %2: there is no planned motion to put the cursor on; no screenshot was written</source>
+        <translation>%1：--at %2：没有可放置光标的已规划运动；未写入截图</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: --at %2: the motion ends at %3 s; no screenshot was written</source>
+        <translation>%1：--at %2：运动在 %3 秒结束；未写入截图</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>%1: %2: cannot write the image</source>
         <translation>%1：%2：无法写入图像</translation>
     </message>
@@ -652,7 +662,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：已写入带规划的窗口：%2</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+39"/>
         <source>Open project</source>
         <translation>打开项目</translation>
     </message>
@@ -1646,7 +1656,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 s 按 %2 Hz 采样会超过 %3 个样本；请降低采样率</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+33"/>
         <source>the plan has %1 segments, the project %2</source>
         <translation>规划有 %1 个段，而项目有 %2 个段</translation>
     </message>
@@ -2221,7 +2231,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Project</name>
     <message>
-        <location filename="../model/src/project.cpp" line="+53"/>
+        <location filename="../model/src/project.cpp" line="+61"/>
         <source>unknown preset &quot;%1&quot;; known presets: %2</source>
         <translation>未知预设 &quot;%1&quot;；已知预设：%2</translation>
     </message>
@@ -3125,12 +3135,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/src/main_window.cpp" line="+113"/>
+        <location filename="../widgets/src/main_window.cpp" line="+126"/>
         <source>Planning…</source>
         <translation>正在规划…</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+53"/>
         <source>&amp;Open…</source>
         <translation>打开(&amp;O)…</translation>
     </message>
@@ -3165,7 +3175,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>导出运动(&amp;E)…</translation>
     </message>
     <message>
-        <location line="+1013"/>
+        <location line="+1140"/>
         <source>Nothing to export yet: plan the motion first (F5).</source>
         <translation>尚无可导出的内容：请先规划运动（F5）。</translation>
     </message>
@@ -3195,12 +3205,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>为平台控制器或 VR 场景写出规划好的运动</translation>
     </message>
     <message>
-        <location line="-1025"/>
+        <location line="-1152"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location line="-87"/>
+        <location line="-91"/>
         <source>Removed the scene cues of the deleted via points: %1</source>
         <translation>已删除被删途经点上的场景提示：%1</translation>
     </message>
@@ -3215,7 +3225,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>正在搜索最短可行时长…</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+70"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
@@ -3246,12 +3256,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+2"/>
-        <location line="+217"/>
+        <location line="+244"/>
         <source>&amp;Plan</source>
         <translation>规划(&amp;P)</translation>
     </message>
     <message>
-        <location line="-216"/>
+        <location line="-243"/>
         <source>Plan the motion (F5)</source>
         <translation>规划运动（F5）</translation>
     </message>
@@ -3321,7 +3331,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>时间策略</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+42"/>
+        <source>3D view</source>
+        <translation>三维视图</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;3D view</source>
+        <translation>三维视图(&amp;3)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Undo history</source>
         <translation>撤销历史</translation>
     </message>
@@ -3371,7 +3391,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
@@ -3381,7 +3401,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>关于 Qt(&amp;Q)</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+79"/>
         <location line="+28"/>
         <source>Balance Studio</source>
         <translation>Balance Studio</translation>
@@ -3407,7 +3427,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>新建项目</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+39"/>
         <location line="+6"/>
         <location line="+155"/>
         <source>Open project</source>
@@ -3544,12 +3564,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+63"/>
-        <location line="+238"/>
+        <location line="+325"/>
         <source>Out of date: the document as it is now cannot be planned (the message above says why).</source>
         <translation>已过期：当前文档无法规划（原因见上方消息）。</translation>
     </message>
     <message>
-        <location line="-235"/>
+        <location line="-322"/>
         <source>Not planned</source>
         <translation>未规划</translation>
     </message>
@@ -3559,27 +3579,32 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>最短可行时间只针对单个脚本搜索；会话的各片段由其自身参数定时。</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+93"/>
+        <source>No platform pose was found for the planned lengths at t = %1 s: the pose charts and the 3D view show none.</source>
+        <translation>在 t = %1 秒处找不到与规划长度对应的平台位姿：位姿图和三维视图不显示位姿。</translation>
+    </message>
+    <message>
+        <location line="+115"/>
         <source>An out-of-date plan was dropped.</source>
         <translation>已丢弃一个过时的规划。</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+24"/>
         <source>Planning cancelled.</source>
         <translation>已取消规划。</translation>
     </message>
     <message>
-        <location line="+197"/>
+        <location line="+198"/>
         <source>Export failed: %1</source>
         <translation>导出失败：%1</translation>
     </message>
     <message>
-        <location line="-199"/>
+        <location line="-200"/>
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-853"/>
+        <location line="-979"/>
         <source>&amp;VR scene…</source>
         <translation>VR 场景(&amp;V)…</translation>
     </message>
@@ -3589,7 +3614,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>编辑(&amp;I)…</translation>
     </message>
     <message>
-        <location line="+138"/>
+        <location line="+170"/>
         <source>Toolbar</source>
         <translation>工具栏</translation>
     </message>
@@ -3599,7 +3624,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>工具栏(&amp;T)</translation>
     </message>
     <message>
-        <location line="+377"/>
+        <location line="+385"/>
         <source>⚠ Via point %1 is out of reach (%2). Hover over its row for details.</source>
         <translation>⚠ 途经点 %1 无法到达（%2）。将鼠标悬停在该行上可查看详情。</translation>
     </message>
@@ -3621,17 +3646,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>途经点超出可达范围时，最短可行时长未知。</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>The plan on display is out of date.</source>
         <translation>显示的规划已过期。</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+94"/>
         <source>Out of date: the document changed after this plan was made. Plan again (F5) to update it.</source>
         <translation>已过期：生成此规划后文档已更改。请重新规划（F5）以更新。</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>%1: step %2</source>
         <translation>%1：第 %2 步</translation>
     </message>
@@ -3677,12 +3702,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>未搜索。</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>Out of date: planning was cancelled, and the document changed after this plan was made.</source>
         <translation>已过期：规划已取消，且生成此规划后文档已更改。</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+63"/>
         <source>Planned in %1 ms (%2).</source>
         <translation>规划完成，用时 %1 ms（%2）。</translation>
     </message>
@@ -3702,8 +3727,8 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>无法在限值内完成规划。</translation>
     </message>
     <message>
-        <location line="-226"/>
-        <location line="+232"/>
+        <location line="-313"/>
+        <location line="+319"/>
         <source>Not planned.</source>
         <translation>未规划。</translation>
     </message>
@@ -3726,7 +3751,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::PlanCharts</name>
     <message>
-        <location filename="../widgets/src/plan_charts.cpp" line="+174"/>
+        <location filename="../widgets/src/plan_charts.cpp" line="+180"/>
         <location line="+2"/>
         <source>Position</source>
         <translation>位置</translation>
@@ -3805,7 +3830,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location line="+201"/>
+        <location line="+206"/>
         <source>Planning: the curves appear with the solver&apos;s first step.</source>
         <translation>正在规划：求解器完成第一步后即显示曲线。</translation>
     </message>
@@ -3816,12 +3841,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 [%2]</translation>
     </message>
     <message>
-        <location line="-780"/>
+        <location line="-785"/>
         <source>L%1 equal</source>
         <translation>L%1 等间隔</translation>
     </message>
     <message>
-        <location line="-69"/>
+        <location line="-74"/>
         <source>Cylinders</source>
         <translation>电动缸</translation>
     </message>
@@ -3831,7 +3856,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>平台位姿</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+20"/>
         <source>No pose yet: the platform&apos;s pose follows the plan shortly.</source>
         <translation>尚无位姿：平台位姿将在规划后随即算出。</translation>
     </message>
@@ -3846,7 +3871,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>拖动可在时间轴上放大，滚轮缩放，Shift+拖动或按住中键平移，双击显示全部</translation>
     </message>
     <message>
-        <location line="+134"/>
+        <location line="+139"/>
         <source>No plan yet: press F5 to plan.</source>
         <translation>尚无规划：按 F5 开始规划。</translation>
     </message>
@@ -4074,7 +4099,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::PlatformView</name>
     <message>
-        <location filename="../widgets/src/platform_view.cpp" line="+107"/>
+        <location filename="../widgets/src/platform_view.cpp" line="+104"/>
         <source>Front</source>
         <translation>前视</translation>
     </message>
@@ -4139,7 +4164,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>场景 %1 已显示在平台上</translation>
     </message>
     <message>
-        <location line="+271"/>
+        <location line="+275"/>
         <source>t = %1 s  x %2 y %3 z %4 mm  roll %5 pitch %6 yaw %7 deg</source>
         <translation>t = %1 秒  x %2 y %3 z %4 毫米  横滚 %5 俯仰 %6 偏航 %7 度</translation>
     </message>
@@ -5459,7 +5484,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>任一电动缸的最大加速度占其上限的比例</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+89"/>
         <location line="+12"/>
         <source>Not planned</source>
         <translation>未规划</translation>
@@ -5527,12 +5552,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>✖ 超出限值</translation>
     </message>
     <message>
-        <location line="-170"/>
+        <location line="-176"/>
         <source>Jerk [mm²/s⁵]</source>
         <translation>加加速度 [mm²/s⁵]</translation>
     </message>
     <message>
-        <location line="+189"/>
+        <location line="+195"/>
         <source>⚠ Near the |v| limit (L%1)</source>
         <translation>⚠ 接近 |v| 限值（L%1）</translation>
     </message>

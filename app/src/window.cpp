@@ -36,8 +36,8 @@ void setNames()
 
 //! Runs the event loop until `ready` holds, a signal of `sender` re-checking it, or `timeoutMs`
 //! passed. Returns `ready()`.
-template <typename Signal>
-bool waitFor(const QObject *sender, Signal signal, const std::function<bool()> &ready,
+template <typename Sender, typename Signal>
+bool waitFor(const Sender *sender, Signal signal, const std::function<bool()> &ready,
              int timeoutMs)
 {
     if (ready())

@@ -35,7 +35,7 @@ target_include_directories(tst_cli_at PRIVATE ${PROJECT_SOURCE_DIR}/app/src)
 target_compile_definitions(tst_cli_at PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
 add_dependencies(tst_cli_at balance-studio)
 # --screenshot --at under a display (issue 11): the same time the same picture, another time
-# another; --at after the end writes nothing and exits 2.
+# another; --at after the end writes nothing and exits 1.
 bs_add_display_test(tst_screenshot_at SOURCES tst_screenshot_at.cpp app_run.h LIBS Qt6::Gui)
 target_compile_definitions(tst_screenshot_at PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
 add_dependencies(tst_screenshot_at balance-studio)

@@ -180,12 +180,13 @@ private slots:
         const QModelIndex cell = table->model()->index(1, 0);
         table->setCurrentIndex(cell);
         table->edit(cell);
-        auto *editor = qobject_cast<QLineEdit *>(QApplication::focusWidget());
+        auto *editor = table->viewport()->findChild<QLineEdit *>(QStringLiteral("cellEditor"));
         QVERIFY(editor);
         QVERIFY(clock->isPlaying());
         editor->selectAll();
         QTest::keyClicks(editor, QStringLiteral("12"));
         QTest::keyClick(editor, Qt::Key_Return);
+        QCoreApplication::processEvents(); // the delegate commits by a queued call
         QCOMPARE(m_window->document()->project().viaPoints[1][0], 12.0);
         QVERIFY(!clock->isPlaying());
         const double stoppedAt = clock->time();

@@ -64,6 +64,8 @@ constexpr int kMaxRecentFiles = 8;
 //! most samples (a longer motion is followed at a coarser step).
 constexpr double kPoseTrackStep = 0.01;
 constexpr double kMaxPoseTrackSamples = 200000;
+//! The narrowest screen [px] on which the 3D view's dock is open at first start.
+constexpr int kWideScreen = 1400;
 const QString kRecentKey = QStringLiteral("recentFiles");
 
 QString number(double v, int decimals)
@@ -337,9 +339,9 @@ void MainWindow::buildLayout()
     rightLayout->addWidget(m_issue);
     m_timeline = new SessionTimeline(m_document);
     rightLayout->addWidget(m_timeline);
-    m_transport = new TransportBar(m_clock);
-    rightLayout->addWidget(m_transport);
     m_charts = new PlanCharts;
+    m_transport = new TransportBar(m_clock);
+    m_charts->setCornerWidget(m_transport);
     rightLayout->addWidget(m_charts, 1);
 
     m_splitter->addWidget(left);
@@ -350,12 +352,12 @@ void MainWindow::buildLayout()
 
     // The platform in 3D at the clock's time, beside the charts; it can be closed, moved or
     // floated like any dock.
-    auto *viewDock = new QDockWidget(tr("3D view"), this);
-    viewDock->setObjectName(QStringLiteral("platformView"));
+    m_viewDock = new QDockWidget(tr("3D view"), this);
+    m_viewDock->setObjectName(QStringLiteral("platformView"));
     m_view3d = new PlatformView;
-    viewDock->setWidget(m_view3d);
-    addDockWidget(Qt::RightDockWidgetArea, viewDock);
-    m_view3dAction = viewDock->toggleViewAction();
+    m_viewDock->setWidget(m_view3d);
+    addDockWidget(Qt::RightDockWidgetArea, m_viewDock);
+    m_view3dAction = m_viewDock->toggleViewAction();
     m_view3dAction->setText(tr("&3D view"));
     m_view3dAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_3));
 
@@ -499,6 +501,12 @@ void MainWindow::buildMenus()
 void MainWindow::readSettings()
 {
     QSettings settings;
+    // First start on a small screen (a laptop's 1366 x 768, 1024 x 700): the 3D view's dock
+    // starts closed, so that the charts keep their room (and the window its size); View > 3D
+    // view (Ctrl+3) opens it, and the choice is kept.
+    const QByteArray state = settings.value(QStringLiteral("window/state")).toByteArray();
+    if (state.isEmpty() && screen()->availableGeometry().width() < kWideScreen)
+        m_viewDock->hide();
     const QByteArray geometry = settings.value(QStringLiteral("window/geometry")).toByteArray();
     if (geometry.isEmpty() || !restoreGeometry(geometry)) {
         // First start: 1600x1000 where it fits, else 90 % of the screen's free area, centred, so
@@ -508,7 +516,7 @@ void MainWindow::readSettings()
             QSize(1600, 1000).boundedTo(free.size() * 0.9).expandedTo(minimumSizeHint());
         setGeometry(QStyle::alignedRect(Qt::LeftToRight, Qt::AlignCenter, size, free));
     }
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    restoreState(state);
     // First start: the splitter is sized when the window is shown, at its final width.
     m_sizeSplitterOnShow =
         !m_splitter->restoreState(settings.value(QStringLiteral("window/splitter")).toByteArray());

@@ -10,6 +10,7 @@
 #include <QEvent>
 #include <QFontMetricsF>
 #include <QGraphicsLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLegend>
 #include <QLegendMarker>
@@ -147,7 +148,12 @@ void PlanCharts::buildCharts()
     m_tabs->setExpanding(false);
     m_tabs->addTab(tr("Cylinders"));
     m_tabs->addTab(tr("Platform pose"));
-    layout->addWidget(m_tabs);
+    // The page tabs share their row with the corner widget (the window's transport bar).
+    m_tabRow = new QHBoxLayout;
+    m_tabRow->setContentsMargins(0, 0, 0, 0);
+    m_tabRow->addWidget(m_tabs, 0, Qt::AlignBottom);
+    m_tabRow->addStretch(1);
+    layout->addLayout(m_tabRow);
     m_pages = new QStackedWidget(this);
     layout->addWidget(m_pages, 1);
     auto *cylinderPage = new QWidget(m_pages);
@@ -317,6 +323,11 @@ PlanChartView *PlanCharts::poseChartView(PoseKind kind) const
 QList<QLineSeries *> PlanCharts::poseSeries(PoseKind kind) const
 {
     return m_charts[kFirstPose + kind]->curves;
+}
+
+void PlanCharts::setCornerWidget(QWidget *widget)
+{
+    m_tabRow->addWidget(widget, 3);
 }
 
 void PlanCharts::setPage(Page page)

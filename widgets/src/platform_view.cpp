@@ -384,6 +384,10 @@ PlatformView::PlatformView(QWidget *parent)
     d->caption = new QLabel(this);
     d->caption->setTextInteractionFlags(Qt::TextSelectableByMouse);
     d->caption->setContentsMargins(4, 0, 4, 2);
+    // The caption wraps, and its length (which changes with the time) never widens the view or
+    // the window around it.
+    d->caption->setWordWrap(true);
+    d->caption->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     layout->addWidget(d->caption);
 
     d->retranslate();

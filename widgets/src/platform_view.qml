@@ -10,6 +10,7 @@ Item {
     readonly property QtObject scene: platformScene
 
     View3D {
+        id: view
         anchors.fill: parent
         camera: camera
         environment: SceneEnvironment {
@@ -42,6 +43,10 @@ Item {
                 position: root.scene.cameraPosition
                 rotation: root.scene.cameraRotation
                 fieldOfView: 35
+                // The angle spans the narrower side, so that the platform fits a tall dock as
+                // well as a wide one.
+                fieldOfViewOrientation: view.width < view.height ? PerspectiveCamera.Horizontal
+                                                                 : PerspectiveCamera.Vertical
                 clipNear: 10
                 clipFar: 200000
             }

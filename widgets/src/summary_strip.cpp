@@ -131,13 +131,19 @@ int SummaryStrip::rowsWidth(std::size_t perRow) const
 
 void SummaryStrip::arrange()
 {
-    // One row of fields where they fit, else two (at 1024 px, or with a long verdict), so that no
-    // value is ever cut off. The strip may be as narrow as the wider of the two rows.
-    const std::size_t n = m_fields.size(), half = (n + 1) / 2;
-    const int twoRows = rowsWidth(half);
-    if (minimumWidth() != twoRows)
-        setMinimumWidth(twoRows);
-    const std::size_t perRow = rowsWidth(n) <= width() ? n : half;
+    // One row of fields where they fit, else two or three (at 1024 px, with a long verdict, or
+    // beside the 3D view), so that no value is ever cut off. The strip may be as narrow as its
+    // three rows.
+    const std::size_t n = m_fields.size();
+    const int narrowest = rowsWidth((n + 2) / 3);
+    if (minimumWidth() != narrowest)
+        setMinimumWidth(narrowest);
+    std::size_t perRow = (n + 2) / 3;
+    for (std::size_t rows = 1; rows < 3; ++rows)
+        if (rowsWidth((n + rows - 1) / rows) <= width()) {
+            perRow = (n + rows - 1) / rows;
+            break;
+        }
     if (perRow == m_perRow)
         return;
     m_perRow = perRow;

@@ -15,6 +15,7 @@
 #include <optional>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -197,6 +198,7 @@ private:
     PlaybackClock *m_clock = nullptr;
     TransportBar *m_transport = nullptr;
     PlatformView *m_view3d = nullptr;
+    QDockWidget *m_viewDock = nullptr;
     QAction *m_view3dAction = nullptr;
     //! The pose track of the plan on display, the run computing it, and that run's cancel flag.
     std::shared_ptr<const planner::PoseTrack> m_track;

@@ -18,6 +18,7 @@ class QChart;
 class QLabel;
 class QLineSeries;
 class QStackedWidget;
+class QHBoxLayout;
 class QTabBar;
 class QTimer;
 
@@ -112,6 +113,9 @@ public:
     void setPoseTrack(std::shared_ptr<const planner::PoseTrack> track,
                       const planner::Geometry &geometry);
     void setPage(Page page);
+    //! A widget in the row of the page tabs, right of them (the window puts its transport bar
+    //! there, to spare the charts a row).
+    void setCornerWidget(QWidget *widget);
     Page page() const;
     //! The clock's cursor, drawn on every chart of both pages (none: nullopt).
     void setPlayhead(std::optional<double> seconds);
@@ -173,6 +177,7 @@ private:
     struct ChartParts;
     std::vector<std::unique_ptr<ChartParts>> m_charts;
     QTabBar *m_tabs = nullptr;
+    QHBoxLayout *m_tabRow = nullptr;
     QStackedWidget *m_pages = nullptr;
     QLabel *m_noPose = nullptr; //!< "No pose yet" on the pose page while a plan has no track
     QLabel *m_readout = nullptr;
