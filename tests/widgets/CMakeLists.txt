@@ -55,6 +55,12 @@ bs_add_test(tst_session_window SOURCES tst_session_window.cpp window_fixture.h L
 target_include_directories(tst_session_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
                                                       ${PROJECT_SOURCE_DIR}/widgets/src)
 target_compile_definitions(tst_session_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
+# One clock in the window (issue 11): playhead, pose read-out and 3D view follow it; playback at 1x
+# over a 60 s script ends on time and stops when the plan changes.
+bs_add_test(tst_playback_window SOURCES tst_playback_window.cpp window_fixture.h LIBS bs::widgets)
+target_include_directories(tst_playback_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner
+                                                       ${PROJECT_SOURCE_DIR}/widgets/src)
+target_compile_definitions(tst_playback_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
 # The one clock and the transport bar (issue 11): 60 s at 1x ends at 60 s +- a frame with the event
 # loop free, 0.25x and 2x, late frames, pause, steps, the scrubber, the read-out, keys, language.
 bs_add_test(tst_playback SOURCES tst_playback.cpp LIBS bs::widgets)
@@ -71,3 +77,8 @@ target_include_directories(tst_platform_view PRIVATE ${PROJECT_SOURCE_DIR}/tests
 bs_add_test(tst_platform_view_offscreen
   SOURCES tst_platform_view_offscreen.cpp platform_view_fixture.h LIBS bs::widgets)
 target_include_directories(tst_platform_view_offscreen PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
+# The 3D view in the window (issue 11), under Xvfb: the window's grab (what --screenshot writes)
+# shows it, another clock time another picture, the same time the same pixels.
+bs_add_display_test(tst_window_3d SOURCES tst_window_3d.cpp window_fixture.h LIBS bs::widgets)
+target_include_directories(tst_window_3d PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
+target_compile_definitions(tst_window_3d PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
