@@ -637,7 +637,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--format gltf：OUT 必须以 .glb（二进制 glTF）或 .gltf（文本 glTF）结尾，实际为 &quot;%1&quot;</translation>
     </message>
     <message>
-        <location filename="../app/src/window.cpp" line="+76"/>
+        <location filename="../app/src/window.cpp" line="+79"/>
         <source>%1: the plan did not finish within %2 s; no screenshot was written</source>
         <translation>%1：规划未在 %2 s 内完成；未写入截图</translation>
     </message>
@@ -3175,7 +3175,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>导出运动(&amp;E)…</translation>
     </message>
     <message>
-        <location line="+1140"/>
+        <location line="+1145"/>
         <source>Nothing to export yet: plan the motion first (F5).</source>
         <translation>尚无可导出的内容：请先规划运动（F5）。</translation>
     </message>
@@ -3205,7 +3205,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>为平台控制器或 VR 场景写出规划好的运动</translation>
     </message>
     <message>
-        <location line="-1152"/>
+        <location line="-1157"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
@@ -3564,12 +3564,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+63"/>
-        <location line="+325"/>
+        <location line="+330"/>
         <source>Out of date: the document as it is now cannot be planned (the message above says why).</source>
         <translation>已过期：当前文档无法规划（原因见上方消息）。</translation>
     </message>
     <message>
-        <location line="-322"/>
+        <location line="-327"/>
         <source>Not planned</source>
         <translation>未规划</translation>
     </message>
@@ -3579,7 +3579,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>最短可行时间只针对单个脚本搜索；会话的各片段由其自身参数定时。</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+98"/>
         <source>No platform pose was found for the planned lengths at t = %1 s: the pose charts and the 3D view show none.</source>
         <translation>在 t = %1 秒处找不到与规划长度对应的平台位姿：位姿图和三维视图不显示位姿。</translation>
     </message>
@@ -3604,7 +3604,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-979"/>
+        <location line="-984"/>
         <source>&amp;VR scene…</source>
         <translation>VR 场景(&amp;V)…</translation>
     </message>
@@ -3646,12 +3646,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>途经点超出可达范围时，最短可行时长未知。</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+37"/>
         <source>The plan on display is out of date.</source>
         <translation>显示的规划已过期。</translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+96"/>
         <source>Out of date: the document changed after this plan was made. Plan again (F5) to update it.</source>
         <translation>已过期：生成此规划后文档已更改。请重新规划（F5）以更新。</translation>
     </message>
@@ -3727,8 +3727,8 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>无法在限值内完成规划。</translation>
     </message>
     <message>
-        <location line="-313"/>
-        <location line="+319"/>
+        <location line="-318"/>
+        <location line="+324"/>
         <source>Not planned.</source>
         <translation>未规划。</translation>
     </message>
@@ -3751,7 +3751,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::PlanCharts</name>
     <message>
-        <location filename="../widgets/src/plan_charts.cpp" line="+180"/>
+        <location filename="../widgets/src/plan_charts.cpp" line="+179"/>
         <location line="+2"/>
         <source>Position</source>
         <translation>位置</translation>
@@ -3830,7 +3830,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location line="+206"/>
+        <location line="+209"/>
         <source>Planning: the curves appear with the solver&apos;s first step.</source>
         <translation>正在规划：求解器完成第一步后即显示曲线。</translation>
     </message>
@@ -3841,12 +3841,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 [%2]</translation>
     </message>
     <message>
-        <location line="-785"/>
+        <location line="-788"/>
         <source>L%1 equal</source>
         <translation>L%1 等间隔</translation>
     </message>
     <message>
-        <location line="-74"/>
+        <location line="-73"/>
         <source>Cylinders</source>
         <translation>电动缸</translation>
     </message>
@@ -3856,7 +3856,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>平台位姿</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
         <source>No pose yet: the platform&apos;s pose follows the plan shortly.</source>
         <translation>尚无位姿：平台位姿将在规划后随即算出。</translation>
     </message>
@@ -3871,7 +3871,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>拖动可在时间轴上放大，滚轮缩放，Shift+拖动或按住中键平移，双击显示全部</translation>
     </message>
     <message>
-        <location line="+139"/>
+        <location line="+142"/>
         <source>No plan yet: press F5 to plan.</source>
         <translation>尚无规划：按 F5 开始规划。</translation>
     </message>
@@ -4099,7 +4099,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::PlatformView</name>
     <message>
-        <location filename="../widgets/src/platform_view.cpp" line="+104"/>
+        <location filename="../widgets/src/platform_view.cpp" line="+112"/>
         <source>Front</source>
         <translation>前视</translation>
     </message>
@@ -4164,7 +4164,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>场景 %1 已显示在平台上</translation>
     </message>
     <message>
-        <location line="+275"/>
+        <location line="+284"/>
         <source>t = %1 s  x %2 y %3 z %4 mm  roll %5 pitch %6 yaw %7 deg</source>
         <translation>t = %1 秒  x %2 y %3 z %4 毫米  横滚 %5 俯仰 %6 偏航 %7 度</translation>
     </message>
@@ -5825,7 +5825,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>时间光标 / 运动时长</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+21"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>

@@ -37,8 +37,7 @@ void setNames()
 //! Runs the event loop until `ready` holds, a signal of `sender` re-checking it, or `timeoutMs`
 //! passed. Returns `ready()`.
 template <typename Sender, typename Signal>
-bool waitFor(const Sender *sender, Signal signal, const std::function<bool()> &ready,
-             int timeoutMs)
+bool waitFor(const Sender *sender, Signal signal, const std::function<bool()> &ready, int timeoutMs)
 {
     if (ready())
         return true;
@@ -61,6 +60,10 @@ int screenshot(widgets::MainWindow &window, const CommandLineRequest &request)
         return static_cast<int>(ExitCode::BadInput);
     };
     window.resize(1600, 1000);
+    // The 3D view is in every screenshot (its placeholder without OpenGL), whatever the size of
+    // the screen it is taken on.
+    if (!window.platformViewAction()->isChecked())
+        window.platformViewAction()->trigger();
     window.show();
     QEventLoop loop;
     bool shown = false;
@@ -100,7 +103,7 @@ int screenshot(widgets::MainWindow &window, const CommandLineRequest &request)
                             "CommandLine", "%1: --at %2: the motion ends at %3 s; no screenshot "
                                            "was written")
                             .arg(who, c.toString(*request.atSeconds, 'g', 6),
-                                 c.toString(clock->duration(), 'f', 3)));
+                                 c.toString(clock->duration(), 'g', 12)));
         clock->setTime(*request.atSeconds);
     }
     QCoreApplication::processEvents();

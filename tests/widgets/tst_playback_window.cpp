@@ -110,6 +110,13 @@ private slots:
         QTest::mouseClick(view->viewport(), Qt::LeftButton, {},
                           QPoint(view->viewportX(5.0), view->viewport()->height() / 2));
         QVERIFY(std::abs(m_window->clock()->time() - 5.0) < 0.05);
+        // The chart keeps the focus, so that Space plays from there (it used to go to the table,
+        // where keys edit cells).
+        QTRY_VERIFY(view->hasFocus());
+        QTest::keyClick(view, Qt::Key_Space);
+        QVERIFY(m_window->clock()->isPlaying());
+        QTest::keyClick(view, Qt::Key_Space);
+        QVERIFY(!m_window->clock()->isPlaying());
         QCOMPARE(*m_window->charts()->playhead(), m_window->clock()->time());
         QCOMPARE(m_window->platformView()->time(), m_window->clock()->time());
     }
@@ -189,12 +196,20 @@ private slots:
         QCoreApplication::processEvents(); // the delegate commits by a queued call
         QCOMPARE(m_window->document()->project().viaPoints[1][0], 12.0);
         QVERIFY(!clock->isPlaying());
+        // The old motion is not played as if it were current: Play is greyed, the 3D view says
+        // it is out of date (found in a newcomer's run).
+        QVERIFY(!m_window->transport()->playAction()->isEnabled());
+        QVERIFY(
+            m_window->platformView()->outOfDateReason().startsWith(QStringLiteral("Out of date")));
+        QVERIFY(m_window->transport()->stepForwardAction()->isEnabled());
         const double stoppedAt = clock->time();
         QVERIFY(stoppedAt > 0.0 && stoppedAt < 60.0);
         // A new plan: the clock keeps its place, paused, with the new duration.
         QVERIFY(planAndTrack(*m_window));
         QVERIFY(!clock->isPlaying());
         QCOMPARE(clock->time(), stoppedAt);
+        QVERIFY(m_window->transport()->playAction()->isEnabled());
+        QVERIFY(m_window->platformView()->outOfDateReason().isEmpty());
     }
 
     // Opening another project: no stale playhead or motion from the one before.

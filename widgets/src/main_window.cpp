@@ -140,10 +140,10 @@ MainWindow::MainWindow(QWidget *parent)
     // a chart selects the via point (or interval) under it and scrolls the table there.
     connect(m_editor, &ViaPointEditor::selectedRowsChanged, m_charts,
             &PlanCharts::setSelectedViaPoints);
-    connect(m_charts, &PlanCharts::viaPointsPicked, this, [this](int first, int last) {
-        m_editor->selectRows(first, last);
-        m_editor->view()->setFocus(Qt::MouseFocusReason);
-    });
+    // The chart keeps the focus (Space plays, Alt+arrows step, arrows pan); Tab goes on to the
+    // table, where the rows are selected.
+    connect(m_charts, &PlanCharts::viaPointsPicked, this,
+            [this](int first, int last) { m_editor->selectRows(first, last); });
     connect(m_document, &Document::sceneChanged, this, &MainWindow::updateChartCues);
     connect(m_timeline, &SessionTimeline::currentSegmentChanged, this,
             &MainWindow::onSegmentSelected);
@@ -987,8 +987,11 @@ QString MainWindow::statusText() const
 
 void MainWindow::markOutOfDate(const QString &reason)
 {
-    // Playback shows the plan on display; once it no longer matches the document it stops.
+    // Playback shows the plan on display; once it no longer matches the document it stops, and
+    // the 3D view says so as the charts do.
     m_clock->pause();
+    m_transport->setPlayable(false);
+    m_view3d->setOutOfDate(reason);
     m_charts->setOutOfDate(reason);
     m_summary->setOutOfDate(true);
     m_statusLabel->setText(tr("The plan on display is out of date."));
@@ -1007,6 +1010,8 @@ void MainWindow::showMotion()
             std::shared_ptr<const planner::JointSpline>(m_shown->result, &m_shown->result->spline);
     const planner::Geometry geometry = m_document->project().platform.geometry;
     m_clock->setDuration(spline ? spline->totalTime() : 0.0);
+    m_transport->setPlayable(true);
+    m_view3d->setOutOfDate({});
     m_charts->setPoseTrack(nullptr, geometry);
     m_charts->setPlayhead(spline ? std::optional<double>(m_clock->time()) : std::nullopt);
     m_view3d->setMotion(spline, nullptr);

@@ -152,7 +152,6 @@ void PlanCharts::buildCharts()
     m_tabRow = new QHBoxLayout;
     m_tabRow->setContentsMargins(0, 0, 0, 0);
     m_tabRow->addWidget(m_tabs, 0, Qt::AlignBottom);
-    m_tabRow->addStretch(1);
     layout->addLayout(m_tabRow);
     m_pages = new QStackedWidget(this);
     layout->addWidget(m_pages, 1);
@@ -286,6 +285,9 @@ void PlanCharts::buildCharts()
     m_readout->setTextFormat(Qt::RichText);
     m_readout->setContentsMargins(PlanChartView::kLeftMargin, 2, 4, 2);
     m_readout->setMinimumHeight(m_readout->fontMetrics().height() + 6);
+    // A long read-out (the pose page's) wraps; it never widens the charts or the window.
+    m_readout->setWordWrap(true);
+    m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     layout->addWidget(m_readout);
     clear();
 }
@@ -327,7 +329,7 @@ QList<QLineSeries *> PlanCharts::poseSeries(PoseKind kind) const
 
 void PlanCharts::setCornerWidget(QWidget *widget)
 {
-    m_tabRow->addWidget(widget, 3);
+    m_tabRow->addWidget(widget, 1); // all the room right of the tabs (the transport's slider)
 }
 
 void PlanCharts::setPage(Page page)

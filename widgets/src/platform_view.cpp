@@ -31,6 +31,13 @@ namespace bs::widgets {
 
 namespace {
 
+//! The caption as shown: its parts (time, position, orientation; two spaces apart in every
+//! language) on lines of their own, so that a pair never breaks and the layout never moves.
+QString captionLines(QString caption)
+{
+    return caption.replace(QStringLiteral("  "), QStringLiteral("\n"));
+}
+
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 //! Where the camera looks from: around the target (azimuth from +x towards +y, elevation above
@@ -77,6 +84,7 @@ struct PlatformView::Private
     QQuickWidget *quick = nullptr;
     QLabel *placeholder = nullptr;
     QLabel *caption = nullptr;
+    QLabel *outOfDate = nullptr; //!< the reason, while the motion shown is out of date
     QWidget *buttons = nullptr;
     QList<QAction *> viewActions;
 
@@ -244,7 +252,7 @@ void PlatformView::Private::updatePose()
     scene.legs = list;
     emit scene.changed();
     if (caption)
-        caption->setText(q->caption());
+        caption->setText(captionLines(q->caption()));
 }
 
 void PlatformView::Private::applyMesh(quint64 generation, const std::optional<SceneMesh> &mesh,
@@ -381,6 +389,15 @@ PlatformView::PlatformView(QWidget *parent)
     }
     d->buttons->setVisible(d->quick != nullptr);
     layout->insertWidget(0, d->buttons);
+    // Over the view while the plan it shows no longer matches the document.
+    d->outOfDate = new QLabel(this);
+    d->outOfDate->setObjectName(QStringLiteral("outOfDate"));
+    d->outOfDate->setWordWrap(true);
+    d->outOfDate->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    d->outOfDate->setStyleSheet(QStringLiteral("color: #a00000; font-weight: bold;"));
+    d->outOfDate->setContentsMargins(4, 2, 4, 2);
+    d->outOfDate->hide();
+    layout->insertWidget(1, d->outOfDate);
     d->caption = new QLabel(this);
     d->caption->setTextInteractionFlags(Qt::TextSelectableByMouse);
     d->caption->setContentsMargins(4, 0, 4, 2);
@@ -391,7 +408,7 @@ PlatformView::PlatformView(QWidget *parent)
     layout->addWidget(d->caption);
 
     d->retranslate();
-    d->caption->setText(caption());
+    d->caption->setText(captionLines(caption()));
 }
 
 PlatformView::~PlatformView()
@@ -540,6 +557,17 @@ QString PlatformView::caption() const
              deg(m_pose.pitch), deg(m_pose.yaw));
 }
 
+void PlatformView::setOutOfDate(const QString &reason)
+{
+    d->outOfDate->setText(reason);
+    d->outOfDate->setVisible(!reason.isEmpty());
+}
+
+QString PlatformView::outOfDateReason() const
+{
+    return d->outOfDate->text();
+}
+
 QImage PlatformView::grabView()
 {
     return d->quick ? d->quick->grabFramebuffer() : QImage();
@@ -549,7 +577,7 @@ void PlatformView::changeEvent(QEvent *event)
 {
     if (event->type() == QEvent::LanguageChange) {
         d->retranslate();
-        d->caption->setText(caption());
+        d->caption->setText(captionLines(caption()));
     }
     QWidget::changeEvent(event);
 }

@@ -189,12 +189,19 @@ void TransportBar::retranslate()
     sync();
 }
 
+void TransportBar::setPlayable(bool playable)
+{
+    m_playable = playable;
+    sync();
+}
+
 void TransportBar::sync()
 {
     m_syncing = true;
     const bool hasPlan = m_clock->duration() > 0.0;
-    for (QAction *action : {m_playAction, m_stepBackwardAction, m_stepForwardAction})
+    for (QAction *action : {m_stepBackwardAction, m_stepForwardAction})
         action->setEnabled(hasPlan);
+    m_playAction->setEnabled(hasPlan && (m_playable || m_clock->isPlaying()));
     m_rate->setEnabled(hasPlan);
     m_scrubber->setEnabled(hasPlan);
     m_time->setEnabled(hasPlan);

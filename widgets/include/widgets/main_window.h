@@ -73,6 +73,8 @@ public:
     TransportBar *transport() const { return m_transport; }
     //! The 3D view, in its dock (View > 3D view).
     PlatformView *platformView() const { return m_view3d; }
+    //! View > 3D view: shows and hides its dock.
+    QAction *platformViewAction() const { return m_view3dAction; }
     //! The platform pose along the plan on display, once computed off the GUI thread
     //! (poseTrackShown() follows every plan shown); null without one.
     std::shared_ptr<const planner::PoseTrack> poseTrack() const { return m_track; }

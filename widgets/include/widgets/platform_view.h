@@ -77,6 +77,11 @@ public:
     //! The line under the view: the time and the pose at the cursor.
     QString caption() const;
 
+    //! Marks the motion shown as no longer matching the document: `reason` in red over the view
+    //! (as over the charts); an empty reason shows it as current again.
+    void setOutOfDate(const QString &reason);
+    QString outOfDateReason() const;
+
     //! The frame as drawn now (a null image when not rendering).
     QImage grabView();
 

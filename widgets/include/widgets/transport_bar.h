@@ -26,6 +26,10 @@ public:
     QAction *playAction() const { return m_playAction; }
     QAction *stepForwardAction() const { return m_stepForwardAction; }
     QAction *stepBackwardAction() const { return m_stepBackwardAction; }
+    //! Whether Play may start (false while the plan on display is out of date: stepping and the
+    //! scrubber still look at it, but it does not play as if it were current).
+    void setPlayable(bool playable);
+
     //! The read-out, as shown ("12.34 s / 60.00 s").
     QString timeText() const;
 
@@ -48,6 +52,7 @@ private:
     QSlider *m_scrubber = nullptr;
     QLabel *m_time = nullptr;
     bool m_syncing = false;
+    bool m_playable = true;
 };
 
 } // namespace bs::widgets
