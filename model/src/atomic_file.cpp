@@ -7,6 +7,13 @@ namespace bs {
 
 bool writeFileAtomically(const QString &path, const QByteArray &data, QString *error)
 {
+    return writeFileAtomically(
+        path, [&data](QIODevice &file) { return file.write(data) == data.size(); }, error);
+}
+
+bool writeFileAtomically(const QString &path, const std::function<bool(QIODevice &file)> &write,
+                         QString *error)
+{
     QSaveFile file(path);
     auto failed = [&](const char *what) {
         if (error)
@@ -16,7 +23,7 @@ bool writeFileAtomically(const QString &path, const QByteArray &data, QString *e
     };
     if (!file.open(QIODevice::WriteOnly))
         return failed(QT_TRANSLATE_NOOP("bs::File", "%1: cannot write the file: %2"));
-    if (file.write(data) != data.size())
+    if (!write(file))
         return failed(QT_TRANSLATE_NOOP("bs::File", "%1: cannot write the file: %2"));
     if (!file.commit())
         return failed(QT_TRANSLATE_NOOP("bs::File", "%1: cannot save the file: %2"));

@@ -86,10 +86,12 @@ bool cancelled(const std::atomic<bool> *cancel)
 std::optional<std::vector<planner::Pose>> platformPoses(const Motion &motion, QString *error,
                                                         const std::atomic<bool> *cancel)
 {
+    const MotionSamples samples = motion.samples();
     std::vector<planner::Pose> poses;
-    poses.reserve(motion.samples.size());
+    poses.reserve(samples.size());
     planner::Pose previous = motion.startPose;
-    for (const MotionSample &s : motion.samples) {
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+        const MotionSample s = samples[k];
         if (cancelled(cancel)) {
             if (error)
                 *error = GltfText::tr("cancelled");
@@ -164,7 +166,8 @@ bool exportGltf(const Motion &motion, const QString &path, QString *error,
         const Eigen::Matrix3d c = platformToScene();
 
         constexpr double kTicksPerSecond = 1000.0; // key times in ms, as Assimp's glTF reader
-        const auto count = static_cast<unsigned int>(motion.samples.size());
+        const MotionSamples samples = motion.samples();
+        const auto count = static_cast<unsigned int>(samples.size());
         auto channel = std::make_unique<aiNodeAnim>();
         channel->mNodeName = aiString(nodeName.constData());
         const aiString channelNodeName = channel->mNodeName;
@@ -174,7 +177,7 @@ bool exportGltf(const Motion &motion, const QString &path, QString *error,
         channel->mScalingKeys = new aiVectorKey[count];
         for (unsigned int k = 0; k < count; ++k) {
             const planner::Pose &p = (*poses)[k];
-            const double time = motion.samples[k].time * kTicksPerSecond;
+            const double time = samples.time(k) * kTicksPerSecond;
             const Eigen::Vector3d offset = c * Eigen::Vector3d(p.x, p.y, p.z) / 1000.0; // mm -> m
             const Eigen::Quaterniond q(Eigen::Matrix3d(c * planner::rotation(p) * c.transpose()));
             const Eigen::Quaterniond r = (q * rest).normalized();

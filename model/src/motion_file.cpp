@@ -11,6 +11,7 @@
 #include "model/scene_link.h"
 #include "planner/verify.h"
 
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QDir>
@@ -18,8 +19,12 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
+#include <charconv>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <string>
+#include <string_view>
 #include <utility>
 
 namespace bs {
@@ -36,23 +41,139 @@ using detail::objectText;
 using detail::pad;
 using detail::string;
 
-std::vector<double> sampleValues(const MotionSample &s)
+//! Room for one sample value as samples write it: fixed with 6 decimals, any double.
+constexpr std::size_t kMaxSampleNumberChars = 320;
+constexpr int kSampleValues = 1 + 3 * planner::kCylinders;
+//! The values of a CSV line: time and the six lengths, the first values of a sample's line.
+constexpr int kCsvValues = 1 + planner::kCylinders;
+
+//! Writes `value` as samples have it at `out` (kMaxSampleNumberChars of room); returns the end.
+//! std::to_chars rounds as printf's "%.6f" does (to nearest, ties to even) and is exact.
+char *appendSampleNumber(char *out, double value)
 {
-    std::vector<double> values;
-    values.reserve(1 + 3 * planner::kCylinders);
-    values.push_back(s.time);
-    values.insert(values.end(), s.position.begin(), s.position.end());
-    values.insert(values.end(), s.velocity.begin(), s.velocity.end());
-    values.insert(values.end(), s.acceleration.begin(), s.acceleration.end());
-    return values;
+    char *end = std::to_chars(out, out + kMaxSampleNumberChars, value, std::chars_format::fixed,
+                              kSampleDecimals)
+                    .ptr;
+    constexpr std::string_view kNegativeZero = "-0.000000";
+    if (std::string_view(out, std::size_t(end - out)) == kNegativeZero) {
+        std::memmove(out, out + 1, kNegativeZero.size() - 1);
+        --end;
+    }
+    return end;
 }
 
-std::vector<double> csvValues(const MotionSample &s)
+//! One sample's canonical text (docs/motion-format.md, "Checksum"), kept in a fixed buffer: the
+//! 19 values joined by ',', and where the first 7 (a CSV line's) end.
+struct SampleLine
 {
-    std::vector<double> values;
-    values.push_back(s.time);
-    values.insert(values.end(), s.position.begin(), s.position.end());
-    return values;
+    std::array<char, kSampleValues *(kMaxSampleNumberChars + 1) + 1> text;
+    std::size_t size = 0;
+    std::size_t csvSize = 0; //!< the length of time and the six lengths
+
+    void set(const MotionSample &s)
+    {
+        char *p = text.data();
+        auto put = [&p](double value) {
+            p = appendSampleNumber(p, value);
+            *p++ = ',';
+        };
+        put(s.time);
+        for (double x : s.position)
+            put(x);
+        csvSize = std::size_t(p - text.data()) - 1;
+        for (double x : s.velocity)
+            put(x);
+        for (double x : s.acceleration)
+            put(x);
+        size = std::size_t(p - text.data()) - 1;
+    }
+    std::string_view values() const { return {text.data(), size}; }
+    std::string_view csvValues() const { return {text.data(), csvSize}; }
+};
+
+//! Text to a device in large pieces, counting where it is (for the checksum filled in later).
+class ChunkedWriter
+{
+public:
+    explicit ChunkedWriter(QIODevice &out)
+        : m_out(out)
+    {
+        m_buffer.reserve(kChunk + 4096);
+    }
+
+    void append(std::string_view text)
+    {
+        m_buffer.append(text);
+        if (m_buffer.size() >= kChunk)
+            flush();
+    }
+    void append(const QByteArray &text) { append(std::string_view(text.data(), text.size())); }
+    void append(char c)
+    {
+        m_buffer.push_back(c);
+        if (m_buffer.size() >= kChunk)
+            flush();
+    }
+    bool ok() const { return m_ok; }
+    //! Where the next byte goes, from the start of the device.
+    qint64 position() const { return m_start + m_flushed + qint64(m_buffer.size()); }
+
+    bool flush()
+    {
+        if (m_ok && !m_buffer.empty())
+            m_ok = m_out.write(m_buffer.data(), qint64(m_buffer.size())) == qint64(m_buffer.size());
+        m_flushed += qint64(m_buffer.size());
+        m_buffer.clear();
+        return m_ok;
+    }
+    //! Writes `text` at `offset` (already written), then goes back to the end.
+    bool patch(qint64 offset, const QByteArray &text)
+    {
+        if (!flush())
+            return false;
+        const qint64 end = m_out.pos();
+        m_ok = m_out.seek(offset) && m_out.write(text) == text.size() && m_out.seek(end);
+        return m_ok;
+    }
+
+private:
+    static constexpr std::size_t kChunk = std::size_t(1) << 20;
+    QIODevice &m_out;
+    std::string m_buffer;
+    qint64 m_start = m_out.pos();
+    qint64 m_flushed = 0;
+    bool m_ok = true;
+};
+
+//! The placeholder of a checksum until the samples are written: as long as the real one.
+const QByteArray kShaPlaceholder(64, '0');
+
+bool cancelled(const std::atomic<bool> *cancel)
+{
+    return cancel && cancel->load(std::memory_order_relaxed);
+}
+
+//! Hands the canonical line of every sample of `motion` to `row(line, last)` in order, one at a
+//! time; stops, false, when `row` returns false or `cancel` becomes true.
+template <typename Row>
+bool forEachSampleLine(const Motion &motion, const std::atomic<bool> *cancel, Row row)
+{
+    const MotionSamples samples = motion.samples();
+    SampleLine line;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+        if (k % 4096 == 0 && cancelled(cancel))
+            return false;
+        line.set(samples[k]);
+        if (!row(line, k + 1 == samples.size()))
+            return false;
+    }
+    return true;
+}
+
+void addLine(QCryptographicHash &hash, std::string_view values)
+{
+    hash.addData(QByteArrayView(values.data(), qsizetype(values.size())));
+    hash.addData(QByteArrayView("\n", 1));
 }
 
 //! The scene file as the motion file records it: relative to the motion file's folder.
@@ -85,18 +206,38 @@ template <typename Container> QByteArray csvList(const Container &values)
 
 } // namespace
 
+std::size_t sampleCount(double totalTime, double rateHz)
+{
+    if (!(totalTime > 0.0) || !(rateHz > 0.0))
+        return 0;
+    return static_cast<std::size_t>(std::max(1.0, std::ceil(totalTime * rateHz - 0.5))) + 1;
+}
+
+double sampleTime(std::size_t k, double totalTime, double rateHz)
+{
+    return k + 1 >= sampleCount(totalTime, rateHz) ? totalTime : static_cast<double>(k) / rateHz;
+}
+
 std::vector<double> sampleTimes(double totalTime, double rateHz)
 {
-    std::vector<double> times;
-    if (!(totalTime > 0.0) || !(rateHz > 0.0))
-        return times;
-    const double grid = std::max(1.0, std::ceil(totalTime * rateHz - 0.5));
-    const auto count = static_cast<std::size_t>(grid);
-    times.reserve(count + 1);
-    for (std::size_t k = 0; k < count; ++k)
-        times.push_back(static_cast<double>(k) / rateHz);
-    times.push_back(totalTime);
+    std::vector<double> times(sampleCount(totalTime, rateHz));
+    for (std::size_t k = 0; k < times.size(); ++k)
+        times[k] = sampleTime(k, totalTime, rateHz);
     return times;
+}
+
+MotionSamples::MotionSamples(const Motion &motion)
+    : m_spline(&motion.spline)
+    , m_total(motion.totalTime)
+    , m_rate(motion.rateHz)
+    , m_count(sampleCount(motion.totalTime, motion.rateHz))
+{}
+
+MotionSample MotionSamples::operator[](std::size_t k) const
+{
+    const double t = time(k);
+    const planner::JointSpline::Sample s = m_spline->evaluate(t);
+    return {t, s.position, s.velocity, s.acceleration};
 }
 
 bool resolveMotionScene(const Project &project, const QString &projectPath,
@@ -144,10 +285,8 @@ bool resolveMotionScene(const Project &project, const QString &projectPath,
 
 QByteArray sampleNumber(double value)
 {
-    QByteArray text = QByteArray::number(value, 'f', kSampleDecimals);
-    if (text.startsWith('-') && text.count('0') == text.size() - 2) // "-0.000000"
-        text.remove(0, 1);
-    return text;
+    char text[kMaxSampleNumberChars];
+    return QByteArray(text, appendSampleNumber(text, value) - text);
 }
 
 QByteArray canonicalSampleLine(const std::vector<double> &values)
@@ -225,10 +364,6 @@ std::optional<Motion> buildMotion(const Project &project, const planner::PlanInp
                             first[3] * rad, first[4] * rad, first[5] * rad};
     }
     motion.rateHz = rateHz;
-    for (double t : sampleTimes(total, rateHz)) {
-        const planner::JointSpline::Sample s = result.spline.evaluate(t);
-        motion.samples.push_back({t, s.position, s.velocity, s.acceleration});
-    }
     const bool session = !project.segments.empty();
     if (session) {
         if (segments.size() != project.segments.size())
@@ -280,12 +415,15 @@ std::optional<Motion> buildMotion(const Project &project, const planner::PlanInp
 QString samplesSha256(const Motion &motion)
 {
     QCryptographicHash hash(QCryptographicHash::Sha256);
-    for (const MotionSample &sample : motion.samples)
-        hash.addData(canonicalSampleLine(sampleValues(sample)));
+    forEachSampleLine(motion, nullptr, [&hash](const SampleLine &line, bool) {
+        addLine(hash, line.values());
+        return true;
+    });
     return QString::fromLatin1(hash.result().toHex());
 }
 
-QByteArray serializeMotion(const Motion &motion, const QString &motionPath)
+bool writeMotion(QIODevice &out, const Motion &motion, const QString &motionPath, QString *sha256,
+                 const std::atomic<bool> *cancel)
 {
     using planner::kCylinders;
     const planner::Limits &limits = motion.platform.limits;
@@ -377,27 +515,21 @@ QByteArray serializeMotion(const Motion &motion, const QString &motionPath)
         {"cylinders", lines(cylinders, 2)},
     };
 
-    QCryptographicHash hash(QCryptographicHash::Sha256);
-    QByteArray data = "[\n";
-    for (std::size_t k = 0; k < motion.samples.size(); ++k) {
-        const QByteArray line = canonicalSampleLine(sampleValues(motion.samples[k]));
-        hash.addData(line);
-        data += pad(3) + '[' + line.chopped(1) + ']';
-        data += k + 1 < motion.samples.size() ? ",\n" : "\n";
-    }
-    data += pad(2) + "]";
     QByteArray columns = "[\"t_s\"";
     for (const char *prefix : {"L%1_mm", "v%1_mm_s", "a%1_mm_s2"})
         for (int j = 1; j <= kCylinders; ++j)
             columns += ", \"" + QString::fromLatin1(prefix).arg(j).toLatin1() + '"';
     columns += ']';
+    // The samples are written after the rest, line by line; their checksum, which comes before
+    // them, is filled in at the end (a placeholder of its length until then).
+    const QByteArray dataMarker = "@samples.data@";
     Members samples{
         {"rate_hz", number(motion.rateHz)},
-        {"count", number(double(motion.samples.size()))},
+        {"count", number(double(sampleCount(motion.totalTime, motion.rateHz)))},
         {"decimals", number(kSampleDecimals)},
         {"columns", columns},
-        {"sha256", string(QString::fromLatin1(hash.result().toHex()))},
-        {"data", data},
+        {"sha256", string(QString::fromLatin1(kShaPlaceholder))},
+        {"data", dataMarker},
     };
 
     Members root{
@@ -421,19 +553,47 @@ QByteArray serializeMotion(const Motion &motion, const QString &motionPath)
     // A session lists its segments after the holds (a single script's file is unchanged).
     if (!segmentLines.empty())
         root.insert(root.begin() + 13, {"segments", lines(segmentLines, 1)});
-    return objectText(root, 0) + "\n";
+    // samples.data is the last value of the file, samples.sha256 the last checksum before it.
+    const QByteArray text = objectText(root, 0) + "\n";
+    const qsizetype data = text.lastIndexOf(dataMarker);
+    const qsizetype sha = text.lastIndexOf(kShaPlaceholder, data);
+
+    ChunkedWriter writer(out);
+    writer.append(text.left(data));
+    const qint64 shaOffset = writer.position() - (data - sha);
+    writer.append(std::string_view("[\n"));
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    const QByteArray rowPad = pad(3);
+    const bool written = forEachSampleLine(motion, cancel, [&](const SampleLine &line, bool last) {
+        addLine(hash, line.values());
+        writer.append(rowPad);
+        writer.append('[');
+        writer.append(line.values());
+        writer.append(last ? std::string_view("]\n") : std::string_view("],\n"));
+        return writer.ok();
+    });
+    writer.append(pad(2) + "]");
+    writer.append(text.mid(data + dataMarker.size()));
+    const QByteArray hex = hash.result().toHex();
+    if (!written || !writer.patch(shaOffset, hex))
+        return false;
+    if (sha256)
+        *sha256 = QString::fromLatin1(hex);
+    return true;
 }
 
-QByteArray serializeMotionCsv(const Motion &motion, const QString &csvPath)
+QByteArray serializeMotion(const Motion &motion, const QString &motionPath)
+{
+    QBuffer buffer;
+    buffer.open(QIODevice::WriteOnly);
+    writeMotion(buffer, motion, motionPath);
+    return buffer.data();
+}
+
+bool writeMotionCsv(QIODevice &out, const Motion &motion, const QString &csvPath, QString *sha256,
+                    const std::atomic<bool> *cancel)
 {
     const planner::Limits &limits = motion.platform.limits;
-    QByteArray data;
-    QCryptographicHash hash(QCryptographicHash::Sha256);
-    for (const MotionSample &s : motion.samples) {
-        const QByteArray line = canonicalSampleLine(csvValues(s));
-        hash.addData(line);
-        data += line;
-    }
     QByteArray h;
     auto header = [&h](const char *key, const QByteArray &value) {
         h += QByteArray("# ") + key + ": " + value + '\n';
@@ -446,7 +606,7 @@ QByteArray serializeMotionCsv(const Motion &motion, const QString &csvPath)
     header("columns", "t_s,L1_mm,L2_mm,L3_mm,L4_mm,L5_mm,L6_mm");
     header("units", "time in s, cylinder lengths in mm, 6 decimals");
     header("rate_hz", number(motion.rateHz));
-    header("samples", QByteArray::number(qint64(motion.samples.size())));
+    header("samples", QByteArray::number(qint64(sampleCount(motion.totalTime, motion.rateHz))));
     header("total_time_s", number(motion.totalTime));
     header("stroke_mm", csvList(std::array<double, 2>{limits.strokeMin, limits.strokeMax}));
     header("velocity_limit_mm_s", csvList(limits.velocity));
@@ -468,8 +628,33 @@ QByteArray serializeMotionCsv(const Motion &motion, const QString &csvPath)
     } else {
         header("scene", "none");
     }
-    header("sha256", hash.result().toHex());
-    return h + data;
+    // The checksum of the data lines, filled in when they are written.
+    header("sha256", kShaPlaceholder);
+
+    ChunkedWriter writer(out);
+    writer.append(h);
+    const qint64 shaOffset = writer.position() - kShaPlaceholder.size() - 1;
+    QCryptographicHash csvHash(QCryptographicHash::Sha256), hash(QCryptographicHash::Sha256);
+    const bool written = forEachSampleLine(motion, cancel, [&](const SampleLine &line, bool) {
+        addLine(hash, line.values());
+        addLine(csvHash, line.csvValues());
+        writer.append(line.csvValues());
+        writer.append('\n');
+        return writer.ok();
+    });
+    if (!written || !writer.patch(shaOffset, csvHash.result().toHex()))
+        return false;
+    if (sha256)
+        *sha256 = QString::fromLatin1(hash.result().toHex());
+    return true;
+}
+
+QByteArray serializeMotionCsv(const Motion &motion, const QString &csvPath)
+{
+    QBuffer buffer;
+    buffer.open(QIODevice::WriteOnly);
+    writeMotionCsv(buffer, motion, csvPath);
+    return buffer.data();
 }
 
 } // namespace bs

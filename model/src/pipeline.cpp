@@ -94,15 +94,28 @@ ExportResult exportUnchecked(const ExportRequest &request)
         return exportCancelled();
     const QString &path = target.outputPath;
     bool written = false;
+    // The motion file and the CSV are written as their samples are formatted, the checksum of
+    // the samples computed on the way.
+    QString sha256;
     if (request.writer)
         written = request.writer(*motion, &error);
     else
         switch (target.format) {
         case ExportFormat::Motion:
-            written = writeFileAtomically(path, serializeMotion(*motion, path), &error);
+            written = writeFileAtomically(
+                path,
+                [&](QIODevice &file) {
+                    return writeMotion(file, *motion, path, &sha256, request.cancel);
+                },
+                &error);
             break;
         case ExportFormat::Csv:
-            written = writeFileAtomically(path, serializeMotionCsv(*motion, path), &error);
+            written = writeFileAtomically(
+                path,
+                [&](QIODevice &file) {
+                    return writeMotionCsv(file, *motion, path, &sha256, request.cancel);
+                },
+                &error);
             break;
         case ExportFormat::Gltf:
             written = exportGltf(*motion, path, &error, request.cancel);
@@ -114,10 +127,10 @@ ExportResult exportUnchecked(const ExportRequest &request)
         return exportFailed(error);
     ExportResult result;
     result.ok = true;
-    result.samples = static_cast<qint64>(motion->samples.size());
+    result.samples = static_cast<qint64>(motion->samples().size());
     result.rateHz = motion->rateHz;
     result.totalTime = motion->totalTime;
-    result.samplesSha256 = samplesSha256(*motion);
+    result.samplesSha256 = sha256.isEmpty() ? samplesSha256(*motion) : sha256;
     result.scene = motion->scene;
     return result;
 }

@@ -110,7 +110,7 @@ void TestGltf::extensionChoosesTheFormat()
     const MotionCheck check = verifyMotionFile(path);
     QVERIFY2(check.ok, qPrintable(check.message));
     QCOMPARE(check.kind, u"gltf"_s);
-    QCOMPARE(check.samples, qint64(e.motion->samples.size()));
+    QCOMPARE(check.samples, qint64(e.motion->samples().size()));
     QVERIFY(std::abs(check.totalTime - e.result.totalTime) < 1e-5);
     QVERIFY(std::abs(check.rateHz - 100.0) < 1e-3);
 }
@@ -189,7 +189,7 @@ void TestGltf::exportedFileAsScene()
                           u"balance-studio-motion on surfboard"_s}));
     const MotionCheck check = verifyMotionFile(dir.filePath(second));
     QVERIFY2(check.ok, qPrintable(check.message));
-    QCOMPARE(check.samples, qint64(e.motion->samples.size()));
+    QCOMPARE(check.samples, qint64(e.motion->samples().size()));
 }
 
 void TestGltf::sceneAnimationOnThePlatformNodeIsRefused()

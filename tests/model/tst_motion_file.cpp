@@ -137,7 +137,7 @@ void TestMotionFile::exportThenVerify()
     const MotionCheck check = verifyMotionFile(path);
     QVERIFY2(check.ok, qPrintable(check.message));
     QCOMPARE(check.kind, format == QLatin1String("motion") ? QStringLiteral("motion") : format);
-    QCOMPARE(check.samples, qint64(e.motion->samples.size()));
+    QCOMPARE(check.samples, qint64(e.motion->samples().size()));
     QVERIFY(std::abs(check.totalTime - e.result.totalTime) < 1e-5);
     QVERIFY(std::abs(check.rateHz - 100.0) < 1e-3);
     if (format != QLatin1String("gltf")) {
@@ -432,7 +432,7 @@ void TestMotionFile::gltfReimports()
     QCOMPARE(animation->mNumChannels, 1u);
     const aiNodeAnim *channel = animation->mChannels[0];
     QCOMPARE(QString::fromUtf8(channel->mNodeName.C_Str()), QStringLiteral("surfboard"));
-    const unsigned count = unsigned(e.motion->samples.size());
+    const unsigned count = unsigned(e.motion->samples().size());
     QCOMPARE(channel->mNumPositionKeys, count);
     QCOMPARE(channel->mNumRotationKeys, count);
     const double ticks = animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 1.0;
@@ -448,15 +448,15 @@ void TestMotionFile::gltfReimports()
     QVERIFY2(poses, qPrintable(error));
     const double cueTime = e.motion->scene->cues[0].time; // "wave rises", via point 2
     std::size_t k = 0;
-    while (k + 1 < e.motion->samples.size() && e.motion->samples[k + 1].time <= cueTime)
+    while (k + 1 < e.motion->samples().size() && e.motion->samples().time(k + 1) <= cueTime)
         ++k;
     const planner::Pose &p = (*poses)[k];
     const auto lengths = planner::legLengths(e.motion->platform.geometry, p);
     for (int j = 0; j < planner::kCylinders; ++j)
-        QVERIFY(std::abs(lengths[j] - e.motion->samples[k].position[j]) < 1e-8);
+        QVERIFY(std::abs(lengths[j] - e.motion->samples()[k].position[j]) < 1e-8);
     const double rest = channel->mPositionKeys[0].mValue.y;
     QVERIFY(std::abs(rest - 0.45) < 1e-6);
-    const double dt = cueTime - e.motion->samples[k].time;
+    const double dt = cueTime - e.motion->samples().time(k);
     QVERIFY2(std::abs(channel->mPositionKeys[k].mValue.y - rest - p.z / 1000.0) < 1e-6,
              "translation key");
     QVERIFY(dt < 0.01);

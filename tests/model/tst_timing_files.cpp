@@ -142,11 +142,6 @@ Motion heldMotion(double hold, double rate = kDefaultSampleRateHz)
     const std::vector<int> viaOfKnot{0, -1, 1, -1, 2, 2, -1, 3, 4, -1, 5};
     motion.spline = planner::JointSpline(knots, q, m, viaOfKnot);
     motion.totalTime = motion.spline.totalTime();
-    motion.samples.clear();
-    for (double t : sampleTimes(motion.totalTime, rate)) {
-        const planner::JointSpline::Sample s = motion.spline.evaluate(t);
-        motion.samples.push_back({t, s.position, s.velocity, s.acceleration});
-    }
     // The project's cues fire on the new arrivals (after the hold, they are later).
     if (motion.scene)
         for (MotionCue &cue : motion.scene->cues)
@@ -643,7 +638,9 @@ void TestTimingFiles::holdsAreWrittenAsConstantPieces()
         QCOMPARE(piece[3].toDouble(), motion.viaPoints[2][j]);
     }
     // The samples over the hold are still, and the file verifies.
-    for (const MotionSample &s : motion.samples) {
+    const MotionSamples samples = motion.samples();
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+        const MotionSample s = samples[k];
         if (s.time < start || s.time > end)
             continue;
         for (int j = 0; j < planner::kCylinders; ++j) {
@@ -739,7 +736,7 @@ void TestTimingFiles::csvAndGltfKeepWorkingWithHolds()
     writeAll(csv, serializeMotionCsv(motion, csv));
     const MotionCheck csvCheck = verifyMotionFile(csv);
     QVERIFY2(csvCheck.ok, qPrintable(csvCheck.message));
-    QCOMPARE(csvCheck.samples, qint64(motion.samples.size()));
+    QCOMPARE(csvCheck.samples, qint64(motion.samples().size()));
 
     // The glTF needs a scene: the surf scene, as the surf example links it.
     Project surf = *loadProject(example(QStringLiteral("surf-waves.json")), nullptr);
@@ -754,7 +751,7 @@ void TestTimingFiles::csvAndGltfKeepWorkingWithHolds()
     QVERIFY2(exportGltf(motion, glb, &error), qPrintable(error));
     const MotionCheck gltfCheck = verifyMotionFile(glb);
     QVERIFY2(gltfCheck.ok, qPrintable(gltfCheck.message));
-    QCOMPARE(gltfCheck.samples, qint64(motion.samples.size()));
+    QCOMPARE(gltfCheck.samples, qint64(motion.samples().size()));
 }
 
 void TestTimingFiles::marginIsVerified()
@@ -887,8 +884,10 @@ void TestTimingFiles::plannedHoldsAndPinsExport()
         verifyText(dir, QStringLiteral("m.json"),
                    serializeMotion(*motion, dir.filePath(QStringLiteral("m.json"))));
     QVERIFY2(check.ok, qPrintable(check.message));
-    for (const MotionSample &s : motion->samples)
+    const MotionSamples samples = motion->samples();
+    for (std::size_t k = 0; k < samples.size(); ++k)
         for (int j = 0; j < planner::kCylinders; ++j) {
+            const MotionSample s = samples[k];
             QVERIFY(std::abs(s.velocity[j]) <= 0.9 * project.platform.limits.velocity[j] + 1e-6);
             QVERIFY(std::abs(s.acceleration[j]) <=
                     0.9 * project.platform.limits.acceleration[j] + 1e-6);

@@ -2,12 +2,21 @@
 #pragma once
 
 #include <QByteArray>
+#include <QIODevice>
 #include <QString>
+
+#include <functional>
 
 namespace bs {
 
 //! Writes `data` to `path` atomically (QSaveFile): on failure nothing is left behind and `error`
 //! says why ("<path>: cannot write the file: <reason>").
 bool writeFileAtomically(const QString &path, const QByteArray &data, QString *error);
+
+//! Writes `path` atomically by `write`, which writes the contents to the (seekable) file as it
+//! makes them, so that a large file is never held in memory; when `write` returns false or the
+//! file cannot be written, nothing is left behind and `error` says why, as above.
+bool writeFileAtomically(const QString &path, const std::function<bool(QIODevice &file)> &write,
+                         QString *error);
 
 } // namespace bs

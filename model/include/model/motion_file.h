@@ -8,8 +8,10 @@
 #include "planner/session.h"
 
 #include <QDateTime>
+#include <QIODevice>
 #include <QString>
 
+#include <atomic>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -70,7 +72,10 @@ struct MotionSample
     planner::CylinderValues acceleration{}; //!< [mm/s^2]
 };
 
-//! Everything a motion file holds, in memory (numbers unrounded).
+class MotionSamples;
+
+//! Everything a motion file holds, in memory (numbers unrounded). The samples are not held: they
+//! are the spline evaluated at the sample times, computed when written (samples()).
 struct Motion
 {
     QString writerProgram; //!< "balance-studio"
@@ -91,14 +96,43 @@ struct Motion
     //! Where forward kinematics starts (the first via point of a workspace project, else home).
     planner::Pose startPose;
     double rateHz = kDefaultSampleRateHz;
-    std::vector<MotionSample> samples;
     std::optional<MotionScene> scene;
     std::vector<MotionSegment> segments; //!< a session's segments; empty for a single script
+
+    //! The samples at `rateHz` over `totalTime` of `spline` (valid while the motion is).
+    MotionSamples samples() const;
 };
 
-//! The sample times of a motion of `totalTime` seconds at `rateHz` (docs/motion-format.md):
-//! k / rate for k = 0 .. K-1 with K = max(1, ceil(T rate - 1/2)), then T itself.
+//! How many samples a motion of `totalTime` seconds has at `rateHz` (docs/motion-format.md):
+//! K + 1 with K = max(1, ceil(T rate - 1/2)); 0 when either is not positive.
+std::size_t sampleCount(double totalTime, double rateHz);
+//! The time of sample k of those: k / rate for k = 0 .. K-1, then T itself.
+double sampleTime(std::size_t k, double totalTime, double rateHz);
+//! All sample times of a motion of `totalTime` seconds at `rateHz`, by sampleTime().
 std::vector<double> sampleTimes(double totalTime, double rateHz);
+
+//! The samples of a motion, computed one at a time from its spline (the pieces evaluated at the
+//! sample times), so that writing a motion of any length holds none of them.
+class MotionSamples
+{
+public:
+    explicit MotionSamples(const Motion &motion);
+
+    std::size_t size() const { return m_count; }
+    double time(std::size_t k) const { return sampleTime(k, m_total, m_rate); }
+    MotionSample operator[](std::size_t k) const;
+
+private:
+    const planner::JointSpline *m_spline;
+    double m_total;
+    double m_rate;
+    std::size_t m_count;
+};
+
+inline MotionSamples Motion::samples() const
+{
+    return MotionSamples(*this);
+}
 
 //! Builds the motion of a plan (for a session: of its joined plan, with the `segments` it
 //! planned; the segments' cues then fire at the starts of their segments). Refuses (nullopt,
@@ -122,16 +156,29 @@ bool resolveMotionScene(const Project &project, const QString &projectPath,
 //! The canonical text of one sample that the samples' SHA-256 covers: the values formatted with
 //! 6 decimals ("%.6f", never "-0.000000"), joined by ',' and ended by '\n'.
 QByteArray canonicalSampleLine(const std::vector<double> &values);
-//! A number as samples write it: fixed, 6 decimals, no negative zero.
+//! A number as samples write it: fixed, 6 decimals, rounded as "%.6f" (to nearest, ties to
+//! even), no negative zero.
 QByteArray sampleNumber(double value);
 
 //! SHA-256 (lower-case hex) of the samples' canonical text, time and 18 values per sample: the
 //! JSON file's samples.sha256, whatever format the motion is written in.
 QString samplesSha256(const Motion &motion);
 
-//! The JSON motion file; the scene path is written relative to `motionPath`'s folder.
+//! Writes the JSON motion file to `out`, formatting each sample as it goes: no sample and no
+//! second copy of the text is held, whatever the length. `out` must be open for writing and
+//! seekable: samples.sha256 comes before the samples and is filled in after them. The scene path
+//! is written relative to `motionPath`'s folder. `sha256` (when not null) receives
+//! samples.sha256. False when `out` fails to write or `cancel` becomes true.
+bool writeMotion(QIODevice &out, const Motion &motion, const QString &motionPath,
+                 QString *sha256 = nullptr, const std::atomic<bool> *cancel = nullptr);
+//! Writes the CSV ('#' header lines: format, units, rate, scene, checksum; then "t,L1,...,L6"
+//! lines) in the same way; `sha256` receives samplesSha256(motion), computed in the same pass.
+bool writeMotionCsv(QIODevice &out, const Motion &motion, const QString &csvPath,
+                    QString *sha256 = nullptr, const std::atomic<bool> *cancel = nullptr);
+
+//! The JSON motion file in memory (writeMotion() into a buffer), for small motions.
 QByteArray serializeMotion(const Motion &motion, const QString &motionPath);
-//! The CSV: '#' header lines (format, units, rate, scene, checksum), then "t,L1,...,L6" lines.
+//! The CSV in memory (writeMotionCsv() into a buffer), for small motions.
 QByteArray serializeMotionCsv(const Motion &motion, const QString &csvPath);
 
 } // namespace bs
