@@ -33,6 +33,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts)
 find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
 # Scene files (glTF, FBX, OBJ, ...) are read and the glTF animation written through Assimp.
 find_package(assimp 5.2 REQUIRED CONFIG)
+# SHA-256 of the motion files' samples (libcrypto uses the processor's SHA instructions).
+find_package(OpenSSL 3.0 REQUIRED COMPONENTS Crypto)
 qt_standard_project_setup()
 
 # Warnings for the project's own targets only.

@@ -49,6 +49,8 @@ target_sources(model PRIVATE
   include/model/gltf_export.h
   include/model/curves_csv.h
   src/curves_csv.cpp
+  src/sha256.h
+  src/sha256.cpp
   src/motion_file.cpp
   src/motion_verify.cpp
   src/motion_verify_samples.h
@@ -59,7 +61,7 @@ target_sources(model PRIVATE
   src/scene_link.cpp
   src/gltf_export.cpp
 )
-target_link_libraries(model PRIVATE assimp::assimp)
+target_link_libraries(model PRIVATE assimp::assimp OpenSSL::Crypto)
 
 # One parser and one set of bounds for a value typed or pasted into the via-point table.
 target_sources(model PRIVATE

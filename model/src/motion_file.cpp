@@ -10,10 +10,10 @@
 #include "json_text.h"
 #include "model/scene_link.h"
 #include "planner/verify.h"
+#include "sha256.h"
 
 #include <QBuffer>
 #include <QCoreApplication>
-#include <QCryptographicHash>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -21,7 +21,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <numbers>
 #include <string>
 #include <string_view>
@@ -48,18 +48,37 @@ constexpr int kSampleValues = 1 + 3 * planner::kCylinders;
 constexpr int kCsvValues = 1 + planner::kCylinders;
 
 //! Writes `value` as samples have it at `out` (kMaxSampleNumberChars of room); returns the end.
-//! std::to_chars rounds as printf's "%.6f" does (to nearest, ties to even) and is exact.
+//! Exactly printf's "%.6f" (the binary value rounded to nearest, ties to even), without the
+//! negative zero. Below 4e9 (every length, rate and time a motion has) the value times 1e6 is
+//! rounded to an integer here: its exact value is p + e with p the rounded product and e the
+//! error fma gives exactly, so comparing the fraction with one half is exact. Beyond, and for a
+//! value that is not finite, std::to_chars, which rounds the same way.
 char *appendSampleNumber(char *out, double value)
 {
-    char *end = std::to_chars(out, out + kMaxSampleNumberChars, value, std::chars_format::fixed,
-                              kSampleDecimals)
-                    .ptr;
-    constexpr std::string_view kNegativeZero = "-0.000000";
-    if (std::string_view(out, std::size_t(end - out)) == kNegativeZero) {
-        std::memmove(out, out + 1, kNegativeZero.size() - 1);
-        --end;
+    const double magnitude = std::abs(value);
+    if (!(magnitude < 4.0e9)) {
+        char *end = std::to_chars(out, out + kMaxSampleNumberChars, value, std::chars_format::fixed,
+                                  kSampleDecimals)
+                        .ptr;
+        return end;
     }
-    return end;
+    const double p = magnitude * 1e6;
+    const double error = std::fma(magnitude, 1e6, -p);
+    const double whole = std::floor(p);                 // p < 2^52: whole and p - whole are exact
+    const double aboveHalf = (p - whole - 0.5) + error; // its sign is exact
+    auto micro = static_cast<std::uint64_t>(whole);
+    if (aboveHalf > 0.0 || (aboveHalf == 0.0 && (micro & 1U) != 0))
+        ++micro;
+    if (value < 0.0 && micro != 0)
+        *out++ = '-';
+    out = std::to_chars(out, out + 16, micro / 1'000'000).ptr;
+    *out++ = '.';
+    auto fraction = static_cast<unsigned>(micro % 1'000'000);
+    for (int i = kSampleDecimals - 1; i >= 0; --i) {
+        out[i] = char('0' + fraction % 10);
+        fraction /= 10;
+    }
+    return out + kSampleDecimals;
 }
 
 //! One sample's canonical text (docs/motion-format.md, "Checksum"), kept in a fixed buffer: the
@@ -170,10 +189,10 @@ bool forEachSampleLine(const Motion &motion, const std::atomic<bool> *cancel, Ro
     return true;
 }
 
-void addLine(QCryptographicHash &hash, std::string_view values)
+void addLine(detail::Sha256 &hash, std::string_view values)
 {
-    hash.addData(QByteArrayView(values.data(), qsizetype(values.size())));
-    hash.addData(QByteArrayView("\n", 1));
+    hash.add(QByteArrayView(values.data(), qsizetype(values.size())));
+    hash.add(QByteArrayView("\n", 1));
 }
 
 //! The scene file as the motion file records it: relative to the motion file's folder.
@@ -414,12 +433,12 @@ std::optional<Motion> buildMotion(const Project &project, const planner::PlanInp
 
 QString samplesSha256(const Motion &motion)
 {
-    QCryptographicHash hash(QCryptographicHash::Sha256);
+    detail::Sha256 hash;
     forEachSampleLine(motion, nullptr, [&hash](const SampleLine &line, bool) {
         addLine(hash, line.values());
         return true;
     });
-    return QString::fromLatin1(hash.result().toHex());
+    return QString::fromLatin1(hash.hex());
 }
 
 bool writeMotion(QIODevice &out, const Motion &motion, const QString &motionPath, QString *sha256,
@@ -562,7 +581,7 @@ bool writeMotion(QIODevice &out, const Motion &motion, const QString &motionPath
     writer.append(text.left(data));
     const qint64 shaOffset = writer.position() - (data - sha);
     writer.append(std::string_view("[\n"));
-    QCryptographicHash hash(QCryptographicHash::Sha256);
+    detail::Sha256 hash;
     const QByteArray rowPad = pad(3);
     const bool written = forEachSampleLine(motion, cancel, [&](const SampleLine &line, bool last) {
         addLine(hash, line.values());
@@ -574,7 +593,7 @@ bool writeMotion(QIODevice &out, const Motion &motion, const QString &motionPath
     });
     writer.append(pad(2) + "]");
     writer.append(text.mid(data + dataMarker.size()));
-    const QByteArray hex = hash.result().toHex();
+    const QByteArray hex = hash.hex();
     if (!written || !writer.patch(shaOffset, hex))
         return false;
     if (sha256)
@@ -634,7 +653,7 @@ bool writeMotionCsv(QIODevice &out, const Motion &motion, const QString &csvPath
     ChunkedWriter writer(out);
     writer.append(h);
     const qint64 shaOffset = writer.position() - kShaPlaceholder.size() - 1;
-    QCryptographicHash csvHash(QCryptographicHash::Sha256), hash(QCryptographicHash::Sha256);
+    detail::Sha256 csvHash, hash;
     const bool written = forEachSampleLine(motion, cancel, [&](const SampleLine &line, bool) {
         addLine(hash, line.values());
         addLine(csvHash, line.csvValues());
@@ -642,10 +661,10 @@ bool writeMotionCsv(QIODevice &out, const Motion &motion, const QString &csvPath
         writer.append('\n');
         return writer.ok();
     });
-    if (!written || !writer.patch(shaOffset, csvHash.result().toHex()))
+    if (!written || !writer.patch(shaOffset, csvHash.hex()))
         return false;
     if (sha256)
-        *sha256 = QString::fromLatin1(hash.result().toHex());
+        *sha256 = QString::fromLatin1(hash.hex());
     return true;
 }
 
