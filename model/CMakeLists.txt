@@ -56,6 +56,8 @@ target_sources(model PRIVATE
   src/motion_verify_samples.h
   src/motion_verify_samples.cpp
   src/motion_verify_json.cpp
+  src/motion_verify_json_reader.h
+  src/motion_verify_json_reader.cpp
   src/motion_verify_csv.cpp
   src/motion_verify_gltf.cpp
   src/scene_link.cpp

@@ -7,9 +7,6 @@
 #include "motion_verify_samples.h"
 
 #include <QFile>
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QJsonParseError>
 
 #include <exception>
 
@@ -30,27 +27,16 @@ MotionCheck detectAndVerify(const QString &path)
     if (file.size() > kMaxMotionBytes)
         return unknown.fail(
             MotionVerifyText::tr("the file is too large (%1 bytes)").arg(file.size()));
-    const QByteArray bytes = file.readAll();
+    // The kind of file from its first bytes; each verifier reads the file in pieces.
+    const QByteArray head = file.peek(4096);
     if (file.error() != QFileDevice::NoError)
         return unknown.fail(
             MotionVerifyText::tr("cannot read the file: %1").arg(file.errorString()));
-    if (bytes.startsWith("# format: "))
-        return verifyMotionCsv(path, bytes);
-    if (bytes.trimmed().startsWith('{')) {
-        QJsonParseError error;
-        const QJsonDocument doc = QJsonDocument::fromJson(bytes, &error);
-        if (error.error != QJsonParseError::NoError) {
-            return unknown.fail(MotionVerifyText::tr(
-                                    "not valid JSON at offset %1 (%2): a truncated or damaged file")
-                                    .arg(error.offset)
-                                    .arg(error.errorString()));
-        }
-        const QJsonObject root = doc.object();
-        if (root.value(QLatin1String("asset")).isObject()) // a .gltf
-            return verifyMotionGltf(path);
-        return verifyMotionJson(path, root);
-    }
-    if (bytes.startsWith("glTF"))
+    if (head.startsWith("# format: "))
+        return verifyMotionCsv(path, file);
+    if (head.trimmed().startsWith('{') || (head.trimmed().isEmpty() && !head.isEmpty()))
+        return verifyMotionJson(path, file);
+    if (head.startsWith("glTF"))
         return verifyMotionGltf(path);
     return unknown.fail(
         MotionVerifyText::tr("not a Balance Studio motion file (expected a %1 JSON file, a %2 file "

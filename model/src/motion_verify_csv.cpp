@@ -2,7 +2,9 @@
 // the shared sample checks on the lengths.
 #include "motion_verify_samples.h"
 
-#include <QCryptographicHash>
+#include "sha256.h"
+
+#include <QFileDevice>
 #include <QMap>
 
 #include <algorithm>
@@ -12,27 +14,26 @@ namespace bs::verify {
 
 namespace {
 
+using detail::Sha256;
+
 class CsvVerifier : public SampleVerifier
 {
 public:
     using SampleVerifier::SampleVerifier;
 
-    MotionCheck run(const QByteArray &bytes)
+    MotionCheck run(QIODevice &file)
     {
         m_check.kind = QStringLiteral("csv");
         QMap<QByteArray, QByteArray> header;
-        qsizetype pos = 0;
-        while (pos < bytes.size() && bytes.at(pos) == '#') {
-            qsizetype end = bytes.indexOf('\n', pos);
-            if (end < 0)
+        while (!file.atEnd() && file.peek(1) == "#") {
+            const QByteArray raw = file.readLine();
+            if (!raw.endsWith('\n'))
                 return fail(MotionVerifyText::tr("the header is truncated"));
-            const QByteArray line = bytes.mid(pos + 1, end - pos - 1).trimmed();
+            const QByteArray line = raw.mid(1, raw.size() - 2).trimmed();
             const qsizetype colon = line.indexOf(':');
             if (colon > 0 && line.left(colon).trimmed() != "cue")
                 header.insert(line.left(colon).trimmed(), line.mid(colon + 1).trimmed());
-            pos = end + 1;
         }
-        const QByteArray data = bytes.mid(pos);
         if (header.value("format") != kCsvFormat)
             return fail(
                 badField(QStringLiteral("format"),
@@ -92,17 +93,21 @@ public:
                 return *r;
         }
 
-        m_check.samplesSha256 =
-            QString::fromLatin1(QCryptographicHash::hash(data, QCryptographicHash::Sha256).toHex());
-        if (auto r = checkChecksum(QStringLiteral("sha256"),
-                                   QString::fromLatin1(header.value("sha256"))))
-            return *r;
-        m_samples.clear();
-        const QList<QByteArray> rows = data.split('\n');
-        for (qsizetype r = 0; r < rows.size(); ++r) {
-            if (rows[r].isEmpty() && r + 1 == rows.size())
-                break;
-            const QList<QByteArray> cells = rows[r].split(',');
+        // The data lines, one at a time: hashed exactly as they are, parsed, checked as they
+        // come; the checks' first violations are reported in the order of docs/motion-format.md.
+        beginSamples(std::size_t(std::max(0.0, declaredCount)),
+                     {kSampleRounding + 1e-12 * m_total, true, false, true});
+        Sha256 hash;
+        std::optional<MotionCheck> rowProblem;
+        qint64 rows = 0;
+        while (!file.atEnd()) {
+            const QByteArray raw = file.readLine();
+            hash.add(raw);
+            const QByteArray row = raw.endsWith('\n') ? raw.chopped(1) : raw;
+            ++rows;
+            if (rowProblem)
+                continue;
+            const QList<QByteArray> cells = row.split(',');
             Sample s;
             bool ok = cells.size() == 1 + kCylinders;
             for (int c = 0; ok && c < cells.size(); ++c) {
@@ -113,24 +118,36 @@ public:
                 else
                     s.length[c - 1] = x;
             }
-            if (!ok)
-                return fail(
+            if (!ok) {
+                rowProblem = fail(
                     MotionVerifyText::tr("line %1 of the samples: must be 7 numbers (t, L1..L6)")
-                        .arg(r + 1));
-            m_samples.push_back(s);
+                        .arg(rows));
+                continue;
+            }
+            addSample(s);
         }
-        m_check.samples = qint64(m_samples.size());
-        if (double(m_samples.size()) != declaredCount)
+        if (const auto *device = qobject_cast<const QFileDevice *>(&file);
+            device && device->error() != QFileDevice::NoError)
+            return fail(MotionVerifyText::tr("cannot read the file: %1").arg(file.errorString()));
+        m_check.samplesSha256 = QString::fromLatin1(hash.hex());
+        if (auto r = checkChecksum(QStringLiteral("sha256"),
+                                   QString::fromLatin1(header.value("sha256"))))
+            return *r;
+        if (rowProblem)
+            return *rowProblem;
+        m_check.samples = rows;
+        if (double(rows) != declaredCount)
             return fail(badField(QStringLiteral("samples"),
                                  MotionVerifyText::tr("%1 samples, but the header says %2")
-                                     .arg(m_samples.size())
+                                     .arg(rows)
                                      .arg(num(declaredCount))));
-        if (auto r = checkSampleTimes(kSampleRounding + 1e-12 * m_total))
-            return *r;
-        if (auto r = checkSampleValues(false))
-            return *r;
-        if (auto r = checkFiniteDifferences())
-            return *r;
+        endSamples();
+        if (timeViolation())
+            return *timeViolation();
+        if (valueViolation())
+            return *valueViolation();
+        if (finiteDifferenceViolation())
+            return *finiteDifferenceViolation();
         const QString scene = QString::fromUtf8(header.value("scene"));
         if (!scene.isEmpty() && scene != QLatin1String("none")) {
             if (auto r = checkSceneFile(scene, QString::fromLatin1(header.value("scene_sha256")),
@@ -144,9 +161,9 @@ public:
 
 } // namespace
 
-MotionCheck verifyMotionCsv(const QString &path, const QByteArray &bytes)
+MotionCheck verifyMotionCsv(const QString &path, QIODevice &file)
 {
-    return CsvVerifier(path).run(bytes);
+    return CsvVerifier(path).run(file);
 }
 
 } // namespace bs::verify

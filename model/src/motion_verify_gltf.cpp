@@ -98,13 +98,18 @@ public:
             m_check.totalTime = m_total;
             // Key times are 32-bit floats in glTF: 1e-6 relative plus 1 microsecond.
             const double tol = 1e-6 + 1e-6 * m_total;
-            m_samples.assign(count, Sample{});
-            for (unsigned k = 0; k < count; ++k)
-                m_samples[k].time = channel->mPositionKeys[k].mTime / ticks;
-            if (auto r = checkSampleTimes(tol))
-                return *r;
+            // The key times only: a glTF carries no lengths and no limits.
+            beginSamples(count, {tol, false, false, false});
             for (unsigned k = 0; k < count; ++k) {
-                const double t = m_samples[k].time;
+                Sample s;
+                s.time = channel->mPositionKeys[k].mTime / ticks;
+                addSample(s);
+            }
+            endSamples();
+            if (timeViolation())
+                return *timeViolation();
+            for (unsigned k = 0; k < count; ++k) {
+                const double t = channel->mPositionKeys[k].mTime / ticks;
                 const double r = channel->mRotationKeys[k].mTime / ticks;
                 if (std::abs(r - t) > tol)
                     return violated(MotionVerifyText::tr("animation, key %1").arg(k + 1), r, 0,

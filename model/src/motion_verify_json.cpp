@@ -4,8 +4,9 @@
 #include "motion_verify_samples.h"
 
 #include "model/messages.h"
+#include "motion_verify_json_reader.h"
+#include "sha256.h"
 
-#include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -24,20 +25,7 @@ namespace {
 constexpr double kHoldLengthTol = 1e-6; // [mm]
 constexpr double kHoldRateTol = 1e-9;   // [mm/s], [mm/s^2]
 
-//! The verifier's own canonical form of a sample value (docs/motion-format.md): printf "%.6f",
-//! with "-0.000000" written as "0.000000".
-QByteArray canonical(double value)
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.6f", value);
-    QByteArray text(buffer);
-    bool zero = true;
-    for (char c : text)
-        zero = zero && (c == '-' || c == '0' || c == '.');
-    if (zero && text.startsWith('-'))
-        text.remove(0, 1);
-    return text;
-}
+using detail::Sha256;
 
 class JsonVerifier : public SampleVerifier
 {
@@ -63,10 +51,18 @@ public:
         return true;
     }
 
-    MotionCheck run(const QJsonObject &root)
+    MotionCheck run(const QJsonObject &root, const JsonSamplesLocation &where, QIODevice &file)
     {
         m_check.kind = QStringLiteral("motion");
-        return verifyMotion(root);
+        m_where = &where;
+        m_file = &file;
+        MotionCheck check = verifyMotion(root);
+        // A file refused before its samples were read: their JSON is still checked first, as
+        // for a file read whole.
+        if (!m_rowsRead)
+            if (auto invalid = readRows(false))
+                return *invalid;
+        return check;
     }
 
 private:
@@ -279,91 +275,58 @@ private:
             return fail(badField(QStringLiteral("samples.rate_hz"),
                                  MotionVerifyText::tr("must be a number from 10 to 1000")));
         m_check.rateHz = m_rate;
-        const QJsonArray data = samples.value(QLatin1String("data")).toArray();
+        if (m_where->duplicate)
+            return fail(badField(QStringLiteral("samples.data"),
+                                 MotionVerifyText::tr("is given more than once")));
+        const qint64 rows = m_where->dataStart >= 0 ? m_where->elements : 0;
         double declaredCount = 0.0;
         if (!number(samples.value(QLatin1String("count")), declaredCount) ||
-            declaredCount != double(data.size()))
-            return fail(badField(QStringLiteral("samples.data"),
-                                 MotionVerifyText::tr("%1 samples, but samples.count says %2")
-                                     .arg(data.size())
-                                     .arg(samples.value(QLatin1String("count")).toDouble(NAN))),
-                        MotionViolation{NAN,
-                                        0,
-                                        QStringLiteral("sample count"),
-                                        double(data.size()),
-                                        declaredCount,
-                                        {}});
-        QCryptographicHash hash(QCryptographicHash::Sha256);
-        m_samples.clear();
-        m_samples.reserve(std::size_t(data.size()));
-        for (qsizetype k = 0; k < data.size(); ++k) {
-            const QJsonArray row = data[k].toArray();
-            if (row.size() != 1 + 3 * kCylinders)
-                return fail(badField(
-                    MotionVerifyText::tr("samples.data, sample %1").arg(k + 1),
-                    MotionVerifyText::tr("must be 19 numbers (t, 6 lengths, 6 velocities, 6 "
-                                         "accelerations)")));
-            std::array<double, 1 + 3 * kCylinders> v{};
-            QByteArray line;
-            for (int c = 0; c < row.size(); ++c) {
-                if (!number(row[c], v[std::size_t(c)]))
-                    return fail(badField(
-                        MotionVerifyText::tr("samples.data, sample %1").arg(k + 1),
-                        MotionVerifyText::tr("value %1 is not a finite number").arg(c + 1)));
-                if (c > 0)
-                    line += ',';
-                line += canonical(v[std::size_t(c)]);
-            }
-            hash.addData(line + '\n');
-            Sample s;
-            s.time = v[0];
-            for (int j = 0; j < kCylinders; ++j) {
-                s.length[j] = v[std::size_t(1 + j)];
-                s.velocity[j] = v[std::size_t(1 + kCylinders + j)];
-                s.acceleration[j] = v[std::size_t(1 + 2 * kCylinders + j)];
-            }
-            m_samples.push_back(s);
-        }
-        m_check.samples = data.size();
-        m_check.samplesSha256 = QString::fromLatin1(hash.result().toHex());
+            declaredCount != double(rows))
+            return fail(
+                badField(QStringLiteral("samples.data"),
+                         MotionVerifyText::tr("%1 samples, but samples.count says %2")
+                             .arg(rows)
+                             .arg(samples.value(QLatin1String("count")).toDouble(NAN))),
+                MotionViolation{
+                    NAN, 0, QStringLiteral("sample count"), double(rows), declaredCount, {}});
+
+        // What the pieces alone show is found now and reported in its place below.
+        m_via = via;
+        const std::optional<MotionCheck> holdList =
+            checkHoldList(root.value(QLatin1String("holds")));
+        const std::optional<MotionCheck> piecesProblem =
+            checkPieces(via, startV, endV, startA, endA);
+
+        // The samples, one row at a time: the structure, the checksum (recomputed with the
+        // verifier's own formatting), and every check of a sample, each keeping its first
+        // violation.
+        beginSamples(std::size_t(rows), {kSampleRounding + 1e-12 * m_total, true, true, true});
+        if (auto invalid = readRows(true))
+            return *invalid;
+        m_check.samples = rows;
+        if (m_rowProblem)
+            return *m_rowProblem;
         if (auto r = checkChecksum(QStringLiteral("samples.sha256"),
                                    samples.value(QLatin1String("sha256")).toString()))
             return *r;
-
-        if (auto r = checkHolds(root.value(QLatin1String("holds")), via))
-            return *r;
-        if (auto r = checkPieces(via, startV, endV, startA, endA))
-            return *r;
-        if (auto r = checkSampleTimes(kSampleRounding + 1e-12 * m_total))
-            return *r;
-        if (auto r = checkSampleValues(true))
-            return *r;
-        if (auto r = checkSamplesAgainstPieces())
-            return *r;
-        if (auto r = checkFiniteDifferences())
-            return *r;
-        // The samples' own start and end values, as declared.
-        const Sample &first = m_samples.front(), &last = m_samples.back();
-        for (int j = 0; j < kCylinders; ++j) {
-            const std::array<std::tuple<const char *, double, double, const Sample *, double>, 4>
-                ends{
-                    {{"start velocity", first.velocity[j], startV[j], &first, m_limits.velocity[j]},
-                     {"end velocity", last.velocity[j], endV[j], &last, m_limits.velocity[j]},
-                     {"start acceleration", first.acceleration[j], startA[j], &first,
-                      m_limits.acceleration[j]},
-                     {"end acceleration", last.acceleration[j], endA[j], &last,
-                      m_limits.acceleration[j]}}};
-            for (const auto &[name, value, declared, sample, scale] : ends) {
-                if (std::abs(value - declared) > kSampleRounding + kIdentityRelTol * scale)
-                    return violated(
-                        QStringLiteral("samples"), sample->time, j + 1, QLatin1String(name),
-                        MotionVerifyText::tr("differs from the declared"), value, declared,
-                        QLatin1String(std::string_view(name).find("velocity") !=
-                                              std::string_view::npos
-                                          ? "mm/s"
-                                          : "mm/s^2"));
-            }
+        // In the order of docs/motion-format.md, "Verification".
+        if (holdList)
+            return reported(*holdList);
+        for (std::size_t h = 0; h < m_holds.size(); ++h) {
+            if (m_holds[h].piecesProblem)
+                return reported(*m_holds[h].piecesProblem);
+            if (m_holds[h].samplesProblem)
+                return reported(*m_holds[h].samplesProblem);
         }
+        for (const std::optional<MotionCheck> *problem :
+             std::initializer_list<const std::optional<MotionCheck> *>{
+                 &piecesProblem, &timeViolation(), &valueViolation(), &m_pieceSampleProblem,
+                 &finiteDifferenceViolation()})
+            if (*problem)
+                return reported(**problem);
+        if (rows > 0)
+            if (auto r = checkEnds(startV, endV, startA, endA))
+                return *r;
 
         const QJsonValue scene = root.value(QLatin1String("scene"));
         if (!scene.isNull() && !scene.isUndefined()) {
@@ -375,94 +338,128 @@ private:
     }
 
     //! The declared holds are the hold pieces of the knots, and each is still over its whole
-    //! span: in its pieces (closed form) and in every sample within it, the length within
-    //! kHoldLengthTol of the via point and the velocity and acceleration within kHoldRateTol of 0.
-    std::optional<MotionCheck> checkHolds(const QJsonValue &declared,
-                                          const std::vector<Values> &via)
+    //! span: in its pieces (closed form, here) and in every sample within it (checkSample), the
+    //! length within kHoldLengthTol of the via point and the velocity and acceleration within
+    //! kHoldRateTol of 0. Fills m_holds; the list's own problem is returned.
+    std::optional<MotionCheck> checkHoldList(const QJsonValue &declared)
     {
         const QJsonArray holds = declared.toArray();
+        m_holds.clear();
+        for (std::size_t piece : m_holdPieces)
+            m_holds.push_back({m_knots[piece], m_knots[piece + 1], m_viaOfKnot[piece], {}, {}});
         if (std::size_t(holds.size()) != m_holdPieces.size())
             return fail(badField(QStringLiteral("holds"),
                                  MotionVerifyText::tr("%1 holds listed, the knots hold %2 times")
                                      .arg(holds.size())
                                      .arg(m_holdPieces.size())));
-        for (std::size_t h = 0; h < m_holdPieces.size(); ++h) {
-            const std::size_t piece = m_holdPieces[h];
-            const int v = m_viaOfKnot[piece];
-            const double start = m_knots[piece], end = m_knots[piece + 1];
-            const QString where =
-                MotionVerifyText::tr("holds, hold %1 at via point %2").arg(h + 1).arg(v + 1);
-            const QJsonObject item = holds[qsizetype(h)].toObject();
-            double declaredStart = NAN, declaredEnd = NAN;
-            if (item.value(QLatin1String("via_point")).toInt(0) != v + 1 ||
-                !number(item.value(QLatin1String("start_s")), declaredStart) ||
-                !number(item.value(QLatin1String("end_s")), declaredEnd) ||
-                std::abs(declaredStart - start) > 1e-9 * std::max(1.0, m_total) ||
-                std::abs(declaredEnd - end) > 1e-9 * std::max(1.0, m_total))
-                return fail(badField(where, MotionVerifyText::tr("must be {\"via_point\": %1, "
-                                                                 "\"start_s\": %2, \"end_s\": "
-                                                                 "%3}, as the knots give")
-                                                .arg(v + 1)
-                                                .arg(num(start), num(end))));
-            for (int j = 0; j < kCylinders; ++j) {
-                const auto [a, b, c, d] = m_pieces[std::size_t(j)][piece];
-                const double span = end - start;
-                const double hold = via[std::size_t(v)][j];
-                // Length: ends and the cubic's turning points; rates: ends and the vertex.
-                for (double s : {0.0, span / 2.0, span}) {
-                    const double x = ((a * s + b) * s + c) * s + d;
-                    const double rate[2] = {(3.0 * a * s + 2.0 * b) * s + c, 6.0 * a * s + 2.0 * b};
-                    if (std::abs(x - hold) > kHoldLengthTol)
-                        return violated(where, start + s, j + 1, QStringLiteral("length"),
-                                        MotionVerifyText::tr("leaves the hold, which stays at"), x,
-                                        hold, QStringLiteral("mm"));
-                    for (int q = 0; q < 2; ++q)
-                        if (std::abs(rate[q]) > kHoldRateTol)
-                            return violated(
-                                where, start + s, j + 1,
-                                q == 0 ? QStringLiteral("velocity")
-                                       : QStringLiteral("acceleration"),
-                                MotionVerifyText::tr("breaks the hold, which allows at most"),
-                                rate[q], kHoldRateTol,
-                                q == 0 ? QStringLiteral("mm/s") : QStringLiteral("mm/s^2"));
-                }
-                // A cubic that is still at three points and has no slope there is constant only
-                // if its coefficients are; check them too.
-                if (std::abs(a) > kHoldRateTol || std::abs(b) > kHoldRateTol)
-                    return violated(where, start, j + 1, QStringLiteral("acceleration"),
-                                    MotionVerifyText::tr("breaks the hold, which allows at most"),
-                                    std::abs(a) > std::abs(b) ? 6.0 * a * span : 2.0 * b,
-                                    kHoldRateTol, QStringLiteral("mm/s^2"));
+        for (std::size_t h = 0; h < m_holdPieces.size(); ++h)
+            m_holds[h].piecesProblem = checkHoldPieces(h, holds[qsizetype(h)].toObject());
+        return std::nullopt;
+    }
+
+    std::optional<MotionCheck> checkHoldPieces(std::size_t h, const QJsonObject &item)
+    {
+        const std::size_t piece = m_holdPieces[h];
+        const int v = m_viaOfKnot[piece];
+        const double start = m_knots[piece], end = m_knots[piece + 1];
+        const QString where =
+            MotionVerifyText::tr("holds, hold %1 at via point %2").arg(h + 1).arg(v + 1);
+        double declaredStart = NAN, declaredEnd = NAN;
+        if (item.value(QLatin1String("via_point")).toInt(0) != v + 1 ||
+            !number(item.value(QLatin1String("start_s")), declaredStart) ||
+            !number(item.value(QLatin1String("end_s")), declaredEnd) ||
+            std::abs(declaredStart - start) > 1e-9 * std::max(1.0, m_total) ||
+            std::abs(declaredEnd - end) > 1e-9 * std::max(1.0, m_total))
+            return fail(badField(where, MotionVerifyText::tr("must be {\"via_point\": %1, "
+                                                             "\"start_s\": %2, \"end_s\": "
+                                                             "%3}, as the knots give")
+                                            .arg(v + 1)
+                                            .arg(num(start), num(end))));
+        for (int j = 0; j < kCylinders; ++j) {
+            const auto [a, b, c, d] = m_pieces[std::size_t(j)][piece];
+            const double span = end - start;
+            const double hold = m_via[std::size_t(v)][j];
+            // Length: ends and the cubic's turning points; rates: ends and the vertex.
+            for (double s : {0.0, span / 2.0, span}) {
+                const double x = ((a * s + b) * s + c) * s + d;
+                const double rate[2] = {(3.0 * a * s + 2.0 * b) * s + c, 6.0 * a * s + 2.0 * b};
+                if (std::abs(x - hold) > kHoldLengthTol)
+                    return violated(where, start + s, j + 1, QStringLiteral("length"),
+                                    MotionVerifyText::tr("leaves the hold, which stays at"), x,
+                                    hold, QStringLiteral("mm"));
+                for (int q = 0; q < 2; ++q)
+                    if (std::abs(rate[q]) > kHoldRateTol)
+                        return violated(
+                            where, start + s, j + 1,
+                            q == 0 ? QStringLiteral("velocity") : QStringLiteral("acceleration"),
+                            MotionVerifyText::tr("breaks the hold, which allows at most"), rate[q],
+                            kHoldRateTol,
+                            q == 0 ? QStringLiteral("mm/s") : QStringLiteral("mm/s^2"));
             }
-            for (std::size_t k = 0; k < m_samples.size(); ++k) {
-                const double t = nominalTime(k);
-                if (t < start || t > end)
-                    continue;
-                const Sample &sample = m_samples[k];
-                const QString at =
-                    MotionVerifyText::tr("samples, sample %1 in hold %2 at via point %3")
-                        .arg(k + 1)
-                        .arg(h + 1)
-                        .arg(v + 1);
-                for (int j = 0; j < kCylinders; ++j) {
-                    const double hold = via[std::size_t(v)][j];
-                    if (std::abs(sample.length[j] - hold) > kHoldLengthTol)
-                        return violated(at, t, j + 1, QStringLiteral("length"),
-                                        MotionVerifyText::tr("leaves the hold, which stays at"),
-                                        sample.length[j], hold, QStringLiteral("mm"));
-                    if (std::abs(sample.velocity[j]) > kHoldRateTol)
-                        return violated(
-                            at, t, j + 1, QStringLiteral("velocity"),
-                            MotionVerifyText::tr("breaks the hold, which allows at most"),
-                            sample.velocity[j], kHoldRateTol, QStringLiteral("mm/s"));
-                    if (std::abs(sample.acceleration[j]) > kHoldRateTol)
-                        return violated(
-                            at, t, j + 1, QStringLiteral("acceleration"),
-                            MotionVerifyText::tr("breaks the hold, which allows at most"),
-                            sample.acceleration[j], kHoldRateTol, QStringLiteral("mm/s^2"));
-                }
+            // A cubic that is still at three points and has no slope there is constant only
+            // if its coefficients are; check them too.
+            if (std::abs(a) > kHoldRateTol || std::abs(b) > kHoldRateTol)
+                return violated(where, start, j + 1, QStringLiteral("acceleration"),
+                                MotionVerifyText::tr("breaks the hold, which allows at most"),
+                                std::abs(a) > std::abs(b) ? 6.0 * a * span : 2.0 * b, kHoldRateTol,
+                                QStringLiteral("mm/s^2"));
+        }
+        return std::nullopt;
+    }
+
+    //! Sample k (at its nominal time t) within hold h is still.
+    std::optional<MotionCheck> checkHoldSample(std::size_t h, std::size_t k, double t,
+                                               const Sample &sample)
+    {
+        const int v = m_holds[h].viaPoint;
+        const QString at = MotionVerifyText::tr("samples, sample %1 in hold %2 at via point %3")
+                               .arg(k + 1)
+                               .arg(h + 1)
+                               .arg(v + 1);
+        for (int j = 0; j < kCylinders; ++j) {
+            const double hold = m_via[std::size_t(v)][j];
+            if (std::abs(sample.length[j] - hold) > kHoldLengthTol)
+                return violated(at, t, j + 1, QStringLiteral("length"),
+                                MotionVerifyText::tr("leaves the hold, which stays at"),
+                                sample.length[j], hold, QStringLiteral("mm"));
+            if (std::abs(sample.velocity[j]) > kHoldRateTol)
+                return violated(at, t, j + 1, QStringLiteral("velocity"),
+                                MotionVerifyText::tr("breaks the hold, which allows at most"),
+                                sample.velocity[j], kHoldRateTol, QStringLiteral("mm/s"));
+            if (std::abs(sample.acceleration[j]) > kHoldRateTol)
+                return violated(at, t, j + 1, QStringLiteral("acceleration"),
+                                MotionVerifyText::tr("breaks the hold, which allows at most"),
+                                sample.acceleration[j], kHoldRateTol, QStringLiteral("mm/s^2"));
+        }
+        return std::nullopt;
+    }
+
+    //! The samples' own start and end values, as declared.
+    std::optional<MotionCheck> checkEnds(const Values &startV, const Values &endV,
+                                         const Values &startA, const Values &endA)
+    {
+        const Sample &first = m_first, &last = m_last;
+        for (int j = 0; j < kCylinders; ++j) {
+            const std::array<std::tuple<const char *, double, double, const Sample *, double>, 4>
+                ends{
+                    {{"start velocity", first.velocity[j], startV[j], &first, m_limits.velocity[j]},
+                     {"end velocity", last.velocity[j], endV[j], &last, m_limits.velocity[j]},
+                     {"start acceleration", first.acceleration[j], startA[j], &first,
+                      m_limits.acceleration[j]},
+                     {"end acceleration", last.acceleration[j], endA[j], &last,
+                      m_limits.acceleration[j]}}};
+            for (const auto &[name, value, declared, sample, scale] : ends) {
+                if (std::abs(value - declared) > kSampleRounding + kIdentityRelTol * scale)
+                    return reported(violated(
+                        QStringLiteral("samples"), sample->time, j + 1, QLatin1String(name),
+                        MotionVerifyText::tr("differs from the declared"), value, declared,
+                        QLatin1String(std::string_view(name).find("velocity") !=
+                                              std::string_view::npos
+                                          ? "mm/s"
+                                          : "mm/s^2")));
             }
         }
+
         return std::nullopt;
     }
 
@@ -597,37 +594,114 @@ private:
         return std::nullopt;
     }
 
-    //! The samples are the pieces evaluated at the nominal times, to the 6-decimal rounding
-    //! (plus 1e-9 relative for the evaluation itself).
-    std::optional<MotionCheck> checkSamplesAgainstPieces()
+    //! Sample k is its piece evaluated at the nominal time, to the 6-decimal rounding (plus
+    //! 1e-9 relative for the evaluation itself). The piece is found from the previous sample's:
+    //! the nominal times rise.
+    std::optional<MotionCheck> checkAgainstPiece(std::size_t k, double t, const Sample &sample)
     {
         const std::size_t n = m_knots.size() - 1;
-        for (std::size_t k = 0; k < m_samples.size(); ++k) {
-            const double t = nominalTime(k);
-            const auto it = std::upper_bound(m_knots.begin(), m_knots.end(), t);
-            std::size_t i = it == m_knots.begin() ? 0 : std::size_t(it - m_knots.begin()) - 1;
-            i = std::min(i, n - 1);
-            const double s = t - m_knots[i];
-            for (int j = 0; j < kCylinders; ++j) {
-                const auto [a, b, c, d] = m_pieces[std::size_t(j)][i];
-                const double expected[3] = {((a * s + b) * s + c) * s + d,
-                                            (3.0 * a * s + 2.0 * b) * s + c, 6.0 * a * s + 2.0 * b};
-                const double found[3] = {m_samples[k].length[j], m_samples[k].velocity[j],
-                                         m_samples[k].acceleration[j]};
-                const char *names[3] = {"length", "velocity", "acceleration"};
-                const char *units[3] = {"mm", "mm/s", "mm/s^2"};
-                for (int q = 0; q < 3; ++q) {
-                    const double tol = kSampleRounding * (1.0 + 1e-6) +
-                                       1e-9 * std::max(1.0, std::abs(expected[q]));
-                    if (std::abs(found[q] - expected[q]) > tol)
-                        return violated(MotionVerifyText::tr("samples, sample %1").arg(k + 1), t,
-                                        j + 1, QLatin1String(names[q]),
-                                        MotionVerifyText::tr("differs from its piece, which gives"),
-                                        found[q], expected[q], QLatin1String(units[q]));
-                }
+        std::size_t &i = m_pieceCursor;
+        while (i + 1 < n && m_knots[i + 1] <= t)
+            ++i;
+        const double s = t - m_knots[i];
+        for (int j = 0; j < kCylinders; ++j) {
+            const auto [a, b, c, d] = m_pieces[std::size_t(j)][i];
+            const double expected[3] = {((a * s + b) * s + c) * s + d,
+                                        (3.0 * a * s + 2.0 * b) * s + c, 6.0 * a * s + 2.0 * b};
+            const double found[3] = {sample.length[j], sample.velocity[j], sample.acceleration[j]};
+            const char *names[3] = {"length", "velocity", "acceleration"};
+            const char *units[3] = {"mm", "mm/s", "mm/s^2"};
+            for (int q = 0; q < 3; ++q) {
+                const double tol =
+                    kSampleRounding * (1.0 + 1e-6) + 1e-9 * std::max(1.0, std::abs(expected[q]));
+                if (std::abs(found[q] - expected[q]) > tol)
+                    return violated(MotionVerifyText::tr("samples, sample %1").arg(k + 1), t, j + 1,
+                                    QLatin1String(names[q]),
+                                    MotionVerifyText::tr("differs from its piece, which gives"),
+                                    found[q], expected[q], QLatin1String(units[q]));
             }
         }
         return std::nullopt;
+    }
+
+    //! Every check of one sample, k in order; none is held but the first and the last.
+    void checkSample(std::size_t k, const Sample &sample)
+    {
+        if (k == 0)
+            m_first = sample;
+        m_last = sample;
+        const double t = nominalTime(k);
+        while (m_holdCursor < m_holds.size() && m_holds[m_holdCursor].end < t)
+            ++m_holdCursor;
+        for (std::size_t h = m_holdCursor; h < m_holds.size() && m_holds[h].start <= t; ++h)
+            if (t <= m_holds[h].end && !m_holds[h].samplesProblem)
+                m_holds[h].samplesProblem = checkHoldSample(h, k, t, sample);
+        addSample(sample);
+        if (!m_pieceSampleProblem)
+            m_pieceSampleProblem = checkAgainstPiece(k, t, sample);
+    }
+
+    //! Reads samples.data row by row (motion_verify_json_reader.h); with `check`, each row's
+    //! structure (m_rowProblem), its canonical text into the checksum, and checkSample. The
+    //! JSON's own breach, if any, is returned: it comes before everything else.
+    std::optional<MotionCheck> readRows(bool check)
+    {
+        m_rowsRead = true;
+        if (m_where->dataStart < 0)
+            return std::nullopt;
+        const qint64 end = m_where->dataEnd >= 0 ? m_where->dataEnd : m_file->size();
+        Sha256 hash;
+        std::size_t k = 0;
+        QJsonParseError error{};
+        const bool read = readJsonRows(
+            *m_file, m_where->dataStart, end,
+            [&](const JsonRow &row) {
+                const std::size_t index = k++;
+                if (!check || m_rowProblem)
+                    return;
+                if (row.size != 1 + 3 * kCylinders) {
+                    m_rowProblem = fail(badField(
+                        MotionVerifyText::tr("samples.data, sample %1").arg(index + 1),
+                        MotionVerifyText::tr("must be 19 numbers (t, 6 lengths, 6 velocities, 6 "
+                                             "accelerations)")));
+                    return;
+                }
+                if (row.firstBad >= 0) {
+                    m_rowProblem = fail(
+                        badField(MotionVerifyText::tr("samples.data, sample %1").arg(index + 1),
+                                 MotionVerifyText::tr("value %1 is not a finite number")
+                                     .arg(row.firstBad + 1)));
+                    return;
+                }
+                hash.add(QByteArrayView(row.canonical.data(), qsizetype(row.canonical.size())));
+                Sample s;
+                s.time = row.values[0];
+                for (int j = 0; j < kCylinders; ++j) {
+                    s.length[j] = row.values[std::size_t(1 + j)];
+                    s.velocity[j] = row.values[std::size_t(1 + kCylinders + j)];
+                    s.acceleration[j] = row.values[std::size_t(1 + 2 * kCylinders + j)];
+                }
+                checkSample(index, s);
+            },
+            &error);
+        if (!read)
+            return invalidJson(error.offset, error.errorString());
+        if (m_where->dataEnd < 0 || qint64(k) != m_where->elements)
+            return invalidJson(
+                end, QJsonParseError{int(end), QJsonParseError::UnterminatedArray}.errorString());
+        if (check) {
+            endSamples();
+            m_check.samplesSha256 = QString::fromLatin1(hash.hex());
+        }
+        return std::nullopt;
+    }
+
+    //! A problem found before the samples were all read, with what was learnt of them.
+    MotionCheck reported(MotionCheck problem) const
+    {
+        problem.samples = m_check.samples;
+        problem.samplesSha256 = m_check.samplesSha256;
+        return problem;
     }
 
     std::optional<MotionCheck> checkScene(const QJsonObject &scene,
@@ -679,13 +753,44 @@ private:
     std::vector<int> m_viaOfKnot;          //!< per knot: via point (0-based), -1 virtual
     std::vector<std::size_t> m_holdPieces; //!< the pieces between a held via point's two knots
     std::vector<std::vector<std::array<double, 4>>> m_pieces;
+    std::vector<Values> m_via;
+
+    const JsonSamplesLocation *m_where = nullptr;
+    QIODevice *m_file = nullptr;
+    bool m_rowsRead = false;
+    //! The first row that is not 19 finite numbers.
+    std::optional<MotionCheck> m_rowProblem;
+    //! Each hold: its span, its via point, what its pieces and its samples break.
+    struct HoldSpan
+    {
+        double start = 0.0, end = 0.0;
+        int viaPoint = 0;
+        std::optional<MotionCheck> piecesProblem, samplesProblem;
+    };
+    std::vector<HoldSpan> m_holds;
+    std::size_t m_holdCursor = 0;  //!< the first hold that does not end before the sample
+    std::size_t m_pieceCursor = 0; //!< the piece of the previous sample
+    std::optional<MotionCheck> m_pieceSampleProblem;
+    Sample m_first, m_last;
 };
 
 } // namespace
 
-MotionCheck verifyMotionJson(const QString &path, const QJsonObject &root)
+MotionCheck verifyMotionJson(const QString &path, QIODevice &file)
 {
-    return JsonVerifier(path).run(root);
+    SampleVerifier reader(path);
+    const JsonSamplesLocation where = locateJsonSamples(file);
+    if (where.readError)
+        return reader.fail(
+            MotionVerifyText::tr("cannot read the file: %1").arg(file.errorString()));
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(where.skeleton, &error);
+    if (error.error != QJsonParseError::NoError)
+        return reader.invalidJson(fileOffset(where, error.offset), error.errorString());
+    const QJsonObject root = doc.object();
+    if (root.value(QLatin1String("asset")).isObject()) // a .gltf
+        return verifyMotionGltf(path);
+    return JsonVerifier(path).run(root, where, file);
 }
 
 } // namespace bs::verify

@@ -33,6 +33,15 @@ QString SampleVerifier::badField(const QString &field, const QString &what)
     return MotionVerifyText::tr("%1: %2").arg(field, what);
 }
 
+MotionCheck SampleVerifier::invalidJson(qint64 offset, const QString &what)
+{
+    m_check.kind.clear();
+    return fail(
+        MotionVerifyText::tr("not valid JSON at offset %1 (%2): a truncated or damaged file")
+            .arg(offset)
+            .arg(what));
+}
+
 std::optional<MotionCheck> SampleVerifier::applyLimitUse(const QString &field, double percent)
 {
     if (!(percent > 0.0 && percent <= 100.0))
@@ -48,7 +57,7 @@ std::optional<MotionCheck> SampleVerifier::applyLimitUse(const QString &field, d
 
 double SampleVerifier::nominalTime(std::size_t k) const
 {
-    return k + 1 == m_samples.size() ? m_total : double(k) / m_rate;
+    return k + 1 == m_count ? m_total : double(k) / m_rate;
 }
 
 std::optional<MotionCheck> SampleVerifier::checkChecksum(const QString &field,
@@ -65,106 +74,127 @@ std::optional<MotionCheck> SampleVerifier::checkChecksum(const QString &field,
         MotionViolation{NAN, 0, QStringLiteral("checksum"), NAN, NAN, {}});
 }
 
-std::optional<MotionCheck> SampleVerifier::checkSampleTimes(double timeTolerance)
+void SampleVerifier::beginSamples(std::size_t count, const SampleChecks &checks)
 {
-    const double period = 1.0 / m_rate;
+    m_checks = checks;
+    m_count = count;
+    m_seen = 0;
+    m_timeViolation.reset();
+    m_valueViolation.reset();
+    m_finiteDifferenceViolation.reset();
     // The rule of docs/motion-format.md: K = max(1, ceil(T rate - 1/2)) samples on the grid,
     // then T. Recomputed here; a sample more or less is named.
     const auto grid = static_cast<qint64>(std::max(1.0, std::ceil(m_total * m_rate - 0.5)));
     const qint64 expected = grid + 1;
-    if (qint64(m_samples.size()) != expected)
-        return violated(QStringLiteral("samples"), NAN, 0, QStringLiteral("sample count"),
-                        MotionVerifyText::tr("differs from what %1 Hz over %2 s needs")
-                            .arg(num(m_rate), num(m_total)),
-                        double(m_samples.size()), double(expected), QString());
-    for (std::size_t k = 0; k < m_samples.size(); ++k) {
-        const double t = m_samples[k].time, nominal = nominalTime(k);
-        if (std::abs(t - nominal) > timeTolerance)
-            return violated(
+    if (qint64(count) != expected)
+        m_timeViolation =
+            violated(QStringLiteral("samples"), NAN, 0, QStringLiteral("sample count"),
+                     MotionVerifyText::tr("differs from what %1 Hz over %2 s needs")
+                         .arg(num(m_rate), num(m_total)),
+                     double(count), double(expected), QString());
+}
+
+void SampleVerifier::addSample(const Sample &s)
+{
+    const std::size_t k = m_seen++;
+    if (!m_timeViolation) {
+        const double t = s.time, nominal = nominalTime(k);
+        if (std::abs(t - nominal) > m_checks.timeTolerance)
+            m_timeViolation = violated(
                 MotionVerifyText::tr("samples, sample %1").arg(k + 1), t, 0, QStringLiteral("time"),
                 k == 0 ? MotionVerifyText::tr("must start at")
-                : k + 1 == m_samples.size()
+                : k + 1 == m_count
                     ? MotionVerifyText::tr("must end at the total time")
                     : MotionVerifyText::tr("does not rise at %1 Hz: expected").arg(num(m_rate)),
                 t, nominal, QStringLiteral("s"));
     }
-    if (m_samples.size() > 2) {
-        const double lastStep = m_total - nominalTime(m_samples.size() - 2);
-        if (lastStep < 0.5 * period - 1e-9 || lastStep > 1.5 * period + 1e-9)
-            return violated(QStringLiteral("samples"), m_total, 0, QStringLiteral("time"),
-                            MotionVerifyText::tr("last step is not within 0.5-1.5 periods"),
-                            lastStep, period, QStringLiteral("s"));
+    if (m_checks.lengths && !m_valueViolation)
+        m_valueViolation = checkValues(s);
+    if (m_checks.finiteDifferences) {
+        checkFiniteDifferences(k, s);
+        m_previous[0] = m_previous[1];
+        m_previous[1] = s.length;
     }
-    return std::nullopt;
 }
 
-std::optional<MotionCheck> SampleVerifier::checkSampleValues(bool derivatives)
+void SampleVerifier::endSamples()
+{
+    if (m_timeViolation || m_count <= 2)
+        return;
+    const double period = 1.0 / m_rate;
+    const double lastStep = m_total - nominalTime(m_count - 2);
+    if (lastStep < 0.5 * period - 1e-9 || lastStep > 1.5 * period + 1e-9)
+        m_timeViolation = violated(QStringLiteral("samples"), m_total, 0, QStringLiteral("time"),
+                                   MotionVerifyText::tr("last step is not within 0.5-1.5 periods"),
+                                   lastStep, period, QStringLiteral("s"));
+}
+
+std::optional<MotionCheck> SampleVerifier::checkValues(const Sample &s)
 {
     const double tol = kSampleRounding + kMotionLimitRelTol * m_limits.strokeMax;
-    for (const Sample &s : m_samples) {
-        for (int j = 0; j < kCylinders; ++j) {
-            const double x = s.length[j];
-            if (x < m_limits.strokeMin - tol)
-                return violated(QStringLiteral("samples"), s.time, j + 1, QStringLiteral("length"),
-                                motionRuleText(MotionRule::BelowStrokeMinimum), x,
-                                m_limits.strokeMin, QStringLiteral("mm"));
-            if (x > m_limits.strokeMax + tol)
-                return violated(QStringLiteral("samples"), s.time, j + 1, QStringLiteral("length"),
-                                motionRuleText(MotionRule::AboveStrokeMaximum), x,
-                                m_limits.strokeMax, QStringLiteral("mm"));
-            if (!derivatives)
-                continue;
-            const double vc = m_limits.velocity[j], ac = m_limits.acceleration[j];
-            if (std::abs(s.velocity[j]) > vc * (1.0 + kMotionLimitRelTol) + kSampleRounding)
-                return violated(QStringLiteral("samples"), s.time, j + 1,
-                                QStringLiteral("velocity"), motionRuleText(MotionRule::AboveLimit),
-                                s.velocity[j], vc, QStringLiteral("mm/s"));
-            if (std::abs(s.acceleration[j]) > ac * (1.0 + kMotionLimitRelTol) + kSampleRounding)
-                return violated(QStringLiteral("samples"), s.time, j + 1,
-                                QStringLiteral("acceleration"),
-                                motionRuleText(MotionRule::AboveLimit), s.acceleration[j], ac,
-                                QStringLiteral("mm/s^2"));
-        }
+    for (int j = 0; j < kCylinders; ++j) {
+        const double x = s.length[j];
+        if (x < m_limits.strokeMin - tol)
+            return violated(QStringLiteral("samples"), s.time, j + 1, QStringLiteral("length"),
+                            motionRuleText(MotionRule::BelowStrokeMinimum), x, m_limits.strokeMin,
+                            QStringLiteral("mm"));
+        if (x > m_limits.strokeMax + tol)
+            return violated(QStringLiteral("samples"), s.time, j + 1, QStringLiteral("length"),
+                            motionRuleText(MotionRule::AboveStrokeMaximum), x, m_limits.strokeMax,
+                            QStringLiteral("mm"));
+        if (!m_checks.derivatives)
+            continue;
+        const double vc = m_limits.velocity[j], ac = m_limits.acceleration[j];
+        if (std::abs(s.velocity[j]) > vc * (1.0 + kMotionLimitRelTol) + kSampleRounding)
+            return violated(QStringLiteral("samples"), s.time, j + 1, QStringLiteral("velocity"),
+                            motionRuleText(MotionRule::AboveLimit), s.velocity[j], vc,
+                            QStringLiteral("mm/s"));
+        if (std::abs(s.acceleration[j]) > ac * (1.0 + kMotionLimitRelTol) + kSampleRounding)
+            return violated(QStringLiteral("samples"), s.time, j + 1,
+                            QStringLiteral("acceleration"), motionRuleText(MotionRule::AboveLimit),
+                            s.acceleration[j], ac, QStringLiteral("mm/s^2"));
     }
     return std::nullopt;
 }
 
-std::optional<MotionCheck> SampleVerifier::checkFiniteDifferences()
+void SampleVerifier::checkFiniteDifferences(std::size_t k, const Sample &s)
 {
+    // Sample k completes the acceleration of k-2, k-1, k and then the velocity of k-1, k: the
+    // order in which a pass over all samples meets them.
     const double d = kSampleRounding;
-    for (std::size_t k = 0; k + 1 < m_samples.size(); ++k) {
-        const double t0 = nominalTime(k), t1 = nominalTime(k + 1);
-        const double h1 = t1 - t0;
-        const double vTol = 2.0 * d / h1;
-        m_check.velocityTolerance = std::max(m_check.velocityTolerance, vTol);
-        for (int j = 0; j < kCylinders; ++j) {
-            const double v = (m_samples[k + 1].length[j] - m_samples[k].length[j]) / h1;
-            const double vc = m_limits.velocity[j];
-            if (std::abs(v) > vc * (1.0 + kMotionLimitRelTol) + vTol)
-                return violated(MotionVerifyText::tr("samples %1-%2").arg(k + 1).arg(k + 2), t0,
-                                j + 1, QStringLiteral("velocity"),
-                                motionRuleText(MotionRule::FiniteDifferenceAboveLimit), v, vc,
-                                QStringLiteral("mm/s"));
-        }
-        if (k + 2 >= m_samples.size())
-            continue;
-        const double t2 = nominalTime(k + 2);
-        const double h2 = t2 - t1;
+    if (k >= 2) {
+        const double t0 = nominalTime(k - 2), t1 = nominalTime(k - 1), t2 = nominalTime(k);
+        const double h1 = t1 - t0, h2 = t2 - t1;
         const double aTol = 2.0 * (2.0 * d / h1 + 2.0 * d / h2) / (h1 + h2);
         m_check.accelerationTolerance = std::max(m_check.accelerationTolerance, aTol);
-        for (int j = 0; j < kCylinders; ++j) {
-            const double x0 = m_samples[k].length[j], x1 = m_samples[k + 1].length[j],
-                         x2 = m_samples[k + 2].length[j];
+        for (int j = 0; j < kCylinders && !m_finiteDifferenceViolation; ++j) {
+            const double x0 = m_previous[0][j], x1 = m_previous[1][j], x2 = s.length[j];
             const double a = 2.0 * ((x2 - x1) / h2 - (x1 - x0) / h1) / (h1 + h2);
             const double ac = m_limits.acceleration[j];
             if (std::abs(a) > ac * (1.0 + kMotionLimitRelTol) + aTol)
-                return violated(MotionVerifyText::tr("samples %1-%2").arg(k + 1).arg(k + 3), t1,
-                                j + 1, QStringLiteral("acceleration"),
-                                motionRuleText(MotionRule::FiniteDifferenceAboveLimit), a, ac,
-                                QStringLiteral("mm/s^2"));
+                m_finiteDifferenceViolation =
+                    violated(MotionVerifyText::tr("samples %1-%2").arg(k - 1).arg(k + 1), t1, j + 1,
+                             QStringLiteral("acceleration"),
+                             motionRuleText(MotionRule::FiniteDifferenceAboveLimit), a, ac,
+                             QStringLiteral("mm/s^2"));
         }
     }
-    return std::nullopt;
+    if (k >= 1) {
+        const double t0 = nominalTime(k - 1), t1 = nominalTime(k);
+        const double h1 = t1 - t0;
+        const double vTol = 2.0 * d / h1;
+        m_check.velocityTolerance = std::max(m_check.velocityTolerance, vTol);
+        for (int j = 0; j < kCylinders && !m_finiteDifferenceViolation; ++j) {
+            const double v = (s.length[j] - m_previous[1][j]) / h1;
+            const double vc = m_limits.velocity[j];
+            if (std::abs(v) > vc * (1.0 + kMotionLimitRelTol) + vTol)
+                m_finiteDifferenceViolation =
+                    violated(MotionVerifyText::tr("samples %1-%2").arg(k).arg(k + 1), t0, j + 1,
+                             QStringLiteral("velocity"),
+                             motionRuleText(MotionRule::FiniteDifferenceAboveLimit), v, vc,
+                             QStringLiteral("mm/s"));
+        }
+    }
 }
 
 std::optional<MotionCheck> SampleVerifier::checkSceneFile(const QString &file,

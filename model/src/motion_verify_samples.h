@@ -7,6 +7,7 @@
 #include "model/scene_link.h"
 
 #include <QCoreApplication>
+#include <QIODevice>
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
@@ -53,7 +54,8 @@ struct Sample
 };
 
 //! The state of one verification and the checks on it that do not depend on the format. A
-//! format's verifier fills m_limits, m_total, m_rate and m_samples, then runs the checks.
+//! format's verifier fills m_limits, m_total and m_rate, then runs the checks, the samples one at
+//! a time.
 class SampleVerifier
 {
 public:
@@ -72,30 +74,44 @@ public:
     //! "<field>: <what>".
     QString badField(const QString &field, const QString &what);
 
+    //! The file is not valid JSON: at `offset` (in the file), Qt's wording of `what`.
+    MotionCheck invalidJson(qint64 offset, const QString &what);
+
     //! A declared limit margin (`field`, 0 < percent <= 100): the limits checked from here on
     //! are that share of the stated ones, as the plan was made against them.
     std::optional<MotionCheck> applyLimitUse(const QString &field, double percent);
 
-    //! Nominal time of sample k: k / rate, the last one the total time.
+    //! Nominal time of sample k: k / rate, the last one (of m_count) the total time.
     double nominalTime(std::size_t k) const;
 
     //! The samples' SHA-256 (already in m_check) against the one the file declares in `field`.
     std::optional<MotionCheck> checkChecksum(const QString &field, const QString &declared);
 
-    //! Sample k at k / rate, the last at the total time, and as many samples as that rule gives;
-    //! `timeTolerance` [s] is the rounding of the times as the format stores them.
-    std::optional<MotionCheck> checkSampleTimes(double timeTolerance);
+    //! Which checks of the samples themselves a format has.
+    struct SampleChecks
+    {
+        double timeTolerance = 0.0; //!< [s]: the rounding of the times as the format stores them
+        bool lengths = true;        //!< every length within the stroke
+        bool derivatives = false;   //!< the stored velocities and accelerations within the limits
+        bool finiteDifferences = true; //!< velocity and acceleration recomputed from the lengths
+    };
 
-    //! Every length within the stroke; with `derivatives`, the stored velocities and
-    //! accelerations within the limits (tolerance: the 6-decimal rounding).
-    std::optional<MotionCheck> checkSampleValues(bool derivatives);
+    //! Starts the checks of `count` samples, which are then given one at a time (addSample) and
+    //! are not held: the count is the one the time rule gives (m_rate, m_total), sample k at
+    //! k / rate, the last at the total time, each within `timeTolerance`; then the checks chosen.
+    //! Each check keeps its first violation, which is the one a check of all samples in order
+    //! would find: timeViolation(), valueViolation(), finiteDifferenceViolation().
+    void beginSamples(std::size_t count, const SampleChecks &checks);
+    void addSample(const Sample &s);
+    //! After the last sample: the last step's length (0.5-1.5 periods).
+    void endSamples();
 
-    //! Velocity and acceleration recomputed from the lengths alone (docs/motion-format.md):
-    //! (L[k+1]-L[k]) / h is the mean velocity over the step and the second divided difference
-    //! a weighted mean of the acceleration (a B-spline kernel of unit integral), so both are
-    //! bounded by the limits exactly; the tolerance is only the lengths' rounding d = 0.5e-6 mm:
-    //! 2d/h for the velocity and 2 (2d/h1 + 2d/h2) / (h1 + h2) for the acceleration.
-    std::optional<MotionCheck> checkFiniteDifferences();
+    const std::optional<MotionCheck> &timeViolation() const { return m_timeViolation; }
+    const std::optional<MotionCheck> &valueViolation() const { return m_valueViolation; }
+    const std::optional<MotionCheck> &finiteDifferenceViolation() const
+    {
+        return m_finiteDifferenceViolation;
+    }
 
     //! The scene exists relative to the motion file, has the recorded hash and the nodes.
     std::optional<MotionCheck> checkSceneFile(const QString &file, const QString &sha256,
@@ -107,15 +123,26 @@ protected:
     QString m_path;
     MotionCheck m_check;
     Limits m_limits;
-    double m_total = 0.0; //!< [s]
-    double m_rate = 0.0;  //!< [Hz]
-    std::vector<Sample> m_samples;
+    double m_total = 0.0;    //!< [s]
+    double m_rate = 0.0;     //!< [Hz]
+    std::size_t m_count = 0; //!< samples (beginSamples)
+    std::size_t m_seen = 0;  //!< samples given so far
+
+private:
+    std::optional<MotionCheck> checkValues(const Sample &s);
+    void checkFiniteDifferences(std::size_t k, const Sample &s);
+
+    SampleChecks m_checks;
+    std::optional<MotionCheck> m_timeViolation, m_valueViolation, m_finiteDifferenceViolation;
+    //! The lengths of the two samples before the current one (finite differences).
+    std::array<Values, 2> m_previous{};
 };
 
-//! The JSON motion file (`root` parsed from `path`).
-MotionCheck verifyMotionJson(const QString &path, const QJsonObject &root);
-//! The motion CSV (`bytes` read from `path`).
-MotionCheck verifyMotionCsv(const QString &path, const QByteArray &bytes);
+//! The JSON motion file (or a .gltf, recognised by its "asset"), read from `file` (open, at its
+//! start) without holding its samples.
+MotionCheck verifyMotionJson(const QString &path, QIODevice &file);
+//! The motion CSV, read from `file` (open, at its start) one line at a time.
+MotionCheck verifyMotionCsv(const QString &path, QIODevice &file);
 //! An exported glTF or GLB, read with Assimp.
 MotionCheck verifyMotionGltf(const QString &path);
 
