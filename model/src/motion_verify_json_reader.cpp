@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <string_view>
 #include <vector>
 
 namespace bs::verify {
@@ -49,6 +50,10 @@ public:
     }
     qint64 offset() const { return m_base + qint64(m_pos); }
     bool readError() const { return !m_ok; }
+    //! The bytes read and not yet taken (none at the end of a chunk).
+    const char *cursor() const { return m_buffer.data() + m_pos; }
+    const char *limit() const { return m_buffer.data() + m_size; }
+    void advance(std::size_t n) { m_pos += n; }
 
 private:
     bool refill()
@@ -73,6 +78,14 @@ private:
     qint64 m_base, m_end;
     bool m_ok = true;
 };
+
+//! The bytes that matter inside samples.data when only its extent is looked for.
+constexpr std::array<bool, 256> kStructural = [] {
+    std::array<bool, 256> table{};
+    for (unsigned char c : std::string_view("\"[]{},"))
+        table[c] = true;
+    return table;
+}();
 
 bool isSpace(int c)
 {
@@ -173,7 +186,8 @@ private:
             if (c == '-' || isDigit(c)) {
                 double value = 0.0;
                 bool canonical = false;
-                if (!readNumber(value, canonical))
+                std::string_view text;
+                if (!readNumber(value, canonical, text))
                     return false;
                 if (!std::isfinite(value) && row.firstBad < 0)
                     row.firstBad = row.size;
@@ -186,7 +200,7 @@ private:
                     // 15 significant digits, so it reads back to a double that "%.6f" writes
                     // as the same text); any other is formatted.
                     if (canonical)
-                        row.canonical += m_number;
+                        row.canonical += text;
                     else
                         row.canonical += canonicalSampleText(value);
                 }
@@ -213,10 +227,49 @@ private:
         return true;
     }
 
-    //! A JSON number, strictly: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?. `canonical`:
-    //! it is written as samples are (-?digits.dddddd, at most 9 digits before the point, not
-    //! "-0.000000").
-    bool readNumber(double &value, bool &canonical)
+    //! A JSON number, strictly: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?, its text in
+    //! `text` (valid until the next read). `canonical`: it is written as samples are
+    //! (-?digits.dddddd, at most 9 digits before the point, not "-0.000000").
+    bool readNumber(double &value, bool &canonical, std::string_view &text)
+    {
+        // Almost every number lies within the chunk read: scanned and converted in place.
+        const char *first = m_in.cursor(), *limit = m_in.limit();
+        const char *p = first;
+        if (p < limit && *p == '-')
+            ++p;
+        const char *digits = p;
+        int fraction = -1;
+        bool exponent = false;
+        bool whole = false;
+        if (p < limit && *p == '0') {
+            ++p;
+            whole = true;
+        } else {
+            while (p < limit && isDigit(*p))
+                ++p;
+            whole = p > digits;
+        }
+        const long wholeDigits = p - digits;
+        if (whole && p < limit && *p == '.') {
+            const char *point = ++p;
+            while (p < limit && isDigit(*p))
+                ++p;
+            fraction = int(p - point);
+        }
+        if (whole && fraction != 0 && p < limit && (*p == 'e' || *p == 'E'))
+            exponent = true; // rare: read below
+        if (!whole || fraction == 0 || exponent || p == limit)
+            return readNumberSlowly(value, canonical, text);
+        text = std::string_view(first, std::size_t(p - first));
+        if (!convert(text, value))
+            return error(QJsonParseError::IllegalNumber);
+        canonical = fraction == 6 && wholeDigits <= 9 && text != "-0.000000";
+        m_in.advance(text.size());
+        return true;
+    }
+
+    //! readNumber() byte by byte, across chunks.
+    bool readNumberSlowly(double &value, bool &canonical, std::string_view &text)
     {
         m_number.clear();
         auto take = [this] { m_number += char(m_in.get()); };
@@ -257,21 +310,29 @@ private:
         }
         if (m_in.peek() < 0)
             return error(QJsonParseError::TerminationByNumber);
-        const char *first = m_number.data(), *last = first + m_number.size();
+        text = m_number;
+        if (!convert(text, value))
+            return error(QJsonParseError::IllegalNumber);
+        canonical = !exponent && fraction == 6 && whole <= 9 && text != "-0.000000";
+        return true;
+    }
+
+    //! The double a JSON number's text stands for, correctly rounded (from_chars); beyond the
+    //! doubles, too large is infinite and too small zero, as strtod has it.
+    static bool convert(std::string_view text, double &value)
+    {
+        const char *first = text.data(), *last = first + text.size();
         const auto [end, ec] = std::from_chars(first, last, value);
         if (ec == std::errc::result_out_of_range) {
-            // Beyond the doubles: too large is infinite, too small is zero, as strtod has it.
-            const auto e = m_number.find_first_of("eE");
-            const bool tiny =
-                e != std::string::npos && e + 1 < m_number.size() && m_number[e + 1] == '-';
+            const auto e = text.find_first_of("eE");
+            const bool tiny = e != std::string_view::npos && e + 1 < text.size() &&
+                              text[e + 1] == '-';
             value = tiny ? 0.0 : std::numeric_limits<double>::infinity();
-            if (m_number.front() == '-')
+            if (text.front() == '-')
                 value = -value;
-        } else if (ec != std::errc() || end != last) {
-            return error(QJsonParseError::IllegalNumber);
+            return true;
         }
-        canonical = !exponent && fraction == 6 && whole <= 9 && m_number != "-0.000000";
-        return true;
+        return ec == std::errc() && end == last;
     }
 
     //! Any JSON value, checked and skipped.
@@ -283,7 +344,8 @@ private:
         if (c == '-' || isDigit(c)) {
             double value = 0.0;
             bool canonical = false;
-            return readNumber(value, canonical);
+            std::string_view text;
+            return readNumber(value, canonical, text);
         }
         if (c == '"')
             return readString();
@@ -419,7 +481,16 @@ JsonSamplesLocation locateJsonSamples(QIODevice &file)
         }
         if (got == 0)
             break;
-        for (qint64 i = 0; i < got; ++i, ++offset) {
+        const qint64 chunkStart = offset;
+        for (qint64 i = 0; i < got; ++i) {
+            if (skipDepth > 0 && skipContent && !skipString) {
+                // The bulk of the file: numbers, skipped up to the next byte that matters.
+                while (i < got && !kStructural[static_cast<unsigned char>(chunk[std::size_t(i)])])
+                    ++i;
+                if (i == got)
+                    break;
+            }
+            offset = chunkStart + i;
             const char c = chunk[std::size_t(i)];
             if (skipDepth > 0) {
                 // samples.data: only strings, nesting and the top level's commas matter.
@@ -516,6 +587,7 @@ JsonSamplesLocation locateJsonSamples(QIODevice &file)
                 break;
             }
         }
+        offset = chunkStart + got;
     }
     return where;
 }
