@@ -97,6 +97,13 @@ bool isDigit(int c)
     return c >= '0' && c <= '9';
 }
 
+//! Qt's parser reads as a number any value that is not a string, an array, an object or a
+//! literal (and refuses it as an illegal number when it is none).
+bool isNumberStart(int c)
+{
+    return c >= 0 && c != '"' && c != '[' && c != '{' && c != 't' && c != 'f' && c != 'n';
+}
+
 //! A key as Qt reads it (its escapes decoded).
 QByteArray keyText(const QByteArray &raw)
 {
@@ -182,8 +189,7 @@ private:
             return true;
         }
         for (;;) {
-            const int c = m_in.peek();
-            if (c == '-' || isDigit(c)) {
+            if (isNumberStart(m_in.peek())) {
                 double value = 0.0;
                 bool canonical = false;
                 std::string_view text;
@@ -227,9 +233,11 @@ private:
         return true;
     }
 
-    //! A JSON number, strictly: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?, its text in
-    //! `text` (valid until the next read). `canonical`: it is written as samples are
-    //! (-?digits.dddddd, at most 9 digits before the point, not "-0.000000").
+    //! A number as Qt's parser reads one: -?(0|[0-9]*)(.[0-9]*)?([eE][+-]?[0-9]*)?, which must
+    //! then convert to a double as a whole (so "1.", ".5" and "1.e5" are numbers, "1e", "." and
+    //! "-" are not, and "01" is 0 followed by 1). Its text in `text` (valid until the next read).
+    //! `canonical`: written as samples are (-?d.dddddd with 1 to 9 digits before the point, not
+    //! "-0.000000").
     bool readNumber(double &value, bool &canonical, std::string_view &text)
     {
         // Almost every number lies within the chunk read: scanned and converted in place.
@@ -238,32 +246,25 @@ private:
         if (p < limit && *p == '-')
             ++p;
         const char *digits = p;
-        int fraction = -1;
-        bool exponent = false;
-        bool whole = false;
-        if (p < limit && *p == '0') {
+        if (p < limit && *p == '0')
             ++p;
-            whole = true;
-        } else {
+        else
             while (p < limit && isDigit(*p))
                 ++p;
-            whole = p > digits;
-        }
-        const long wholeDigits = p - digits;
-        if (whole && p < limit && *p == '.') {
+        const long whole = p - digits;
+        long fraction = -1;
+        if (p < limit && *p == '.') {
             const char *point = ++p;
             while (p < limit && isDigit(*p))
                 ++p;
-            fraction = int(p - point);
+            fraction = p - point;
         }
-        if (whole && fraction != 0 && p < limit && (*p == 'e' || *p == 'E'))
-            exponent = true; // rare: read below
-        if (!whole || fraction == 0 || exponent || p == limit)
+        if (p == limit || *p == 'e' || *p == 'E') // across chunks, or an exponent: rare
             return readNumberSlowly(value, canonical, text);
         text = std::string_view(first, std::size_t(p - first));
         if (!convert(text, value))
             return error(QJsonParseError::IllegalNumber);
-        canonical = fraction == 6 && wholeDigits <= 9 && text != "-0.000000";
+        canonical = fraction == 6 && whole >= 1 && whole <= 9 && text != "-0.000000";
         m_in.advance(text.size());
         return true;
     }
@@ -280,31 +281,20 @@ private:
         if (m_in.peek() == '0') {
             take();
             whole = 1;
-        } else if (isDigit(m_in.peek())) {
-            while (isDigit(m_in.peek())) {
-                take();
-                ++whole;
-            }
         } else {
-            return error(QJsonParseError::IllegalNumber);
+            for (; isDigit(m_in.peek()); ++whole)
+                take();
         }
         if (m_in.peek() == '.') {
             take();
-            fraction = 0;
-            while (isDigit(m_in.peek())) {
+            for (fraction = 0; isDigit(m_in.peek()); ++fraction)
                 take();
-                ++fraction;
-            }
-            if (fraction == 0)
-                return error(QJsonParseError::IllegalNumber);
         }
         if (m_in.peek() == 'e' || m_in.peek() == 'E') {
             exponent = true;
             take();
             if (m_in.peek() == '+' || m_in.peek() == '-')
                 take();
-            if (!isDigit(m_in.peek()))
-                return error(QJsonParseError::IllegalNumber);
             while (isDigit(m_in.peek()))
                 take();
         }
@@ -313,25 +303,16 @@ private:
         text = m_number;
         if (!convert(text, value))
             return error(QJsonParseError::IllegalNumber);
-        canonical = !exponent && fraction == 6 && whole <= 9 && text != "-0.000000";
+        canonical = !exponent && fraction == 6 && whole >= 1 && whole <= 9 && text != "-0.000000";
         return true;
     }
 
-    //! The double a JSON number's text stands for, correctly rounded (from_chars); beyond the
-    //! doubles, too large is infinite and too small zero, as strtod has it.
+    //! The double a JSON number's text stands for, correctly rounded (from_chars). A number
+    //! beyond the doubles, too large or too small, is refused, as Qt's parser refuses it.
     static bool convert(std::string_view text, double &value)
     {
         const char *first = text.data(), *last = first + text.size();
         const auto [end, ec] = std::from_chars(first, last, value);
-        if (ec == std::errc::result_out_of_range) {
-            const auto e = text.find_first_of("eE");
-            const bool tiny = e != std::string_view::npos && e + 1 < text.size() &&
-                              text[e + 1] == '-';
-            value = tiny ? 0.0 : std::numeric_limits<double>::infinity();
-            if (text.front() == '-')
-                value = -value;
-            return true;
-        }
         return ec == std::errc() && end == last;
     }
 
@@ -341,7 +322,7 @@ private:
         if (depth > kMaxDepth)
             return error(QJsonParseError::DeepNesting);
         const int c = m_in.peek();
-        if (c == '-' || isDigit(c)) {
+        if (isNumberStart(c)) {
             double value = 0.0;
             bool canonical = false;
             std::string_view text;
@@ -396,7 +377,8 @@ private:
         return error(QJsonParseError::IllegalValue);
     }
 
-    //! A string: no raw control characters, only JSON's escapes, well-formed UTF-8.
+    //! A string as Qt's parser reads it: well-formed UTF-8, \u with four hex digits; Qt also
+    //! takes raw control characters and a backslash before any other ASCII character.
     bool readString()
     {
         m_in.get(); // '"'
@@ -406,17 +388,16 @@ private:
                 return error(QJsonParseError::UnterminatedString);
             if (c == '"')
                 return true;
-            if (c < 0x20)
-                return error(QJsonParseError::IllegalValue, -1);
             if (c == '\\') {
                 const int e = m_in.get();
-                if (e == 'u') {
+                if (e < 0)
+                    return error(QJsonParseError::UnterminatedString);
+                if (e >= 0x80)
+                    return error(QJsonParseError::IllegalUTF8String, -1);
+                if (e == 'u')
                     for (int i = 0; i < 4; ++i)
                         if (!std::isxdigit(m_in.get()))
                             return error(QJsonParseError::IllegalEscapeSequence, -1);
-                } else if (e < 0 || !std::strchr("\"\\/bfnrt", e)) {
-                    return error(QJsonParseError::IllegalEscapeSequence, -1);
-                }
                 continue;
             }
             if (c < 0x80)

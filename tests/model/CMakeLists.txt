@@ -28,3 +28,8 @@ bs_add_test(tst_session_files SOURCES tst_session_files.cpp project_compare.h te
 # Issue 10's sessions exported: a sine's spectrum through forward kinematics, fit to limits, and
 # the bundled sessions' joins in the written pieces.
 bs_add_test(tst_session_export SOURCES tst_session_export.cpp LIBS bs::model)
+# Issue 12: motion files written and verified in pieces; the verifier's reader of the samples
+# against Qt's parser; the heap does not grow with the length.
+bs_add_test(tst_motion_stream SOURCES tst_motion_stream.cpp plan_example.h LIBS bs::model)
+target_include_directories(tst_motion_stream PRIVATE ${PROJECT_SOURCE_DIR}/model/src
+                           ${PROJECT_SOURCE_DIR}/tests/planner)
