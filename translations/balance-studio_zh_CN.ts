@@ -993,7 +993,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::File</name>
     <message>
-        <location filename="../model/src/atomic_file.cpp" line="+18"/>
+        <location filename="../model/src/atomic_file.cpp" line="+25"/>
         <location line="+2"/>
         <source>%1: cannot write the file: %2</source>
         <translation>%1：无法写入文件：%2</translation>
@@ -1017,14 +1017,14 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>Assimp 写出了一个不属于该 glTF 缓冲区的文件“%1”</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+132"/>
+        <location line="+27"/>
+        <location line="+133"/>
         <location line="+26"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-151"/>
+        <location line="-152"/>
         <source>forward kinematics: no platform pose found for the lengths at t = %1 s</source>
         <translation>正运动学：t = %1 s 时的缸长找不到对应的平台位姿</translation>
     </message>
@@ -1069,7 +1069,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>平台节点 &quot;%1&quot; 是场景的根节点；请选择其下的节点</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+66"/>
         <source>the scene&apos;s animation &quot;%1&quot; already moves the platform node &quot;%2&quot;; only the platform may move it</source>
         <translation>场景自带的动画“%1”已在移动平台节点“%2”；该节点只能由平台移动</translation>
     </message>
@@ -1605,12 +1605,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Motion</name>
     <message>
-        <location filename="../model/src/motion_file.cpp" line="+112"/>
+        <location filename="../model/src/motion_file.cpp" line="+272"/>
         <source>%1: scene: the project links no scene, so the scene %2 has no platform node; add a &quot;scene&quot; object with a &quot;platform_node&quot;</source>
         <translation>%1：scene：项目未关联场景，因此场景 %2 没有平台节点；请添加带有 &quot;platform_node&quot; 的 &quot;scene&quot; 对象</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+57"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -1635,7 +1635,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 s 按 %2 Hz 采样会超过 %3 个样本；请降低采样率</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+34"/>
         <source>the plan has %1 segments, the project %2</source>
         <translation>规划有 %1 个段，而项目有 %2 个段</translation>
     </message>
@@ -1653,7 +1653,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::MotionVerify</name>
     <message>
-        <location filename="../model/src/motion_verify.cpp" line="+29"/>
+        <location filename="../model/src/motion_verify.cpp" line="+26"/>
         <source>cannot open the file: %1</source>
         <translation>无法打开文件：%1</translation>
     </message>
@@ -1663,35 +1663,37 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>文件过大（%1 字节）</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
+        <location filename="../model/src/motion_verify_csv.cpp" line="+131"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="+785"/>
         <source>cannot read the file: %1</source>
         <translation>无法读取文件：%1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="+40"/>
         <source>not valid JSON at offset %1 (%2): a truncated or damaged file</source>
         <translation>偏移 %1 处不是有效的 JSON（%2）：文件被截断或已损坏</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location filename="../model/src/motion_verify.cpp" line="+8"/>
         <source>not a Balance Studio motion file (expected a %1 JSON file, a %2 file or an exported glTF)</source>
         <translation>不是 Balance Studio 运动文件（应为 %1 JSON 文件、%2 文件或导出的 glTF）</translation>
     </message>
     <message>
         <location line="+13"/>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+18"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="-22"/>
         <location line="+15"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_json.cpp" line="+77"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="-712"/>
         <source>must be &quot;%1&quot;, got %2</source>
         <translation>必须为 &quot;%1&quot;，实际为 %2</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+30"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="+39"/>
         <source>nothing</source>
         <translation>无</translation>
     </message>
@@ -1757,7 +1759,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+4"/>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+22"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="+33"/>
         <source>must start at</source>
         <translation>必须起始于</translation>
     </message>
@@ -1807,28 +1809,33 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>必须是 10 到 1000 之间的数字</translation>
     </message>
     <message>
+        <location line="+4"/>
+        <source>is given more than once</source>
+        <translation>出现了不止一次</translation>
+    </message>
+    <message>
         <location line="+7"/>
         <source>%1 samples, but samples.count says %2</source>
         <translation>有 %1 个样本，但 samples.count 为 %2</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <location line="+8"/>
+        <location line="+377"/>
+        <location line="+7"/>
         <source>samples.data, sample %1</source>
         <translation>samples.data，第 %1 个样本</translation>
     </message>
     <message>
-        <location line="-7"/>
+        <location line="-6"/>
         <source>must be 19 numbers (t, 6 lengths, 6 velocities, 6 accelerations)</source>
         <translation>必须为 19 个数字（t、6 个长度、6 个速度、6 个加速度）</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>value %1 is not a finite number</source>
         <translation>第 %1 个值不是有限数</translation>
     </message>
     <message>
-        <location line="+341"/>
+        <location line="+55"/>
         <source>needs a via_point from 1 to %1 (or null) and a time_s</source>
         <translation>需要 1 到 %1 之间的 via_point（或 null）以及 time_s</translation>
     </message>
@@ -1838,52 +1845,52 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>超出运动范围，运动结束于</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_samples.cpp" line="-24"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="-35"/>
         <source>the samples do not match their checksum (the file says %1, the samples give %2): the file is damaged or was edited</source>
         <translation>样本与其校验和不符（文件中为 %1，样本计算得 %2）：文件已损坏或被编辑过</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_json.cpp" line="-301"/>
-        <location line="+233"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="-280"/>
+        <location line="+135"/>
         <source>differs from the declared</source>
         <translation>不同于声明值</translation>
     </message>
     <message>
-        <location line="-207"/>
+        <location line="-238"/>
         <source>%1 holds listed, the knots hold %2 times</source>
         <translation>列出了 %1 次停留，节点中停留 %2 次</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+14"/>
         <source>holds, hold %1 at via point %2</source>
         <translation>停留，第 %1 次停留（途经点 %2）</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>must be {&quot;via_point&quot;: %1, &quot;start_s&quot;: %2, &quot;end_s&quot;: %3}, as the knots give</source>
         <translation>必须为 {&quot;via_point&quot;: %1, &quot;start_s&quot;: %2, &quot;end_s&quot;: %3}，与节点一致</translation>
     </message>
     <message>
         <location line="+15"/>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>leaves the hold, which stays at</source>
         <translation>离开了停留位置，停留位置为</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-28"/>
         <location line="+8"/>
-        <location line="+23"/>
-        <location line="+5"/>
+        <location line="+24"/>
+        <location line="+4"/>
         <source>breaks the hold, which allows at most</source>
         <translation>破坏了停留，停留最多允许</translation>
     </message>
     <message>
-        <location line="-18"/>
+        <location line="-16"/>
         <source>samples, sample %1 in hold %2 at via point %3</source>
         <translation>样本，第 %1 个样本（第 %2 次停留，途经点 %3）</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+86"/>
         <location line="+5"/>
         <location line="+13"/>
         <location line="+8"/>
@@ -1907,13 +1914,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>pieces，途经点 %1</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+16"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="+22"/>
         <source>differs from what %1 Hz over %2 s needs</source>
         <translation>不同于 %1 Hz、%2 s 所需的值</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_json.cpp" line="+53"/>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+7"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="+51"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="+12"/>
         <source>samples, sample %1</source>
         <translation>samples，第 %1 个样本</translation>
     </message>
@@ -1928,7 +1935,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>未按 %1 Hz 递增：应为</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+20"/>
         <source>last step is not within 0.5-1.5 periods</source>
         <translation>最后一步不在 0.5-1.5 个周期内</translation>
     </message>
@@ -1938,18 +1945,18 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>与所属分段不符，分段给出</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_samples.cpp" line="-56"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="-80"/>
         <source>must be a number above 0 and at most 100, got %1</source>
         <translation>必须是大于 0 且不大于 100 的数字，实际为 %1</translation>
     </message>
     <message>
-        <location line="+105"/>
-        <location line="+17"/>
+        <location line="+128"/>
+        <location line="+16"/>
         <source>samples %1-%2</source>
         <translation>样本 %1-%2</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+23"/>
         <source>the scene file &quot;%1&quot; does not exist (looked for %2)</source>
         <translation>场景文件 &quot;%1&quot; 不存在（查找位置：%2）</translation>
     </message>
@@ -1965,7 +1972,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>场景中没有名为 &quot;%1&quot; 的节点</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_json.cpp" line="+17"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="+96"/>
         <source>file, sha256 and platform_node are required</source>
         <translation>file、sha256 和 platform_node 为必填项</translation>
     </message>
@@ -1982,12 +1989,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>不是途经点 %1 的时间：</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_csv.cpp" line="+28"/>
+        <location filename="../model/src/motion_verify_csv.cpp" line="-100"/>
         <source>the header is truncated</source>
         <translation>文件头被截断</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+9"/>
         <source>must be &quot;%1&quot;</source>
         <translation>必须为 &quot;%1&quot;</translation>
     </message>
@@ -2018,23 +2025,23 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>必须为 6 个数字</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+36"/>
         <source>line %1 of the samples: must be 7 numbers (t, L1..L6)</source>
         <translation>样本第 %1 行：必须为 7 个数字（t, L1..L6）</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+18"/>
         <source>%1 samples, but the header says %2</source>
         <translation>有 %1 个样本，但文件头为 %2</translation>
     </message>
     <message>
         <location filename="../model/src/motion_verify_gltf.cpp" line="+36"/>
-        <location line="+97"/>
+        <location line="+102"/>
         <source>cannot read the glTF: %1</source>
         <translation>无法读取 glTF：%1</translation>
     </message>
     <message>
-        <location line="-88"/>
+        <location line="-93"/>
         <source>the glTF has two animations named &quot;%1&quot;</source>
         <translation>glTF 中有两个名为“%1”的动画</translation>
     </message>
@@ -2078,7 +2085,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>不在第一个关键帧之后：</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+23"/>
         <location line="+11"/>
         <source>animation, key %1</source>
         <translation>动画，第 %1 个关键帧</translation>
@@ -2132,7 +2139,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：没有可导出的规划</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+71"/>
         <source>%1: the folder %2 does not exist</source>
         <translation>%1：文件夹 %2 不存在</translation>
     </message>
