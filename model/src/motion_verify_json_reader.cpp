@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -262,9 +263,20 @@ private:
         if (p == limit || *p == 'e' || *p == 'E') // across chunks, or an exponent: rare
             return readNumberSlowly(value, canonical, text);
         text = std::string_view(first, std::size_t(p - first));
-        if (!convert(text, value))
-            return error(QJsonParseError::IllegalNumber);
         canonical = fraction == 6 && whole >= 1 && whole <= 9 && text != "-0.000000";
+        if (canonical) {
+            // d.dddddd is the integer N of its digits over 10^6, both exact doubles (N < 10^15
+            // < 2^53), and IEEE division rounds correctly: the same double as from_chars.
+            std::int64_t micro = 0;
+            for (const char *q = digits; q < p; ++q)
+                if (*q != '.')
+                    micro = 10 * micro + (*q - '0');
+            value = double(micro) / 1e6;
+            if (*first == '-')
+                value = -value;
+        } else if (!convert(text, value)) {
+            return error(QJsonParseError::IllegalNumber);
+        }
         m_in.advance(text.size());
         return true;
     }

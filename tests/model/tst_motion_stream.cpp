@@ -7,6 +7,7 @@
 #include "model/motion_verify.h"
 #include "model/pipeline.h"
 #include "model/project.h"
+#include "motion_verify_json_reader.h"
 #include "motion_verify_samples.h"
 #include "plan_example.h"
 #include "random_script.h"
@@ -20,6 +21,7 @@
 
 #include <malloc.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -134,6 +136,7 @@ class TestMotionStream : public QObject
     Q_OBJECT
 private slots:
     void sampleNumbersArePrintfs();
+    void readerReadsNumbersExactly();
     void readerAgreesWithQtOnEdits_data();
     void readerAgreesWithQtOnEdits();
     void readerAgreesWithQtOnAFuzz();
@@ -184,6 +187,67 @@ void TestMotionStream::sampleNumbersArePrintfs()
                     .arg(v, 0, 'g', 17)
                     .arg(QString::fromLatin1(ours), QString::fromStdString(printfSample(v)))));
     }
+}
+
+void TestMotionStream::readerReadsNumbersExactly()
+{
+    // Rows of numbers as samples have them and in other forms, across the reader's megabyte
+    // pieces: each value is the double from_chars gives, each canonical text the line's.
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    QByteArray data = "[";
+    std::vector<std::string> texts;
+    for (int k = 0; k < 150000; ++k) {
+        std::string text;
+        switch (k % 5) {
+        case 0:
+            text = printfSample(unit(rng) * 999999999.0);
+            break;
+        case 1:
+            text = printfSample(unit(rng) * 1000.0);
+            break;
+        case 2:
+            text = printfSample(unit(rng) * 1e-5);
+            break;
+        case 3:
+            text = std::to_string(unit(rng)) + "e2";
+            break;
+        default:
+            text = printfSample(unit(rng) * 1e11); // more than 9 digits before the point
+            break;
+        }
+        texts.push_back(text);
+        data +=
+            (k % 3 == 0 ? "[" : "") + QByteArray::fromStdString(text) + (k % 3 == 2 ? "]" : ",");
+        if (k % 3 == 2 && k + 1 < 150000)
+            data += ",\n ";
+    }
+    data += "]";
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("rows.json"));
+    writeAll(path, data);
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    std::size_t next = 0;
+    bool exact = true;
+    QJsonParseError error{};
+    const bool read = verify::readJsonRows(
+        file, 0, file.size(),
+        [&](const verify::JsonRow &row) {
+            std::string line;
+            for (int i = 0; i < row.size; ++i) {
+                const std::string &text = texts[next++];
+                double expected = 0.0;
+                std::from_chars(text.data(), text.data() + text.size(), expected);
+                exact = exact && row.values[std::size_t(i)] == expected;
+                line += (i > 0 ? "," : "") + printfSample(expected);
+            }
+            exact = exact && row.canonical == line + "\n";
+        },
+        &error);
+    QVERIFY2(read, qPrintable(error.errorString()));
+    QCOMPARE(next, texts.size());
+    QVERIFY(exact);
 }
 
 void TestMotionStream::readerAgreesWithQtOnEdits_data()
