@@ -449,11 +449,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+3"/>
+        <location line="+53"/>
         <source>SECONDS</source>
         <translation>SECONDS</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-50"/>
         <source>With --plan and the fixed policy: also search the smallest total time with a feasible plan (keeping the pins and holds).</source>
         <translation>与 --plan 及 fixed 策略一起使用：同时搜索存在可行规划的最小总时长（保留固定到达时刻和停留）。</translation>
     </message>
@@ -524,7 +525,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>OUT.png</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+3"/>
+        <source>With --screenshot: put the time cursor SECONDS into the motion (0 or more) before the window is written.</source>
+        <translation>与 --screenshot 一起使用：在写出窗口之前，把时间光标放在运动开始后 SECONDS 秒处（0 或更大）。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>A project file (.json). With no option, the window opens on it.</source>
         <translation>项目文件（.json）。不带选项时，窗口会打开该文件。</translation>
     </message>
@@ -538,20 +544,15 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <source>--%1 needs %2 right after it, got the option %3</source>
         <translation>--%1 后面必须紧跟 %2，但给出的是选项 %3</translation>
     </message>
-    <message>
-        <location line="+13"/>
-        <source>--screenshot OUT.png takes at most a PROJECT, and no other option</source>
-        <translation>--screenshot OUT.png 最多接受一个 PROJECT，且不能带其他选项</translation>
-    </message>
     <message numerus="yes">
-        <location line="-7"/>
+        <location line="+6"/>
         <source>one PROJECT file expected, got %n: %1</source>
         <translation>
             <numerusform>应为一个 PROJECT 文件，实际为 %n 个：%1</numerusform>
         </translation>
     </message>
     <message>
-        <location line="-74"/>
+        <location line="-79"/>
         <source>With --export: the sample rate in Hz, %1 to %2 (default %3).</source>
         <translation>与 --export 一起使用：采样率，单位 Hz，%1 到 %2（默认 %3）。</translation>
     </message>
@@ -561,12 +562,22 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>与 --export 一起使用：motion（JSON 运动文件）、csv（时间和六个长度）或 gltf（带平台动画的场景：OUT.glb 为二进制，OUT.gltf 为文本）；默认由 OUT 的扩展名决定，否则为 motion。</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+80"/>
+        <source>--screenshot OUT.png takes at most --at SECONDS and a PROJECT, and no other option</source>
+        <translation>--screenshot OUT.png 最多接受 --at SECONDS 和一个 PROJECT，且不能带其他选项</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>--screenshot needs an output file</source>
         <translation>--screenshot 需要一个输出文件</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+8"/>
+        <source>--at: expected a time in seconds, 0 or more, got &quot;%1&quot;</source>
+        <translation>--at：应为以秒计的时间（0 或更大），实际为 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 cannot be combined</source>
         <translation>%1 不能同时使用</translation>
     </message>
@@ -576,7 +587,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--%1 需要 %2</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>--verify takes no PROJECT, got %1</source>
         <translation>--verify 不接受 PROJECT，实际给出了 %1</translation>
     </message>
@@ -623,7 +634,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+7"/>
         <source>--format gltf: OUT must end with .glb (binary glTF) or .gltf (text glTF), got &quot;%1&quot;</source>
-        <translation>--format gltf：OUT 必须以 .glb（二进制 glTF）或 .gltf（文本 glTF）结尾，实际为“%1”</translation>
+        <translation>--format gltf：OUT 必须以 .glb（二进制 glTF）或 .gltf（文本 glTF）结尾，实际为 &quot;%1&quot;</translation>
     </message>
     <message>
         <location filename="../app/src/window.cpp" line="+49"/>
@@ -1017,19 +1028,19 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>Assimp 写出了一个不属于该 glTF 缓冲区的文件“%1”</translation>
     </message>
     <message>
-        <location line="+27"/>
-        <location line="+133"/>
+        <location line="+29"/>
+        <location line="+123"/>
         <location line="+26"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-152"/>
+        <location line="-146"/>
         <source>forward kinematics: no platform pose found for the lengths at t = %1 s</source>
         <translation>正运动学：t = %1 s 时的缸长找不到对应的平台位姿</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+12"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -2630,6 +2641,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+28"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+72"/>
         <source>%1: cannot read the scene: %2</source>
         <translation>%1：无法读取场景：%2</translation>
     </message>
@@ -2656,6 +2668,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+8"/>
         <location line="+8"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+16"/>
         <source>the scene has no node named %1</source>
         <translation>场景中没有名为 %1 的节点</translation>
     </message>
@@ -2663,6 +2676,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="-1"/>
         <source>scene.cues, cue %1, node</source>
         <translation>scene.cues，第 %1 个提示，node</translation>
+    </message>
+    <message>
+        <location filename="../model/src/scene_mesh.cpp" line="-11"/>
+        <source>the file does not exist</source>
+        <translation>文件不存在</translation>
     </message>
 </context>
 <context>
@@ -3715,12 +3733,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::PlanCharts</name>
     <message>
-        <location filename="../widgets/src/plan_charts.cpp" line="+92"/>
+        <location filename="../widgets/src/plan_charts.cpp" line="+174"/>
+        <location line="+2"/>
         <source>Position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>Velocity</source>
         <translation>速度</translation>
     </message>
@@ -3731,17 +3750,23 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+0"/>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Jerk</source>
         <translation>加加速度</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="-4"/>
+        <source>Orientation</source>
+        <translation>姿态</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
         <source>mm</source>
         <translation>mm</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>mm/s</source>
         <translation>mm/s</translation>
     </message>
@@ -3751,17 +3776,23 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>mm/s²</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>mm/s³</source>
         <translation>mm/s³</translation>
     </message>
     <message>
+        <location line="+0"/>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <location line="+1"/>
         <source>Pos.</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>Vel.</source>
         <translation>速度</translation>
     </message>
@@ -3771,48 +3802,68 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>加速度</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+1"/>
+        <source>Orient.</source>
+        <translation>姿态</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Time [s]</source>
         <translation>时间 [s]</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+201"/>
         <source>Planning: the curves appear with the solver&apos;s first step.</source>
         <translation>正在规划：求解器完成第一步后即显示曲线。</translation>
     </message>
     <message>
-        <location line="+485"/>
+        <location line="+593"/>
         <location line="+1"/>
         <source>%1 [%2]</source>
         <translation>%1 [%2]</translation>
     </message>
     <message>
-        <location line="-614"/>
+        <location line="-780"/>
         <source>L%1 equal</source>
         <translation>L%1 等间隔</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-69"/>
+        <source>Cylinders</source>
+        <translation>电动缸</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Platform pose</source>
+        <translation>平台位姿</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>No pose yet: the platform&apos;s pose follows the plan shortly.</source>
+        <translation>尚无位姿：平台位姿将在规划后随即算出。</translation>
+    </message>
+    <message>
+        <location line="+67"/>
         <source>L%1</source>
         <translation>L%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Drag to zoom in time, wheel to zoom, Shift+drag or the middle button to pan, double-click to show everything</source>
         <translation>拖动可在时间轴上放大，滚轮缩放，Shift+拖动或按住中键平移，双击显示全部</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+134"/>
         <source>No plan yet: press F5 to plan.</source>
         <translation>尚无规划：按 F5 开始规划。</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+60"/>
         <source>Planning: the curves show the solver&apos;s current step.</source>
         <translation>正在规划：曲线显示求解器的当前步骤。</translation>
     </message>
     <message>
-        <location line="+196"/>
+        <location line="+201"/>
         <source>Velocity limit</source>
         <translation>速度上限</translation>
     </message>
@@ -3822,12 +3873,27 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>加速度上限</translation>
     </message>
     <message>
-        <location line="+270"/>
+        <location line="+373"/>
         <source>t = %1 s, %2 [%3]: %4</source>
         <translation>t = %1 s，%2 [%3]：%4</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+15"/>
+        <source>t = %1 s: no pose yet</source>
+        <translation>t = %1 s：尚无位姿</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>t = %1 s: no platform pose has the lengths there</source>
+        <translation>t = %1 s：没有平台位姿具有此处的缸长</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>t = %1 s, position [mm]: %2, orientation [deg]: %3</source>
+        <translation>t = %1 s，位置 [mm]：%2，姿态 [°]：%3</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>%1: cannot write the image</source>
         <translation>%1：无法写入图像</translation>
     </message>
@@ -4010,6 +4076,79 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+111"/>
         <source>The shortest cylinder length must be below the longest.</source>
         <translation>电动缸的最短长度必须小于最长长度。</translation>
+    </message>
+</context>
+<context>
+    <name>bs::widgets::PlatformView</name>
+    <message>
+        <location filename="../widgets/src/platform_view.cpp" line="+104"/>
+        <source>Front</source>
+        <translation>前视</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Side</source>
+        <translation>侧视</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Top</source>
+        <translation>俯视</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>3D</source>
+        <translation>三维</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reset view</source>
+        <translation>重置视图</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The platform from the front, facing the trainee</source>
+        <translation>从前方看平台，面向训练者</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The platform from the trainee&apos;s right</source>
+        <translation>从训练者右侧看平台</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The platform from above, forward up</source>
+        <translation>从上方看平台，前方朝上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The platform from the front left, above</source>
+        <translation>从左前上方看平台</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Back to the default view and distance (or double-click the view)</source>
+        <translation>恢复默认视角和距离（或双击视图）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Drag to turn the view, scroll to zoom, double-click to reset</source>
+        <translation>拖动旋转视图，滚动缩放，双击重置</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>3D view needs OpenGL, which this display does not offer.</source>
+        <translation>三维视图需要 OpenGL，而此显示环境不提供。</translation>
+    </message>
+    <message>
+        <location line="+141"/>
+        <source>Scene %1 shown on the platform</source>
+        <translation>场景 %1 已显示在平台上</translation>
+    </message>
+    <message>
+        <location line="+271"/>
+        <source>t = %1 s  x %2 y %3 z %4 mm  roll %5 pitch %6 yaw %7 deg</source>
+        <translation>t = %1 秒  x %2 y %3 z %4 毫米  横滚 %5 俯仰 %6 偏航 %7 度</translation>
     </message>
 </context>
 <context>
@@ -5600,6 +5739,82 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+16"/>
         <source>Use T = %1 s</source>
         <translation>使用 T = %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>bs::widgets::TransportBar</name>
+    <message>
+        <location filename="../widgets/src/transport_bar.cpp" line="+36"/>
+        <source>%1 (%2)</source>
+        <extracomment>A button&apos;s tooltip: %1 what it does, %2 its key.</extracomment>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 s / %2 s</source>
+        <extracomment>The time read-out: %1 the time cursor, %2 the length of the motion, in seconds.</extracomment>
+        <translation>%1 s / %2 s</translation>
+    </message>
+    <message>
+        <location line="+128"/>
+        <source>Step back</source>
+        <translation>后退一步</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Step back %1 s</source>
+        <translation>后退 %1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Step forward</source>
+        <translation>前进一步</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Step forward %1 s</source>
+        <translation>前进 %1 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1×</source>
+        <extracomment>A playback speed: %1 times real time.</extracomment>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Playback speed relative to real time</source>
+        <translation>相对于实时的播放速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Playback speed</source>
+        <translation>播放速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Playback position: drag to move the time cursor</source>
+        <translation>播放位置：拖动以移动时间光标</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Playback position</source>
+        <translation>播放位置</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time cursor / length of the motion</source>
+        <translation>时间光标 / 运动时长</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Play</source>
+        <translation>播放</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@ add_library(widgets STATIC
   include/widgets/main_window.h
   include/widgets/motion_exporter.h
   include/widgets/plan_charts.h
+  include/widgets/playback_clock.h
   include/widgets/preferences.h
   include/widgets/planning_runner.h
   include/widgets/platform_dialog.h
@@ -13,6 +14,7 @@ add_library(widgets STATIC
   include/widgets/session_timeline.h
   include/widgets/summary_strip.h
   include/widgets/time_policy_panel.h
+  include/widgets/transport_bar.h
   include/widgets/via_point_editor.h
   src/boundary_dialog.cpp
   src/boundary_dialog.h
@@ -25,6 +27,7 @@ add_library(widgets STATIC
   src/plan_charts.cpp
   src/planning_runner.cpp
   src/platform_dialog.cpp
+  src/playback_clock.cpp
   src/preferences.cpp
   src/preferences_dialog.cpp
   src/preferences_dialog.h
@@ -34,9 +37,27 @@ add_library(widgets STATIC
   src/session_timeline.cpp
   src/summary_strip.cpp
   src/time_policy_panel.cpp
+  src/transport_bar.cpp
   src/via_point_editor.cpp
 )
 add_library(bs::widgets ALIAS widgets)
 target_include_directories(widgets PUBLIC include PRIVATE src)
 target_link_libraries(widgets PUBLIC bs::model Qt6::Widgets Qt6::Charts PRIVATE bs_warnings)
 target_compile_definitions(widgets PRIVATE QT_NO_CAST_FROM_ASCII)
+
+# The 3D view (issue 11): Qt Quick 3D in a QQuickWidget, its QML scene in a resource. For a static
+# library Qt compiles the resource into an object library linked into every executable using
+# `widgets` (so its initialiser runs there, no Q_INIT_RESOURCE).
+target_sources(widgets PRIVATE
+  include/widgets/platform_view.h
+  src/platform_view.cpp
+  src/platform_scene.h
+  src/platform_geometry.h
+  src/platform_geometry.cpp
+)
+qt_add_resources(widgets "platform_view_qml"
+  PREFIX "/bs"
+  BASE src
+  FILES src/platform_view.qml
+)
+target_link_libraries(widgets PUBLIC Qt6::QuickWidgets PRIVATE Qt6::Quick Qt6::Quick3D)

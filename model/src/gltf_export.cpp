@@ -87,29 +87,21 @@ std::optional<std::vector<planner::Pose>> platformPoses(const Motion &motion, QS
                                                         const std::atomic<bool> *cancel)
 {
     const MotionSamples samples = motion.samples();
-    std::vector<planner::Pose> poses;
-    poses.reserve(samples.size());
-    planner::Pose previous = motion.startPose;
-    for (std::size_t k = 0; k < samples.size(); ++k) {
-        const MotionSample s = samples[k];
-        if (cancelled(cancel)) {
-            if (error)
-                *error = GltfText::tr("cancelled");
-            return std::nullopt;
-        }
-        const auto pose =
-            planner::forwardKinematics(motion.platform.geometry, s.position, previous);
-        if (!pose) {
-            if (error) {
-                *error = GltfText::tr(
-                             "forward kinematics: no platform pose found for the lengths at t = "
+    std::vector<planner::CylinderValues> lengths;
+    lengths.reserve(samples.size());
+    for (std::size_t k = 0; k < samples.size(); ++k)
+        lengths.push_back(samples[k].position);
+    std::size_t failedAt = 0;
+    auto poses = planner::followPoses(motion.platform.geometry, lengths, motion.startPose,
+                                      &failedAt, cancel);
+    if (!poses && error) {
+        if (cancelled(cancel))
+            *error = GltfText::tr("cancelled");
+        else
+            *error =
+                GltfText::tr("forward kinematics: no platform pose found for the lengths at t = "
                              "%1 s")
-                             .arg(s.time);
-            }
-            return std::nullopt;
-        }
-        poses.push_back(*pose);
-        previous = *pose;
+                    .arg(samples.time(failedAt));
     }
     return poses;
 }
