@@ -180,13 +180,13 @@ bool forEachSampleLine(const Motion &motion, const std::atomic<bool> *cancel, Ro
     const MotionSamples samples = motion.samples();
     SampleLine line;
     for (std::size_t k = 0; k < samples.size(); ++k) {
-        if (k % 4096 == 0 && cancelled(cancel))
+        if (k % 1024 == 0 && cancelled(cancel))
             return false;
         line.set(samples[k]);
         if (!row(line, k + 1 == samples.size()))
             return false;
     }
-    return true;
+    return !cancelled(cancel);
 }
 
 void addLine(detail::Sha256 &hash, std::string_view values)

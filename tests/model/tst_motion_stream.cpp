@@ -2,6 +2,7 @@
 // printf's "%.6f"; the verifier's reader of samples.data takes a file as valid JSON exactly when
 // Qt's parser does (every edit of a list, a fuzz of the samples, every truncation), reads any key
 // order and layout, and the heap that writing or verifying uses does not grow with the length.
+#include "model/atomic_file.h"
 #include "model/document.h"
 #include "model/motion_file.h"
 #include "model/motion_verify.h"
@@ -12,6 +13,7 @@
 #include "plan_example.h"
 #include "random_script.h"
 
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -21,6 +23,7 @@
 
 #include <malloc.h>
 
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -144,6 +147,7 @@ private slots:
     void anyKeyOrderAndLayoutVerifies();
     void samplesDataTwiceIsRefused();
     void heapDoesNotGrowWithLength();
+    void cancelOrFailureMidWayLeavesNothing();
 };
 
 void TestMotionStream::sampleNumbersArePrintfs()
@@ -473,6 +477,65 @@ void TestMotionStream::heapDoesNotGrowWithLength()
         // Ten times the samples: the same pieces of a megabyte (and ten times the knots).
         QVERIFY2(peaks[1] < peaks[0] + 4'000'000,
                  qPrintable(QStringLiteral("%1 then %2").arg(peaks[0]).arg(peaks[1])));
+    }
+}
+
+void TestMotionStream::cancelOrFailureMidWayLeavesNothing()
+{
+    const Exported e = planExample(QStringLiteral("paper-table3.json"), 1000.0);
+    // A cancel that comes while the samples are being written (set by the first piece written:
+    // the header) stops the writer.
+    std::atomic<bool> cancel{false};
+    class CancellingSink : public QIODevice
+    {
+    public:
+        explicit CancellingSink(std::atomic<bool> &flag)
+            : m_flag(flag)
+        {
+            open(QIODevice::WriteOnly | QIODevice::Unbuffered);
+        }
+        qint64 written = 0;
+
+    protected:
+        qint64 readData(char *, qint64) override { return -1; }
+        qint64 writeData(const char *, qint64 size) override
+        {
+            m_flag = true;
+            written += size;
+            return size;
+        }
+
+    private:
+        std::atomic<bool> &m_flag;
+    } sink(cancel);
+    QVERIFY(!writeMotion(sink, *e.motion, QStringLiteral("m.json"), nullptr, &cancel));
+    QVERIFY(sink.written > 0);
+    QVERIFY(sink.written < serializeMotion(*e.motion, QStringLiteral("m.json")).size());
+
+    // Written through QSaveFile, a writer that fails half-way (a full disk, a cancel) leaves
+    // neither the file nor a temporary one, and an existing file as it was.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("m.json"));
+    QString error;
+    for (bool existing : {false, true}) {
+        if (existing)
+            writeAll(path, "before");
+        const bool written = writeFileAtomically(
+            path,
+            [&](QIODevice &file) {
+                // Something written, then a cancel.
+                file.write("{\"format\": ");
+                const std::atomic<bool> stop{true};
+                return writeMotion(file, *e.motion, path, nullptr, &stop);
+            },
+            &error);
+        QVERIFY(!written);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), existing ? 1 : 0);
+        if (existing) {
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            QCOMPARE(file.readAll(), QByteArray("before"));
+        }
     }
 }
 
