@@ -34,7 +34,7 @@ MotionCheck detectAndVerify(const QString &path)
             MotionVerifyText::tr("cannot read the file: %1").arg(file.errorString()));
     if (head.startsWith("# format: "))
         return verifyMotionCsv(path, file);
-    if (head.trimmed().startsWith('{') || (head.trimmed().isEmpty() && !head.isEmpty()))
+    if (head.trimmed().startsWith('{'))
         return verifyMotionJson(path, file);
     if (head.startsWith("glTF"))
         return verifyMotionGltf(path);

@@ -784,6 +784,15 @@ MotionCheck verifyMotionJson(const QString &path, QIODevice &file)
         return reader.fail(
             MotionVerifyText::tr("cannot read the file: %1").arg(file.errorString()));
     QJsonParseError error{};
+    if (where.dataStart >= 0 && where.dataEnd < 0) {
+        // samples.data never closes (a truncated file): its reader names where it ends.
+        if (!readJsonRows(
+                file, where.dataStart, file.size(), [](const JsonRow &) {}, &error))
+            return reader.invalidJson(error.offset, error.errorString());
+        return reader.invalidJson(
+            file.size(),
+            QJsonParseError{int(file.size()), QJsonParseError::UnterminatedObject}.errorString());
+    }
     const QJsonDocument doc = QJsonDocument::fromJson(where.skeleton, &error);
     if (error.error != QJsonParseError::NoError)
         return reader.invalidJson(fileOffset(where, error.offset), error.errorString());

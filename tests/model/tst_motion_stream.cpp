@@ -18,6 +18,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -384,11 +385,19 @@ void TestMotionStream::everyTruncationIsInvalidJson()
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("m.json"));
     const QByteArray json = serializeMotion(*e.motion, path);
+    static const QRegularExpression offset(QStringLiteral("not valid JSON at offset (\\d+) "));
     for (qsizetype size = 1; size + 2 < json.size(); size += 7) {
         writeAll(path, json.left(size));
         const MotionCheck check = verifyMotionFile(path);
-        QVERIFY2(check.message.contains(QStringLiteral("not valid JSON")),
-                 qPrintable(QString::number(size) + u' ' + check.message));
+        const QRegularExpressionMatch match = offset.match(check.message);
+        QVERIFY2(match.hasMatch(), qPrintable(QString::number(size) + u' ' + check.message));
+        // Where the file ends, as Qt's parser says.
+        QJsonParseError qt{};
+        QJsonDocument::fromJson(json.left(size), &qt);
+        QVERIFY2(
+            std::abs(match.captured(1).toLongLong() - qt.offset) <= 2,
+            qPrintable(
+                QStringLiteral("%1: %2, Qt says %3").arg(size).arg(check.message).arg(qt.offset)));
     }
 }
 
