@@ -95,8 +95,11 @@ public:
 
         // The data lines, one at a time: hashed exactly as they are, parsed, checked as they
         // come; the checks' first violations are reported in the order of docs/motion-format.md.
-        beginSamples(std::size_t(std::max(0.0, declaredCount)),
-                     {kSampleRounding + 1e-12 * m_total, true, false, true});
+        // The header's count is only an expectation here (checked against the rows at the end):
+        // clamped before the conversion, which is undefined beyond size_t (a header of 1e30).
+        beginSamples(
+            std::isfinite(declaredCount) ? std::size_t(std::clamp(declaredCount, 0.0, 1e15)) : 0,
+            {kSampleRounding + 1e-12 * m_total, true, false, true});
         Sha256 hash;
         std::optional<MotionCheck> rowProblem;
         qint64 rows = 0;

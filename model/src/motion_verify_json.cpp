@@ -275,7 +275,13 @@ private:
             return fail(badField(QStringLiteral("samples.rate_hz"),
                                  MotionVerifyText::tr("must be a number from 10 to 1000")));
         m_check.rateHz = m_rate;
-        if (m_where->duplicate)
+        // The rows read are those a JSON reader sees: in the skeleton, samples.data is the empty
+        // array left where they were taken out. A later "data" in samples, or a later
+        // "samples", of any type (Qt's parser keeps the last of equal keys, another reader the
+        // first) leaves something else there, and is refused as a second array is.
+        const QJsonValue data = samples.value(QLatin1String("data"));
+        if (m_where->duplicate ||
+            (m_where->dataStart >= 0 && (!data.isArray() || !data.toArray().isEmpty())))
             return fail(badField(QStringLiteral("samples.data"),
                                  MotionVerifyText::tr("is given more than once")));
         const qint64 rows = m_where->dataStart >= 0 ? m_where->elements : 0;

@@ -443,12 +443,37 @@ void TestMotionStream::samplesDataTwiceIsRefused()
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("m.json"));
     QByteArray json = serializeMotion(*e.motion, path);
+    const QByteArray original = json;
     json.replace("\"count\":", "\"data\": [], \"count\":");
     writeAll(path, json);
     const MotionCheck check = verifyMotionFile(path);
     QVERIFY(!check.ok);
     QVERIFY2(check.message.endsWith(QStringLiteral("samples.data: is given more than once")),
              qPrintable(check.message));
+
+    // A second "data" after the rows, of any type, or a second "samples" (found in review):
+    // Qt's parser keeps the last, so the rows verified would not be the rows it reads.
+    const QByteArray end = "\n        ]\n    }\n}";
+    QVERIFY(original.endsWith(end + "\n") || original.endsWith(end));
+    const qsizetype close = original.lastIndexOf(end);
+    QVERIFY(original.contains("\"rate_hz\": 10"));
+    // The samples' own count and checksum (the last of each in the file; the scene's comes first).
+    const QByteArray sha = original.mid(original.lastIndexOf("\"sha256\""), 76);
+    const qsizetype countAt = original.lastIndexOf("\"count\":");
+    const QByteArray count = original.mid(countAt, original.indexOf(',', countAt) - countAt + 1);
+    for (const QByteArray &after :
+         {QByteArray("\n        ], \"data\": 5\n    }\n}"),
+          QByteArray("\n        ], \"data\": {\"x\": [1]}\n    }\n}"),
+          QByteArray("\n        ], \"data\": null\n    }\n}"),
+          QByteArray("\n        ]\n    }, \"samples\": {\"rate_hz\": 10, ") + count + " " + sha +
+              "}\n}"}) {
+        QByteArray edited = original.left(close) + after + "\n";
+        writeAll(path, edited);
+        const MotionCheck twice = verifyMotionFile(path);
+        QVERIFY2(!twice.ok, after.constData());
+        QVERIFY2(twice.message.endsWith(QStringLiteral("samples.data: is given more than once")),
+                 qPrintable(twice.message));
+    }
 }
 
 void TestMotionStream::heapDoesNotGrowWithLength()
