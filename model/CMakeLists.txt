@@ -50,18 +50,22 @@ target_sources(model PRIVATE
   include/model/gltf_export.h
   include/model/curves_csv.h
   src/curves_csv.cpp
+  src/sha256.h
+  src/sha256.cpp
   src/motion_file.cpp
   src/motion_verify.cpp
   src/motion_verify_samples.h
   src/motion_verify_samples.cpp
   src/motion_verify_json.cpp
+  src/motion_verify_json_reader.h
+  src/motion_verify_json_reader.cpp
   src/motion_verify_csv.cpp
   src/motion_verify_gltf.cpp
   src/scene_link.cpp
   src/scene_mesh.cpp
   src/gltf_export.cpp
 )
-target_link_libraries(model PRIVATE assimp::assimp)
+target_link_libraries(model PRIVATE assimp::assimp OpenSSL::Crypto)
 
 # One parser and one set of bounds for a value typed or pasted into the via-point table.
 target_sources(model PRIVATE

@@ -86,10 +86,11 @@ bool cancelled(const std::atomic<bool> *cancel)
 std::optional<std::vector<planner::Pose>> platformPoses(const Motion &motion, QString *error,
                                                         const std::atomic<bool> *cancel)
 {
+    const MotionSamples samples = motion.samples();
     std::vector<planner::CylinderValues> lengths;
-    lengths.reserve(motion.samples.size());
-    for (const MotionSample &s : motion.samples)
-        lengths.push_back(s.position);
+    lengths.reserve(samples.size());
+    for (std::size_t k = 0; k < samples.size(); ++k)
+        lengths.push_back(samples[k].position);
     std::size_t failedAt = 0;
     auto poses = planner::followPoses(motion.platform.geometry, lengths, motion.startPose,
                                       &failedAt, cancel);
@@ -100,7 +101,7 @@ std::optional<std::vector<planner::Pose>> platformPoses(const Motion &motion, QS
             *error =
                 GltfText::tr("forward kinematics: no platform pose found for the lengths at t = "
                              "%1 s")
-                    .arg(motion.samples[failedAt].time);
+                    .arg(samples.time(failedAt));
     }
     return poses;
 }
@@ -157,7 +158,8 @@ bool exportGltf(const Motion &motion, const QString &path, QString *error,
         const Eigen::Matrix3d c = platformToScene();
 
         constexpr double kTicksPerSecond = 1000.0; // key times in ms, as Assimp's glTF reader
-        const auto count = static_cast<unsigned int>(motion.samples.size());
+        const MotionSamples samples = motion.samples();
+        const auto count = static_cast<unsigned int>(samples.size());
         auto channel = std::make_unique<aiNodeAnim>();
         channel->mNodeName = aiString(nodeName.constData());
         const aiString channelNodeName = channel->mNodeName;
@@ -167,7 +169,7 @@ bool exportGltf(const Motion &motion, const QString &path, QString *error,
         channel->mScalingKeys = new aiVectorKey[count];
         for (unsigned int k = 0; k < count; ++k) {
             const planner::Pose &p = (*poses)[k];
-            const double time = motion.samples[k].time * kTicksPerSecond;
+            const double time = samples.time(k) * kTicksPerSecond;
             const Eigen::Vector3d offset = c * Eigen::Vector3d(p.x, p.y, p.z) / 1000.0; // mm -> m
             const Eigen::Quaterniond q(Eigen::Matrix3d(c * planner::rotation(p) * c.transpose()));
             const Eigen::Quaterniond r = (q * rest).normalized();
