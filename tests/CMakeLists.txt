@@ -1,12 +1,18 @@
-# One Qt Test executable per unit. bs_add_test(NAME SOURCES... LIBS ...) registers it with CTest
-# and runs it on Qt's offscreen platform.
-function(bs_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ARGS" ${ARGN})
+# The executable of a test, for bs_add_test and bs_add_display_test.
+function(bs_test_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   qt_add_executable(${name} ${ARG_SOURCES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_link_libraries(${name} PRIVATE Qt6::Test bs_warnings ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     BS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+endfunction()
+
+# One Qt Test executable per unit. bs_add_test(NAME SOURCES... LIBS ...) registers it with CTest
+# and runs it on Qt's offscreen platform.
+function(bs_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ARGS" ${ARGN})
+  bs_test_executable(${name} SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS})
   add_test(NAME ${name} COMMAND ${name} ${ARG_ARGS})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
@@ -16,11 +22,7 @@ endfunction()
 find_program(XVFB_RUN xvfb-run)
 function(bs_add_display_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ARGS" ${ARGN})
-  qt_add_executable(${name} ${ARG_SOURCES})
-  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  target_link_libraries(${name} PRIVATE Qt6::Test bs_warnings ${ARG_LIBS})
-  target_compile_definitions(${name} PRIVATE
-    BS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  bs_test_executable(${name} SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS})
   if(XVFB_RUN)
     add_test(NAME ${name}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:${name}> ${ARG_ARGS})

@@ -15,25 +15,10 @@ namespace {
 //! More than the status bar's height at the bottom of the window [px].
 constexpr int kStatusBarPx = 40;
 
-//! The program under this test's display (the one xvfb-run gave), not on the offscreen platform.
+//! The program under this test's display (the one xvfb-run gave, QT_QPA_PLATFORM=xcb from CTest).
 Run screenshot(const QStringList &arguments)
 {
-    QProcess process;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
-    env.insert(QStringLiteral("LANG"), QStringLiteral("C"));
-    process.setProcessEnvironment(env);
-    process.start(QStringLiteral(BS_APP_BINARY), arguments);
-    Run run;
-    if (!process.waitForFinished(kTimeoutMs) || process.exitStatus() != QProcess::NormalExit) {
-        process.kill();
-        run.exitCode = -2;
-    } else {
-        run.exitCode = process.exitCode();
-    }
-    run.out = process.readAllStandardOutput();
-    run.err = process.readAllStandardError();
-    return run;
+    return runApp(arguments, /*noDisplay=*/false);
 }
 
 } // namespace
