@@ -1,0 +1,53 @@
+// A recording becomes a project (issue 13; docs/recording-format.md, "Import"): the centre of
+// gravity of eq. (24)-(25), its displacement from the start times a gain as x, y, z, the trunk
+// tilt as roll and pitch, clamped to the platform's reachable workspace and sampled every
+// `intervalS` seconds into pinned via points (the paper's section 5: one-second intervals).
+#pragma once
+
+#include "model/project.h"
+#include "model/recording.h"
+#include "planner/body_cog.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <vector>
+
+namespace bs {
+
+struct RecordingImportSettings
+{
+    double intervalS = 1.0;                        //!< between via points [s], 0.05 to 60
+    planner::SegmentFractions fractions = planner::kPaperFractions; //!< eq. (24)
+    planner::LimbWeights weights;                  //!< eq. (25)
+    double translationGain = 1.0;                  //!< times the displacement, 0 to 10
+    double tiltGain = 1.0;                         //!< times the trunk tilt, 0 to 10
+    bool operator==(const RecordingImportSettings &) const = default;
+};
+
+//! A via point the import moved to reach the workspace: how far, and why.
+struct ClampedViaPoint
+{
+    int viaPoint = 0;       //!< from 1
+    double time = 0.0;      //!< its arrival [s]
+    double scale = 1.0;     //!< the share of the wanted displacement and tilt kept, 0 to 1
+    double shiftMm = 0.0;   //!< |wanted - kept| translation [mm]
+    double tiltDeg = 0.0;   //!< |wanted - kept| tilt [deg]
+};
+
+struct RecordingImport
+{
+    Project project;                      //!< workspace via points, pinned, fixed policy
+    std::vector<ClampedViaPoint> clamped; //!< in via-point order
+    QStringList notes;                    //!< in the user's language: gaps bridged, clamps
+};
+
+//! The project of `recording` for `platform`. Fails (nullopt, `error` naming the setting and the
+//! value, or the recording) on settings out of range or a recording shorter than one interval.
+std::optional<RecordingImport> importRecording(const Recording &recording,
+                                               const PlatformSpec &platform,
+                                               const RecordingImportSettings &settings,
+                                               QString *error);
+
+} // namespace bs

@@ -1,0 +1,65 @@
+// Sway measures of posturography on the estimated centre of gravity (issue 13; formulas and their
+// sources in docs/assessment.md). A path is a series of 3-D points [mm] in the platform's base
+// axes (x forward, y left, z up): "horizontal" is the x-y plane. No Qt.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace bs::planner {
+
+//! A path sampled at times `time` [s] (strictly increasing, not necessarily even).
+struct SwayPath
+{
+    std::vector<double> time;            //!< [s]
+    std::vector<Eigen::Vector3d> points; //!< [mm], one per time
+};
+
+//! How a raw path is prepared before the measures, as posturography does (docs/assessment.md):
+//! resampled evenly at `resampleHz` by linear interpolation, low-passed by a Butterworth filter of
+//! `order` at `cutoffHz` run forwards and backwards (zero phase), then centred on its mean.
+struct SwayFilter
+{
+    double resampleHz = 25.0;
+    double cutoffHz = 10.0; //!< below resampleHz / 2
+    int order = 4;          //!< of the Butterworth design, 1 to 8
+    bool operator==(const SwayFilter &) const = default;
+};
+
+//! The path prepared for the measures: even at filter.resampleHz, filtered, centred. Needs at
+//! least 2 points spanning at least one resampling step.
+SwayPath prepareSway(const SwayPath &raw, const SwayFilter &filter);
+
+//! The 95 % confidence ellipse of the horizontal path (for drawing it): centre, semi-axes and
+//! the angle of the major axis from x towards y.
+struct ConfidenceEllipse
+{
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero(); //!< [mm]
+    double major = 0.0;                               //!< semi-axis [mm]
+    double minor = 0.0;                               //!< semi-axis [mm]
+    double angle = 0.0;                               //!< [rad]
+    double area = 0.0;                                //!< pi * major * minor [mm^2]
+};
+
+struct SwayMeasures
+{
+    int samples = 0;         //!< of the prepared path
+    double duration = 0.0;   //!< [s]
+    double pathLength3d = 0.0;         //!< sum |dp| [mm]
+    double pathLengthHorizontal = 0.0; //!< sum |d(x, y)| [mm]
+    double meanVelocity3d = 0.0;         //!< pathLength3d / duration [mm/s]
+    double meanVelocityHorizontal = 0.0; //!< [mm/s]
+    Eigen::Vector3d rms = Eigen::Vector3d::Zero();   //!< per axis, about the mean [mm]
+    Eigen::Vector3d range = Eigen::Vector3d::Zero(); //!< per axis, max - min [mm]
+    ConfidenceEllipse ellipse;           //!< horizontal, 95 %
+    double ellipsoidVolume95 = 0.0;      //!< 3-D 95 % confidence ellipsoid [mm^3]
+    double meanFrequency = 0.0;          //!< mean power frequency [Hz]
+    double medianFrequency = 0.0;        //!< frequency below which half the power lies [Hz]
+};
+
+//! The measures of a prepared path (prepareSway()); at least 4 points (the ellipsoid's F
+//! quantile needs n > 3).
+SwayMeasures swayMeasures(const SwayPath &prepared);
+
+} // namespace bs::planner
