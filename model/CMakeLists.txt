@@ -93,3 +93,10 @@ target_sources(model PRIVATE
   include/model/session.h
   src/session.cpp
 )
+
+# Balance assessment from a recording (issue 13): the sway measures of the centre of gravity of
+# eq. (24)-(25), per phase between the recording's events.
+target_sources(model PRIVATE
+  include/model/assessment.h
+  src/assessment.cpp
+)

@@ -61,3 +61,15 @@ qt_add_resources(widgets "platform_view_qml"
   FILES src/platform_view.qml
 )
 target_link_libraries(widgets PUBLIC Qt6::QuickWidgets PRIVATE Qt6::Quick Qt6::Quick3D)
+
+# Active-mode recordings and balance assessment (issue 13): File > Import recording, the Assess
+# balance dialog, and the assessment's drawings and PDF report (which --assess --report renders
+# headless, with Qt GUI only).
+target_sources(widgets PRIVATE
+  include/widgets/assess_dialog.h
+  include/widgets/assessment_report.h
+  include/widgets/recording_import_dialog.h
+  src/assess_dialog.cpp
+  src/assessment_report.cpp
+  src/recording_import_dialog.cpp
+)

@@ -15,6 +15,11 @@
 
 namespace bs {
 
+//! The shortest stretch measured [s]: a range shorter is an error, a phase shorter is noted and
+//! skipped. Two seconds hold 50 samples at the 25 Hz of the preparation and a tenth of a
+//! typical 20 s trial; below it the spectrum has no resolution to speak of (0.5 Hz).
+inline constexpr double kAssessmentMinDurationS = 2.0;
+
 struct AssessmentSettings
 {
     planner::SegmentFractions fractions = planner::kPaperFractions;
@@ -27,7 +32,9 @@ struct AssessmentSettings
 //! The measures of one stretch of the recording.
 struct AssessmentPhase
 {
-    QString name;       //!< in the user's language: "Whole recording", "Before A", "A to B", ...
+    QString name;       //!< in the user's language: "Whole range", "Before A", "A to B", ...
+    QString fromEvent;  //!< the event it starts at ("A"), "" at the range's start
+    QString toEvent;    //!< the event it ends at, "" at the range's end
     double from = 0.0;  //!< [s]
     double to = 0.0;    //!< [s]
     planner::SwayMeasures measures;
@@ -37,6 +44,8 @@ struct AssessmentPhase
 struct Assessment
 {
     QString recordingPath;
+    double recordingStart = 0.0; //!< the recording's first time [s]
+    double recordingEnd = 0.0;   //!< its last [s]
     AssessmentSettings settings;
     AssessmentPhase whole;               //!< the range from .. to
     std::vector<AssessmentPhase> phases; //!< between events inside the range; empty without
@@ -47,6 +56,19 @@ struct Assessment
 //! is empty, outside the recording or too short to measure.
 std::optional<Assessment> assessRecording(const Recording &recording,
                                           const AssessmentSettings &settings, QString *error);
+
+//! One measure as the window, the report and the command line show it.
+struct MeasureRow
+{
+    QString key;   //!< the JSON key ("path_length_3d_mm"; "rms_mm.x" for an axis)
+    QString name;  //!< in the user's language: "Path length (3D)"
+    QString unit;  //!< "mm", "mm/s", "mm²", "mm³", "Hz"
+    double value = 0.0;
+    int decimals = 1; //!< how many the value is shown with
+};
+
+//! The measures in the order they are shown (the and docs/assessment.md's).
+std::vector<MeasureRow> measureRows(const planner::SwayMeasures &measures);
 
 //! {"recording", "from_s", "to_s", "filter", "measures": {...}, "phases": [{"name", "from_s",
 //! "to_s", "measures"}], "notes"}; measures' keys carry their units (docs/assessment.md).

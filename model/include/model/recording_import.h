@@ -16,6 +16,11 @@
 
 namespace bs {
 
+//! The settings' bounds (the window's spin boxes and the command line take them from here).
+inline constexpr double kRecordingImportMinIntervalS = 0.05;
+inline constexpr double kRecordingImportMaxIntervalS = 60.0;
+inline constexpr double kRecordingImportMaxGain = 10.0;
+
 struct RecordingImportSettings
 {
     double intervalS = 1.0;                        //!< between via points [s], 0.05 to 60

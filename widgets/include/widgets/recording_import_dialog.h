@@ -1,0 +1,61 @@
+// File > Import recording: a recording of the trainee's movement becomes a new project of pinned
+// via points (issue 13; docs/recording-format.md, "Import"). The dialog reads and imports on a
+// worker thread whenever the file or a setting changes and shows what the import will do (via
+// points, duration, clamped via points, bridged gaps) before the user accepts it.
+#pragma once
+
+#include "model/recording_import.h"
+
+#include <QDialog>
+
+#include <optional>
+
+class QComboBox;
+class QDialogButtonBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+
+namespace bs::widgets {
+
+class RecordingImportDialog : public QDialog
+{
+    Q_OBJECT
+public:
+    explicit RecordingImportDialog(QWidget *parent = nullptr);
+
+    void setRecordingPath(const QString &path);
+    void setSettings(const RecordingImportSettings &settings);
+    RecordingImportSettings settings() const;
+    //! The platform preset the project is made for.
+    void setPreset(const QString &preset);
+
+    //! The newest import of the chosen file with the settings shown; empty when it failed or
+    //! while it is being made (OK is enabled only with one).
+    const std::optional<RecordingImport> &result() const { return m_result; }
+    bool isBusy() const { return m_pending > 0; }
+    //! What the dialog says about the import (its summary or its error).
+    QString summaryText() const;
+
+signals:
+    //! A new import (or its failure) is shown.
+    void imported();
+
+private:
+    void browse();
+    void reimport();
+
+    QLineEdit *m_file = nullptr;
+    QComboBox *m_preset = nullptr;
+    QDoubleSpinBox *m_interval = nullptr;
+    QComboBox *m_table = nullptr;
+    QDoubleSpinBox *m_gain = nullptr;
+    QDoubleSpinBox *m_tiltGain = nullptr;
+    QLabel *m_summary = nullptr;
+    QDialogButtonBox *m_buttons = nullptr;
+    std::optional<RecordingImport> m_result;
+    int m_generation = 0;
+    int m_pending = 0;
+};
+
+} // namespace bs::widgets
