@@ -51,9 +51,8 @@ planner::SwayPath cut(const planner::SwayPath &prepared, double from, double to)
 
 QJsonObject xyz(const Eigen::Vector3d &v)
 {
-    return QJsonObject{{QStringLiteral("x"), v.x()},
-                       {QStringLiteral("y"), v.y()},
-                       {QStringLiteral("z"), v.z()}};
+    return QJsonObject{
+        {QStringLiteral("x"), v.x()}, {QStringLiteral("y"), v.y()}, {QStringLiteral("z"), v.z()}};
 }
 
 QJsonObject measuresJson(const planner::SwayMeasures &m)
@@ -69,11 +68,11 @@ QJsonObject measuresJson(const planner::SwayMeasures &m)
         {QStringLiteral("range_mm"), xyz(m.range)},
         {QStringLiteral("ellipse_area_95_mm2"), m.ellipse.area},
         {QStringLiteral("ellipse_95"),
-         QJsonObject{{QStringLiteral("centre_mm"),
-                      QJsonArray{m.ellipse.centre.x(), m.ellipse.centre.y()}},
-                     {QStringLiteral("major_semi_axis_mm"), m.ellipse.major},
-                     {QStringLiteral("minor_semi_axis_mm"), m.ellipse.minor},
-                     {QStringLiteral("angle_deg"), m.ellipse.angle * 180.0 / std::numbers::pi}}},
+         QJsonObject{
+             {QStringLiteral("centre_mm"), QJsonArray{m.ellipse.centre.x(), m.ellipse.centre.y()}},
+             {QStringLiteral("major_semi_axis_mm"), m.ellipse.major},
+             {QStringLiteral("minor_semi_axis_mm"), m.ellipse.minor},
+             {QStringLiteral("angle_deg"), m.ellipse.angle * 180.0 / std::numbers::pi}}},
         {QStringLiteral("ellipsoid_volume_95_mm3"), m.ellipsoidVolume95},
         {QStringLiteral("mean_frequency_hz"), m.meanFrequency},
         {QStringLiteral("median_frequency_hz"), m.medianFrequency},
@@ -230,8 +229,8 @@ std::vector<MeasureRow> measureRows(const planner::SwayMeasures &m)
     std::vector<MeasureRow> rows{
         {QStringLiteral("path_length_3d_mm"), AssessmentText::tr("Path length (3D)"), mm,
          m.pathLength3d, 1},
-        {QStringLiteral("path_length_horizontal_mm"), AssessmentText::tr("Path length (horizontal)"),
-         mm, m.pathLengthHorizontal, 1},
+        {QStringLiteral("path_length_horizontal_mm"),
+         AssessmentText::tr("Path length (horizontal)"), mm, m.pathLengthHorizontal, 1},
         {QStringLiteral("mean_velocity_3d_mm_s"), AssessmentText::tr("Mean velocity (3D)"), mmS,
          m.meanVelocity3d, 2},
         {QStringLiteral("mean_velocity_horizontal_mm_s"),
@@ -244,16 +243,16 @@ std::vector<MeasureRow> measureRows(const planner::SwayMeasures &m)
                         m.rms[k], 2});
     for (int k = 0; k < 3; ++k)
         rows.push_back({QStringLiteral("range_mm.%1").arg(QLatin1Char(axes[k])),
-                        AssessmentText::tr("Range, %1").arg(QLatin1Char(axes[k])), mm,
-                        m.range[k], 2});
+                        AssessmentText::tr("Range, %1").arg(QLatin1Char(axes[k])), mm, m.range[k],
+                        2});
     rows.push_back({QStringLiteral("ellipse_area_95_mm2"),
                     AssessmentText::tr("95 % confidence ellipse area"), QStringLiteral("mm²"),
                     m.ellipse.area, 1});
     rows.push_back({QStringLiteral("ellipsoid_volume_95_mm3"),
                     AssessmentText::tr("95 % confidence ellipsoid volume"), QStringLiteral("mm³"),
                     m.ellipsoidVolume95, 0});
-    rows.push_back({QStringLiteral("mean_frequency_hz"),
-                    AssessmentText::tr("Mean power frequency"), hz, m.meanFrequency, 3});
+    rows.push_back({QStringLiteral("mean_frequency_hz"), AssessmentText::tr("Mean power frequency"),
+                    hz, m.meanFrequency, 3});
     rows.push_back({QStringLiteral("median_frequency_hz"),
                     AssessmentText::tr("Median power frequency"), hz, m.medianFrequency, 3});
     return rows;

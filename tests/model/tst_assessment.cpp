@@ -30,8 +30,7 @@ planner::BodyFrame standing()
 }
 
 //! `seconds` at `hz` of the body moved as one by `offset(t)`, with events at `events`.
-Recording recording(double seconds, double hz,
-                    const std::function<Eigen::Vector3d(double)> &offset,
+Recording recording(double seconds, double hz, const std::function<Eigen::Vector3d(double)> &offset,
                     const std::vector<std::pair<QString, double>> &events = {})
 {
     Recording r;
@@ -72,12 +71,12 @@ void TestAssessment::circleGivesItsPathPerPhase()
     // A circle of radius 20 mm at 0.2 Hz in the horizontal plane, 30 s: six turns. Events at
     // 10 s and 20 s split it into three phases of two turns each.
     const double r = 20.0, f = 0.2;
-    const Recording rec = recording(
-        30.0, 50.0,
-        [&](double t) {
-            return Eigen::Vector3d(r * std::cos(2 * kPi * f * t), r * std::sin(2 * kPi * f * t), 0);
-        },
-        {{QStringLiteral("A"), 10.0}, {QStringLiteral("B"), 20.0}});
+    const Recording rec = recording(30.0, 50.0,
+                                    [&](double t) {
+                                        return Eigen::Vector3d(r * std::cos(2 * kPi * f * t),
+                                                               r * std::sin(2 * kPi * f * t), 0);
+                                    },
+                                    {{QStringLiteral("A"), 10.0}, {QStringLiteral("B"), 20.0}});
     QString error;
     const auto a = assessRecording(rec, {}, &error);
     QVERIFY2(a, qPrintable(error));
@@ -108,11 +107,10 @@ void TestAssessment::circleGivesItsPathPerPhase()
         // Two turns each; cut at whole 25 Hz samples, so within one step (0.04 s) at each end:
         // 2 x 0.04 s x 2 pi r f of path, 0.8 % of the phase's.
         const double phaseExpected = 2 * kPi * r * 2.0;
-        QVERIFY2(std::abs(phase.measures.pathLengthHorizontal - phaseExpected) <
-                     0.015 * phaseExpected,
-                 qPrintable(QStringLiteral("%1: %2")
-                                .arg(phase.name)
-                                .arg(phase.measures.pathLengthHorizontal)));
+        QVERIFY2(
+            std::abs(phase.measures.pathLengthHorizontal - phaseExpected) < 0.015 * phaseExpected,
+            qPrintable(
+                QStringLiteral("%1: %2").arg(phase.name).arg(phase.measures.pathLengthHorizontal)));
         QVERIFY(std::abs(phase.to - phase.from - 10.0) < 0.05);
         // Both frequencies at the circle's.
         QVERIFY2(std::abs(phase.measures.meanFrequency - f) < 0.05,
@@ -148,15 +146,16 @@ void TestAssessment::hipSwayMovesTheCentreByTheWeightedFraction()
     deLeva.fractions = planner::kDeLevaFractions;
     const auto b = assessRecording(rec, deLeva, &error);
     QVERIFY(b);
-    const double rangeDeLeva = 2 * amplitude * 2 * 0.1416 / (2 * 0.1416 + 2 * 0.0433) * (1 - 0.4095);
+    const double rangeDeLeva =
+        2 * amplitude * 2 * 0.1416 / (2 * 0.1416 + 2 * 0.0433) * (1 - 0.4095);
     QVERIFY(std::abs(b->whole.measures.range.y() - rangeDeLeva) < 0.002 * rangeDeLeva);
 }
 
 void TestAssessment::rangeLimitsTheMeasures()
 {
-    const Recording rec = recording(30.0, 50.0, [](double t) {
-        return Eigen::Vector3d(5 * std::sin(2 * kPi * 0.3 * t), 0, 0);
-    }, {{QStringLiteral("A"), 3.0}, {QStringLiteral("B"), 15.0}});
+    const Recording rec = recording(
+        30.0, 50.0, [](double t) { return Eigen::Vector3d(5 * std::sin(2 * kPi * 0.3 * t), 0, 0); },
+        {{QStringLiteral("A"), 3.0}, {QStringLiteral("B"), 15.0}});
     AssessmentSettings s;
     s.from = 5.0;
     s.to = 25.0;
@@ -179,7 +178,8 @@ void TestAssessment::refusesBadRanges_data()
     QTest::addColumn<double>("from");
     QTest::addColumn<double>("to");
     QTest::addColumn<QString>("expected");
-    QTest::newRow("from past the end") << 40.0 << qQNaN() << QStringLiteral("start of the range, 40 s");
+    QTest::newRow("from past the end")
+        << 40.0 << qQNaN() << QStringLiteral("start of the range, 40 s");
     QTest::newRow("negative from") << -1.0 << qQNaN() << QStringLiteral("start of the range, -1 s");
     QTest::newRow("to past the end") << qQNaN() << 31.0 << QStringLiteral("end of the range, 31 s");
     QTest::newRow("to before from") << 20.0 << 10.0 << QStringLiteral("shorter than the 2 s");
@@ -205,9 +205,9 @@ void TestAssessment::refusesBadRanges()
 
 void TestAssessment::shortPhasesAndGapsAreNoted()
 {
-    Recording rec = recording(20.0, 50.0, [](double t) {
-        return Eigen::Vector3d(0, 3 * std::sin(2 * kPi * 0.5 * t), 0);
-    }, {{QStringLiteral("A"), 8.0}, {QStringLiteral("B"), 9.0}});
+    Recording rec = recording(
+        20.0, 50.0, [](double t) { return Eigen::Vector3d(0, 3 * std::sin(2 * kPi * 0.5 * t), 0); },
+        {{QStringLiteral("A"), 8.0}, {QStringLiteral("B"), 9.0}});
     rec.gaps.push_back({4.0, 4.1, 203, 206, 4, QStringLiteral("NaN in LKnee.PosY")});
     QString error;
     const auto a = assessRecording(rec, {}, &error);
@@ -224,10 +224,13 @@ void TestAssessment::shortPhasesAndGapsAreNoted()
 
 void TestAssessment::jsonHasTheDocumentedKeys()
 {
-    const Recording rec = recording(12.0, 40.0, [](double t) {
-        return Eigen::Vector3d(4 * std::sin(2 * kPi * 0.4 * t), 2 * std::cos(2 * kPi * 0.4 * t),
-                               std::sin(2 * kPi * 0.8 * t));
-    }, {{QStringLiteral("A"), 6.0}});
+    const Recording rec = recording(12.0, 40.0,
+                                    [](double t) {
+                                        return Eigen::Vector3d(4 * std::sin(2 * kPi * 0.4 * t),
+                                                               2 * std::cos(2 * kPi * 0.4 * t),
+                                                               std::sin(2 * kPi * 0.8 * t));
+                                    },
+                                    {{QStringLiteral("A"), 6.0}});
     QString error;
     const auto a = assessRecording(rec, {}, &error);
     QVERIFY2(a, qPrintable(error));

@@ -87,7 +87,8 @@ AssessDialog::AssessDialog(QWidget *parent)
         auto *row = new QHBoxLayout;
         row->addWidget(edit, 1);
         row->addWidget(browseButton);
-        connect(browseButton, &QPushButton::clicked, this, [this, &edit, title] { browse(edit, title); });
+        connect(browseButton, &QPushButton::clicked, this,
+                [this, &edit, title] { browse(edit, title); });
         connect(edit, &QLineEdit::editingFinished, this, &AssessDialog::reassess);
         return row;
     };
@@ -160,9 +161,9 @@ AssessDialog::~AssessDialog() = default;
 
 void AssessDialog::browse(QLineEdit *edit, const QString &title)
 {
-    const QString path = QFileDialog::getOpenFileName(
-        this, title, QFileInfo(edit->text()).absolutePath(),
-        tr("Recordings (*.tsv *.csv *.txt);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, title, QFileInfo(edit->text()).absolutePath(),
+                                     tr("Recordings (*.tsv *.csv *.txt);;All files (*)"));
     if (path.isEmpty())
         return;
     edit->setText(path);
@@ -261,9 +262,8 @@ void AssessDialog::showResult()
                        : tr("%1: %2 samples over %3 s after preparation.")
                              .arg(QFileInfo(m_assessment->recordingPath).fileName())
                              .arg(m_assessment->whole.measures.samples)
-                             .arg(QLocale().toString(m_assessment->whole.to -
-                                                         m_assessment->whole.from,
-                                                     'f', 2)));
+                             .arg(QLocale().toString(
+                                 m_assessment->whole.to - m_assessment->whole.from, 'f', 2)));
     }
     {
         const QSignalBlocker block(m_phase);
@@ -284,8 +284,8 @@ void AssessDialog::showResult()
         notes = m_assessment->notes;
         if (m_compared)
             for (const QString &n : m_compared->notes)
-                notes.push_back(
-                    QStringLiteral("%1: %2").arg(QFileInfo(m_compared->recordingPath).fileName(), n));
+                notes.push_back(QStringLiteral("%1: %2").arg(
+                    QFileInfo(m_compared->recordingPath).fileName(), n));
     }
     m_notes->setText(notes.join(QLatin1Char('\n')));
     m_notes->setVisible(!notes.isEmpty());

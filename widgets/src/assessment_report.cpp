@@ -227,8 +227,8 @@ QString changeText(double before, double after)
     if (!(std::abs(before) > 0.0) || !std::isfinite(after))
         return {};
     const double percent = 100.0 * (after - before) / std::abs(before);
-    return ReportText::tr("%1 %").arg(
-        (percent > 0 ? QStringLiteral("+") : QString()) + number(percent, 1));
+    return ReportText::tr("%1 %").arg((percent > 0 ? QStringLiteral("+") : QString()) +
+                                      number(percent, 1));
 }
 
 namespace {
@@ -267,8 +267,7 @@ double drawTable(QPainter &p, double top, double left, double width, const QStri
     top += rowHeight;
     p.drawLine(QPointF(left, top), QPointF(left + width, top));
     const auto first = measureRows(phases[0]->measures);
-    const auto second =
-        compare ? measureRows(phases[1]->measures) : std::vector<MeasureRow>{};
+    const auto second = compare ? measureRows(phases[1]->measures) : std::vector<MeasureRow>{};
     for (std::size_t r = 0; r < first.size(); ++r) {
         if (r % 2 == 1)
             p.fillRect(QRectF(left, top, width, rowHeight), QColor(0, 0, 0, 12));
@@ -286,8 +285,7 @@ double drawTable(QPainter &p, double top, double left, double width, const QStri
 QString rangeText(const Assessment &a)
 {
     return ReportText::tr("%1 s to %2 s (%3 s)")
-        .arg(number(a.whole.from, 2), number(a.whole.to, 2),
-             number(a.whole.to - a.whole.from, 2));
+        .arg(number(a.whole.from, 2), number(a.whole.to, 2), number(a.whole.to - a.whole.from, 2));
 }
 
 } // namespace
@@ -372,8 +370,7 @@ bool renderAssessmentReport(const Assessment &assessment, const Assessment *comp
             }
             y = drawTable(p, y, body.left(), body.width(), title, {a, b}, headers);
         };
-        table(assessment.whole.name, &assessment.whole,
-              compared ? &compared->whole : nullptr);
+        table(assessment.whole.name, &assessment.whole, compared ? &compared->whole : nullptr);
         for (const AssessmentPhase &phase : assessment.phases) {
             const AssessmentPhase *other = nullptr;
             if (compared)

@@ -12,10 +12,12 @@
 #include "model/via_point_model.h"
 #include "preferences_dialog.h"
 #include "scene_dialog.h"
+#include "widgets/assess_dialog.h"
 #include "widgets/plan_charts.h"
 #include "widgets/platform_dialog.h"
 #include "widgets/platform_view.h"
 #include "widgets/playback_clock.h"
+#include "widgets/recording_import_dialog.h"
 #include "widgets/segment_form.h"
 #include "widgets/session_timeline.h"
 #include "widgets/summary_strip.h"
@@ -32,6 +34,7 @@
 #include <QFutureWatcher>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -188,6 +191,15 @@ void MainWindow::buildActions()
                              : saveAsKeys);
     m_importAction =
         make(tr("&Import via points from CSV\u2026"), QKeySequence(Qt::CTRL | Qt::Key_I));
+    m_importRecordingAction =
+        make(tr("Import &recording\u2026"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
+    m_importRecordingAction->setObjectName(QStringLiteral("importRecordingAction"));
+    m_importRecordingAction->setStatusTip(
+        tr("Make a project from a recording of the trainee's movement (active mode)"));
+    m_assessAction = make(tr("&Assess balance\u2026"));
+    m_assessAction->setObjectName(QStringLiteral("assessAction"));
+    m_assessAction->setStatusTip(
+        tr("Sway measures of a recording's centre of gravity, or of two side by side"));
     m_exportPngAction = make(tr("Export charts as &PNG\u2026"));
     m_exportCsvAction = make(tr("Export curves as &CSV\u2026"));
     m_exportMotionAction = make(tr("&Export motion\u2026"), QKeySequence(Qt::CTRL | Qt::Key_E));
@@ -235,6 +247,8 @@ void MainWindow::buildActions()
     connect(m_saveAction, &QAction::triggered, this, &MainWindow::save);
     connect(m_saveAsAction, &QAction::triggered, this, &MainWindow::saveAs);
     connect(m_importAction, &QAction::triggered, this, &MainWindow::importCsv);
+    connect(m_importRecordingAction, &QAction::triggered, this, &MainWindow::importRecording);
+    connect(m_assessAction, &QAction::triggered, this, &MainWindow::assess);
     connect(m_exportPngAction, &QAction::triggered, this, &MainWindow::exportPng);
     connect(m_exportCsvAction, &QAction::triggered, this, &MainWindow::exportCsv);
     connect(m_exportMotionAction, &QAction::triggered, this, &MainWindow::exportMotion);
@@ -420,6 +434,7 @@ void MainWindow::buildMenus()
     file->addAction(m_saveAsAction);
     file->addSeparator();
     file->addAction(m_importAction);
+    file->addAction(m_importRecordingAction);
     file->addAction(m_exportMotionAction);
     file->addAction(m_exportPngAction);
     file->addAction(m_exportCsvAction);
@@ -469,6 +484,9 @@ void MainWindow::buildMenus()
     view->addSeparator();
     view->addAction(m_view3dAction);
     view->addAction(m_historyAction);
+
+    QMenu *tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addAction(m_assessAction);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(m_aboutAction);
@@ -603,6 +621,11 @@ void MainWindow::newFromPreset(const QString &preset)
         QMessageBox::warning(this, tr("New project"), error);
         return;
     }
+    replaceDocument(std::move(*project));
+}
+
+void MainWindow::replaceDocument(Project project)
+{
     m_runner->cancel();
     m_shown.reset();
     m_charts->clear();
@@ -610,8 +633,53 @@ void MainWindow::newFromPreset(const QString &preset)
     m_timeline->setPlans({}, {});
     m_summary->clear();
     hideIssue();
-    m_document->reset(std::move(*project));
+    m_document->reset(std::move(project));
     updateTitle();
+}
+
+void MainWindow::importRecording()
+{
+    if (!maybeSave())
+        return;
+    auto *dialog = new RecordingImportDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setPreset(m_document->project().platform.preset);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] {
+        if (!dialog->result())
+            return;
+        RecordingImport imported = *dialog->result();
+        replaceDocument(std::move(imported.project));
+        // Nothing is on disk yet: closing asks to save it.
+        m_document->undoStack()->resetClean();
+        updateTitle();
+        statusBar()->showMessage(dialog->summaryText().section(QLatin1Char('\n'), 0, 0), 8000);
+        m_replanTimer->stop();
+        plan();
+    });
+    dialog->open();
+}
+
+void MainWindow::assess()
+{
+    if (!m_assessDialog) {
+        m_assessDialog = new AssessDialog(this);
+        // A project imported from a recording offers that recording.
+        const QJsonValue source =
+            m_document->project().extra.value(QStringLiteral("recording_import"));
+        const QString recording = source.toObject().value(QStringLiteral("recording")).toString();
+        if (!recording.isEmpty()) {
+            const QFileInfo info(recording);
+            const QString path =
+                info.isAbsolute() || m_document->filePath().isEmpty()
+                    ? recording
+                    : QFileInfo(m_document->filePath()).absoluteDir().filePath(recording);
+            if (QFileInfo::exists(path))
+                m_assessDialog->setRecordingPath(path);
+        }
+    }
+    m_assessDialog->show();
+    m_assessDialog->raise();
+    m_assessDialog->activateWindow();
 }
 
 bool MainWindow::openFile(const QString &path, QString *error)

@@ -132,8 +132,8 @@ RecordingImportSettings RecordingImportDialog::settings() const
 {
     RecordingImportSettings s;
     s.intervalS = m_interval->value();
-    s.fractions = m_table->currentIndex() == 1 ? planner::kDeLevaFractions
-                                               : planner::kPaperFractions;
+    s.fractions =
+        m_table->currentIndex() == 1 ? planner::kDeLevaFractions : planner::kPaperFractions;
     s.translationGain = m_gain->value();
     s.tiltGain = m_tiltGain->value();
     return s;
@@ -171,9 +171,9 @@ void RecordingImportDialog::reimport()
             m_summary->setText(outcome.error);
         } else {
             const Project &p = m_result->project;
-            const double duration =
-                p.timing.empty() || std::isnan(p.timing.back().arrival) ? p.policy.totalTime
-                                                                        : p.timing.back().arrival;
+            const double duration = p.timing.empty() || std::isnan(p.timing.back().arrival)
+                                        ? p.policy.totalTime
+                                        : p.timing.back().arrival;
             QString text = tr("%n via point(s) over %1 s.", nullptr, int(p.viaPoints.size()))
                                .arg(QLocale().toString(duration, 'f', 1));
             if (m_result->clamped.empty())

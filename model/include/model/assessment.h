@@ -32,11 +32,11 @@ struct AssessmentSettings
 //! The measures of one stretch of the recording.
 struct AssessmentPhase
 {
-    QString name;       //!< in the user's language: "Whole range", "Before A", "A to B", ...
-    QString fromEvent;  //!< the event it starts at ("A"), "" at the range's start
-    QString toEvent;    //!< the event it ends at, "" at the range's end
-    double from = 0.0;  //!< [s]
-    double to = 0.0;    //!< [s]
+    QString name;      //!< in the user's language: "Whole range", "Before A", "A to B", ...
+    QString fromEvent; //!< the event it starts at ("A"), "" at the range's start
+    QString toEvent;   //!< the event it ends at, "" at the range's end
+    double from = 0.0; //!< [s]
+    double to = 0.0;   //!< [s]
     planner::SwayMeasures measures;
     planner::SwayPath path; //!< the prepared path the measures were taken on (for the report)
 };
@@ -60,9 +60,9 @@ std::optional<Assessment> assessRecording(const Recording &recording,
 //! One measure as the window, the report and the command line show it.
 struct MeasureRow
 {
-    QString key;   //!< the JSON key ("path_length_3d_mm"; "rms_mm.x" for an axis)
-    QString name;  //!< in the user's language: "Path length (3D)"
-    QString unit;  //!< "mm", "mm/s", "mm²", "mm³", "Hz"
+    QString key;  //!< the JSON key ("path_length_3d_mm"; "rms_mm.x" for an axis)
+    QString name; //!< in the user's language: "Path length (3D)"
+    QString unit; //!< "mm", "mm/s", "mm²", "mm³", "Hz"
     double value = 0.0;
     int decimals = 1; //!< how many the value is shown with
 };

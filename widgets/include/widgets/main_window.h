@@ -32,6 +32,7 @@ class ViaPointModel;
 
 namespace bs::widgets {
 
+class AssessDialog;
 class PlanCharts;
 class PlatformView;
 class PlaybackClock;
@@ -105,6 +106,11 @@ public:
     static constexpr int kProgressSteps = 1000;
     //! Edit > VR scene (opens the SceneDialog).
     QAction *sceneAction() const { return m_sceneAction; }
+    //! File > Import recording (issue 13): opens a RecordingImportDialog (window-modal); on
+    //! Import the recording's project replaces the document, unsaved, and is planned.
+    QAction *importRecordingAction() const { return m_importRecordingAction; }
+    //! Tools > Assess balance: shows the AssessDialog (one, kept while the window lives).
+    QAction *assessAction() const { return m_assessAction; }
     //! The line under the platform summary naming the linked scene.
     QString sceneSummaryText() const;
     //! Exports the shown plan (File > Export motion without the dialog); motionExported()
@@ -141,6 +147,11 @@ private:
     bool saveAs();
     bool maybeSave();
     void importCsv();
+    void importRecording();
+    void assess();
+    //! Shows `project` as a new document (no file) after New from preset or an import: the old
+    //! plan, charts, timeline and summary go.
+    void replaceDocument(Project project);
     void exportPng();
     void exportCsv();
     void exportMotion();
@@ -222,7 +233,9 @@ private:
             *m_preferencesAction = nullptr, *m_planAction = nullptr, *m_cancelAction = nullptr,
             *m_autoReplanAction = nullptr, *m_baselineAction = nullptr,
             *m_resetZoomAction = nullptr, *m_aboutAction = nullptr, *m_fixAction = nullptr,
-            *m_historyAction = nullptr, *m_sceneAction = nullptr, *m_findTimeAction = nullptr;
+            *m_historyAction = nullptr, *m_sceneAction = nullptr, *m_findTimeAction = nullptr,
+            *m_importRecordingAction = nullptr, *m_assessAction = nullptr;
+    AssessDialog *m_assessDialog = nullptr;
     //! Ctrl+E while the export action is disabled (a disabled action swallows its shortcut):
     //! says why in the status bar.
     QShortcut *m_exportShortcut = nullptr;
