@@ -665,7 +665,7 @@ void MainWindow::assess()
         m_assessDialog = new AssessDialog(this);
         // A project imported from a recording offers that recording.
         const QJsonValue source =
-            m_document->project().extra.value(QStringLiteral("recording_import"));
+            m_document->project().extra.value(QLatin1String(kRecordingImportKey));
         const QString recording = source.toObject().value(QStringLiteral("recording")).toString();
         if (!recording.isEmpty()) {
             const QFileInfo info(recording);

@@ -50,7 +50,7 @@ RecordingImportDialog::RecordingImportDialog(QWidget *parent)
     m_preset->addItems(presetNames());
     form->addRow(tr("&Platform:"), m_preset);
     m_interval = new QDoubleSpinBox;
-    m_interval->setRange(kRecordingImportMinIntervalS, kRecordingImportMaxIntervalS);
+    m_interval->setRange(kImportMinIntervalS, kImportMaxIntervalS);
     m_interval->setDecimals(2);
     m_interval->setSingleStep(0.5);
     m_interval->setSuffix(tr(" s"));
@@ -63,7 +63,7 @@ RecordingImportDialog::RecordingImportDialog(QWidget *parent)
     m_gain = new QDoubleSpinBox;
     m_tiltGain = new QDoubleSpinBox;
     for (QDoubleSpinBox *box : {m_gain, m_tiltGain}) {
-        box->setRange(0.0, kRecordingImportMaxGain);
+        box->setRange(0.0, kImportMaxGain);
         box->setDecimals(2);
         box->setSingleStep(0.1);
         box->setValue(1.0);

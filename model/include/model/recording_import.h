@@ -16,29 +16,24 @@
 
 namespace bs {
 
-//! The settings' bounds (the window's spin boxes and the command line take them from here).
-inline constexpr double kRecordingImportMinIntervalS = 0.05;
-inline constexpr double kRecordingImportMaxIntervalS = 60.0;
-inline constexpr double kRecordingImportMaxGain = 10.0;
-
 struct RecordingImportSettings
 {
-    double intervalS = 1.0; //!< between via points [s], 0.05 to 60
+    double intervalS = 1.0;                        //!< between via points [s], 0.05 to 60
     planner::SegmentFractions fractions = planner::kPaperFractions; //!< eq. (24)
-    planner::LimbWeights weights;                                   //!< eq. (25)
-    double translationGain = 1.0; //!< times the displacement, 0 to 10
-    double tiltGain = 1.0;        //!< times the trunk tilt, 0 to 10
+    planner::LimbWeights weights;                  //!< eq. (25)
+    double translationGain = 1.0;                  //!< times the displacement, 0 to 10
+    double tiltGain = 1.0;                         //!< times the trunk tilt, 0 to 10
     bool operator==(const RecordingImportSettings &) const = default;
 };
 
 //! A via point the import moved to reach the workspace: how far, and why.
 struct ClampedViaPoint
 {
-    int viaPoint = 0;     //!< from 1
-    double time = 0.0;    //!< its arrival [s]
-    double scale = 1.0;   //!< the share of the wanted displacement and tilt kept, 0 to 1
-    double shiftMm = 0.0; //!< |wanted - kept| translation [mm]
-    double tiltDeg = 0.0; //!< |wanted - kept| tilt [deg]
+    int viaPoint = 0;       //!< from 1
+    double time = 0.0;      //!< its arrival [s]
+    double scale = 1.0;     //!< the share of the wanted displacement and tilt kept, 0 to 1
+    double shiftMm = 0.0;   //!< |wanted - kept| translation [mm]
+    double tiltDeg = 0.0;   //!< |wanted - kept| tilt [deg]
 };
 
 struct RecordingImport
