@@ -29,3 +29,5 @@ target_sources(planner PRIVATE src/generators.cpp)
 # The classical washout of the passive-mode sessions (issue 10); the matrix exponential of its
 # exact discretisation comes from Eigen's unsupported MatrixFunctions.
 target_sources(planner PRIVATE src/washout.cpp)
+# The estimated centre of gravity of eq. (24)-(25), for recordings (issue 13).
+target_sources(planner PRIVATE src/body_cog.cpp)

@@ -23,3 +23,5 @@ bs_add_test(tst_generators SOURCES tst_generators.cpp LIBS ${planner_test_libs})
 bs_add_test(tst_washout SOURCES tst_washout.cpp LIBS ${planner_test_libs})
 # The pose track of a plan (issue 11): arrivals are the via points' poses to 1e-6 mm and deg.
 bs_add_test(tst_pose_track SOURCES tst_pose_track.cpp paper_data.h LIBS ${planner_test_libs})
+# The estimated centre of gravity of eq. (24)-(25) on hand-computed joints (issue 13).
+bs_add_test(tst_body_cog SOURCES tst_body_cog.cpp LIBS ${planner_test_libs})
