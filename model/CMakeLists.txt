@@ -93,3 +93,8 @@ target_sources(model PRIVATE
   include/model/session.h
   src/session.cpp
 )
+# A recording of the trainee's joints becomes a project of pinned via points (issue 13).
+target_sources(model PRIVATE
+  include/model/recording_import.h
+  src/recording_import.cpp
+)

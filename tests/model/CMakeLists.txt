@@ -35,3 +35,6 @@ bs_add_test(tst_platform_poses SOURCES tst_platform_poses.cpp LIBS bs::model)
 bs_add_test(tst_motion_stream SOURCES tst_motion_stream.cpp plan_example.h LIBS bs::model)
 target_include_directories(tst_motion_stream PRIVATE ${PROJECT_SOURCE_DIR}/model/src
                            ${PROJECT_SOURCE_DIR}/tests/planner)
+# Issue 13: a recording becomes a project of pinned via points (eq. (24)-(25)), clamped into the
+# stroke, planned, exported and verified, saved and re-opened.
+bs_add_test(tst_recording_import SOURCES tst_recording_import.cpp project_compare.h LIBS bs::model)

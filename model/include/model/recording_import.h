@@ -16,24 +16,37 @@
 
 namespace bs {
 
+//! The settings' bounds (importRecording refuses a value outside them; the command line too).
+inline constexpr double kImportMinIntervalS = 0.05; //!< [s]
+inline constexpr double kImportMaxIntervalS = 60.0; //!< [s]
+inline constexpr double kImportMaxGain = 10.0;      //!< of translationGain and tiltGain (min 0)
+//! How far inside the stroke a clamped via point is put [mm]: the planned spline through a
+//! clamped via point then has room to round its corner without leaving the stroke.
+inline constexpr double kImportStrokeMarginMm = 1.0;
+//! The bisection of a clamp stops when the kept share of the motion is known to this [1].
+inline constexpr double kImportClampScaleTolerance = 1e-6;
+//! The top-level key of Project::extra that records where an imported project came from
+//! (docs/project-format.md, "Imported recordings").
+inline constexpr const char *kRecordingImportKey = "recording_import";
+
 struct RecordingImportSettings
 {
-    double intervalS = 1.0;                        //!< between via points [s], 0.05 to 60
+    double intervalS = 1.0; //!< between via points [s], 0.05 to 60
     planner::SegmentFractions fractions = planner::kPaperFractions; //!< eq. (24)
-    planner::LimbWeights weights;                  //!< eq. (25)
-    double translationGain = 1.0;                  //!< times the displacement, 0 to 10
-    double tiltGain = 1.0;                         //!< times the trunk tilt, 0 to 10
+    planner::LimbWeights weights;                                   //!< eq. (25)
+    double translationGain = 1.0; //!< times the displacement, 0 to 10
+    double tiltGain = 1.0;        //!< times the trunk tilt, 0 to 10
     bool operator==(const RecordingImportSettings &) const = default;
 };
 
 //! A via point the import moved to reach the workspace: how far, and why.
 struct ClampedViaPoint
 {
-    int viaPoint = 0;       //!< from 1
-    double time = 0.0;      //!< its arrival [s]
-    double scale = 1.0;     //!< the share of the wanted displacement and tilt kept, 0 to 1
-    double shiftMm = 0.0;   //!< |wanted - kept| translation [mm]
-    double tiltDeg = 0.0;   //!< |wanted - kept| tilt [deg]
+    int viaPoint = 0;     //!< from 1
+    double time = 0.0;    //!< its arrival [s]
+    double scale = 1.0;   //!< the share of the wanted displacement and tilt kept, 0 to 1
+    double shiftMm = 0.0; //!< |wanted - kept| translation [mm]
+    double tiltDeg = 0.0; //!< |wanted - kept| tilt [deg]
 };
 
 struct RecordingImport
