@@ -93,3 +93,11 @@ target_sources(model PRIVATE
   include/model/session.h
   src/session.cpp
 )
+# The one reader of delimited text files (recordings, vehicle recordings, ground motion records)
+# and the active-mode and assessment recordings it reads (issue 13).
+target_sources(model PRIVATE
+  src/delimited_text.h
+  src/delimited_text.cpp
+  include/model/recording.h
+  src/recording.cpp
+)

@@ -35,3 +35,5 @@ bs_add_test(tst_platform_poses SOURCES tst_platform_poses.cpp LIBS bs::model)
 bs_add_test(tst_motion_stream SOURCES tst_motion_stream.cpp plan_example.h LIBS bs::model)
 target_include_directories(tst_motion_stream PRIVATE ${PROJECT_SOURCE_DIR}/model/src
                            ${PROJECT_SOURCE_DIR}/tests/planner)
+# Issue 13's recordings: the reader's formats, gaps and refusals; the bundled weight shift.
+bs_add_test(tst_recording SOURCES tst_recording.cpp test_files.h LIBS bs::model)

@@ -22,6 +22,10 @@ inline constexpr double kRecordingMaxDuration = 4.0 * 3600.0; //!< last - first 
 //! The longest run of missing samples the reader bridges by linear interpolation [s]; a longer
 //! one is an error naming its lines and times.
 inline constexpr double kRecordingMaxGapS = 0.25;
+//! The farthest a joint may be from the recording's origin [m], on each axis.
+inline constexpr double kRecordingMaxCoordinateM = 10.0;
+//! The most the trunk may tilt, roll or pitch [deg].
+inline constexpr double kRecordingMaxTiltDeg = 90.0;
 
 //! An event of the recording: a comment line "# EVENT A - COUNT 1" (D-Flow's), at the time of the
 //! first sample after it.
