@@ -4,11 +4,14 @@
 #include "model/messages.h"
 #include "model/motion_verify.h"
 #include "model/pipeline.h"
+#include "model/recording.h"
+#include "model/recording_import.h"
 #include "report.h"
 
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QTextStream>
 
@@ -259,6 +262,105 @@ int verify(const CommandLineRequest &request, QTextStream &out, QTextStream &err
     return exitCode(ExitCode::Ok);
 }
 
+//! --import-recording stopped by `line`: on `err` (and as JSON with --json), exit status 1.
+int importFailure(const CommandLineRequest &request, const QString &line, QTextStream &out,
+                  QTextStream &err)
+{
+    err << oneLine(line) << Qt::endl;
+    if (request.json) {
+        QJsonObject object;
+        object[u"status"_s] = u"error"_s;
+        object[u"message"_s] = oneLine(line);
+        object[u"recording_file"_s] = request.recordingPath;
+        writeJson(out, object);
+    }
+    return exitCode(ExitCode::BadInput);
+}
+
+QJsonObject importJson(const CommandLineRequest &request, const Recording &recording,
+                       const RecordingImport &imported)
+{
+    const Project &project = imported.project;
+    QJsonArray clamped;
+    for (const ClampedViaPoint &c : imported.clamped)
+        clamped.append(QJsonObject{{u"via_point"_s, c.viaPoint},
+                                   {u"time_s"_s, c.time},
+                                   {u"scale"_s, c.scale},
+                                   {u"shift_mm"_s, c.shiftMm},
+                                   {u"tilt_deg"_s, c.tiltDeg}});
+    QJsonArray gaps;
+    for (const RecordingGap &g : recording.gaps)
+        gaps.append(QJsonObject{{u"from_s"_s, g.from},
+                                {u"to_s"_s, g.to},
+                                {u"first_line"_s, g.firstLine},
+                                {u"last_line"_s, g.lastLine},
+                                {u"frames"_s, g.frames},
+                                {u"reason"_s, g.reason}});
+    QJsonObject object;
+    object[u"status"_s] = u"ok"_s;
+    object[u"recording_file"_s] = request.recordingPath;
+    object[u"project_file"_s] = request.outputPath;
+    object[u"preset"_s] = project.platform.preset;
+    object[u"via_points"_s] = int(project.viaPoints.size());
+    object[u"interval_s"_s] = request.importSettings.intervalS;
+    object[u"total_time_s"_s] = project.policy.totalTime;
+    object[u"recording_duration_s"_s] = recording.time.back() - recording.time.front();
+    object[u"clamped"_s] = clamped;
+    object[u"gaps"_s] = gaps;
+    object[u"notes"_s] = QJsonArray::fromStringList(imported.notes);
+    return object;
+}
+
+//! --import-recording: read, import and save atomically, then say what was written.
+int importRecordingAction(const CommandLineRequest &request, QTextStream &out, QTextStream &err)
+{
+    // A wrong --out costs no reading.
+    if (const QString problem = checkOutputFile(request.outputPath); !problem.isEmpty())
+        return importFailure(request, problem, out, err);
+    QString error;
+    const std::optional<PlatformSpec> platform = loadPreset(request.presetName, &error);
+    if (!platform)
+        return importFailure(request, error, out, err);
+    const std::optional<Recording> recording = loadRecording(request.recordingPath, &error);
+    if (!recording)
+        return importFailure(request, error, out, err);
+    const std::optional<RecordingImport> imported =
+        importRecording(*recording, *platform, request.importSettings, &error);
+    if (!imported)
+        return importFailure(request, error, out, err);
+    if (!saveProject(imported->project, request.outputPath, &error))
+        return importFailure(request, error, out, err);
+
+    if (request.json) {
+        writeJson(out, importJson(request, *recording, *imported));
+        return exitCode(ExitCode::Ok);
+    }
+    const Project &project = imported->project;
+    out << CommandLine::tr("Wrote the project %1 from the recording %2: %n via points, one "
+                           "every %3 s, pinned, over %4 s",
+                           nullptr, int(project.viaPoints.size()))
+               .arg(request.outputPath, request.recordingPath,
+                    QString::number(request.importSettings.intervalS),
+                    fixed(project.policy.totalTime, 3))
+        << Qt::endl;
+    if (imported->clamped.empty()) {
+        out << CommandLine::tr("Clamped: none, every via point is within the stroke") << Qt::endl;
+    } else {
+        QStringList numbers;
+        for (const ClampedViaPoint &c : imported->clamped)
+            numbers << QString::number(c.viaPoint);
+        out << CommandLine::tr("Clamped into the stroke: %n via points (%1)", nullptr,
+                               int(imported->clamped.size()))
+                   .arg(numbers.join(u", "_s))
+            << Qt::endl;
+    }
+    out << CommandLine::tr("Gaps bridged by the reader: %n", nullptr, int(recording->gaps.size()))
+        << Qt::endl;
+    for (const QString &note : imported->notes)
+        out << u"  "_s << oneLine(note) << Qt::endl;
+    return exitCode(ExitCode::Ok);
+}
+
 } // namespace
 
 QString noDisplayLine()
@@ -295,6 +397,8 @@ int runCommandLine(const CommandLineRequest &request, QTextStream &out, QTextStr
         return verify(request, out, err);
     case Action::Report:
         return report(request, out, err);
+    case Action::ImportRecording:
+        return importRecordingAction(request, out, err);
     }
     return exitCode(ExitCode::BadUsage);
 }

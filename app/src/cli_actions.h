@@ -1,5 +1,6 @@
-// The headless actions of balance-studio: --plan, --export, --verify and --report (and --help,
-// --version, usage errors), each a call of the model's pipeline plus what it prints.
+// The headless actions of balance-studio: --plan, --export, --verify, --report and
+// --import-recording (and --help, --version, usage errors), each a call of the model's pipeline
+// plus what it prints.
 #pragma once
 
 #include "cli_parser.h"

@@ -33,15 +33,16 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     parser.setApplicationDescription(CommandLine::tr(
         "Balance Studio plans optimal-jerk motions for the six cylinders of the G-Balance "
         "training platform.\n\nExit status: 0 a feasible plan (a written export, a motion "
-        "file that passes --verify), 1 bad input (or a motion file that fails --verify), "
-        "2 bad usage, 3 no feasible plan."));
+        "file that passes --verify, a written import), 1 bad input (or a motion file that "
+        "fails --verify), 2 bad usage, 3 no feasible plan."));
     const QCommandLineOption helpOption = parser.addHelpOption();
     const QCommandLineOption versionOption = parser.addVersionOption();
     const QCommandLineOption planOption(
         u"plan"_s, CommandLine::tr("Plan PROJECT without a window and print a summary."));
     const QCommandLineOption jsonOption(
         u"json"_s,
-        CommandLine::tr("With --plan or --verify: print one JSON object instead of the summary."));
+        CommandLine::tr("With --plan, --verify or --import-recording: print one JSON object "
+                        "instead of the summary."));
     const QCommandLineOption policyOption(
         u"policy"_s,
         CommandLine::tr(
@@ -107,9 +108,50 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
         CommandLine::tr("With --screenshot: put the time cursor SECONDS into the motion (0 or "
                         "more) before the window is written."),
         CommandLine::tr("SECONDS"));
-    parser.addOptions({planOption, jsonOption, policyOption, totalTimeOption, shortestOption,
-                       exportOption, projectOption, rateOption, formatOption, sceneOption,
-                       verifyOption, reportOption, screenshotOption, atOption});
+    const QCommandLineOption importOption(
+        u"import-recording"_s,
+        CommandLine::tr("Read the recording REC (joints and trunk tilt over time) and write a "
+                        "project to --out: the centre of gravity's displacement and the tilt, "
+                        "every --interval seconds, as pinned via points."),
+        CommandLine::tr("REC"));
+    const QCommandLineOption outOption(
+        u"out"_s, CommandLine::tr("With --import-recording: the project file to write."),
+        CommandLine::tr("PROJECT"));
+    const QCommandLineOption intervalOption(
+        u"interval"_s,
+        CommandLine::tr("With --import-recording: the seconds between via points, %1 to %2 "
+                        "(default 1, the paper's).")
+            .arg(kImportMinIntervalS)
+            .arg(kImportMaxIntervalS),
+        CommandLine::tr("SECONDS"));
+    const QCommandLineOption segmentTableOption(
+        u"segment-table"_s,
+        CommandLine::tr("With --import-recording: where the thigh's and the calf's centres of "
+                        "gravity lie between their joints: paper (0.39 and 0.42, the default) "
+                        "or de-leva (0.4095 and 0.4459)."),
+        CommandLine::tr("TABLE"));
+    const QCommandLineOption gainOption(
+        u"gain"_s,
+        CommandLine::tr("With --import-recording: times the centre of gravity's displacement, 0 "
+                        "to %1 (default 1).")
+            .arg(kImportMaxGain),
+        CommandLine::tr("G"));
+    const QCommandLineOption tiltGainOption(
+        u"tilt-gain"_s,
+        CommandLine::tr("With --import-recording: times the trunk tilt, 0 to %1 (default 1).")
+            .arg(kImportMaxGain),
+        CommandLine::tr("G"));
+    const QCommandLineOption presetOption(
+        u"preset"_s,
+        CommandLine::tr("With --import-recording: the platform preset the project is for "
+                        "(default g-balance)."),
+        CommandLine::tr("NAME"));
+    parser.addOptions({planOption,       jsonOption,         policyOption,  totalTimeOption,
+                       shortestOption,   exportOption,       projectOption, rateOption,
+                       formatOption,     sceneOption,        verifyOption,  reportOption,
+                       screenshotOption, atOption,           importOption,  outOption,
+                       intervalOption,   segmentTableOption, gainOption,    tiltGainOption,
+                       presetOption});
     parser.addPositionalArgument(
         u"PROJECT"_s,
         CommandLine::tr("A project file (.json). With no option, the window opens on it."),
@@ -138,7 +180,9 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     // `--verify --json FILE`: the parser takes "--json" as --verify's value; say so.
     for (const QCommandLineOption &option :
          {planOption, policyOption, totalTimeOption, exportOption, projectOption, rateOption,
-          formatOption, sceneOption, verifyOption, reportOption, screenshotOption, atOption}) {
+          formatOption, sceneOption, verifyOption, reportOption, screenshotOption, atOption,
+          importOption, outOption, intervalOption, segmentTableOption, gainOption, tiltGainOption,
+          presetOption}) {
         if (parser.isSet(option) && parser.value(option).startsWith(u"--"_s))
             return usageError(
                 CommandLine::tr("--%1 needs %2 right after it, got the option %3")
@@ -177,7 +221,8 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
 
     // Exactly one of the actions.
     QStringList actions;
-    for (const QCommandLineOption &option : {planOption, exportOption, verifyOption, reportOption})
+    for (const QCommandLineOption &option :
+         {planOption, exportOption, verifyOption, reportOption, importOption})
         if (parser.isSet(option))
             actions << u"--"_s + option.names().constFirst();
     if (actions.size() > 1)
@@ -186,11 +231,12 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     const bool exporting = parser.isSet(exportOption);
     const bool verifying = parser.isSet(verifyOption);
     const bool reporting = parser.isSet(reportOption);
+    const bool importing = parser.isSet(importOption);
     const auto needs = [&](const QCommandLineOption &option, const QString &what) {
         return usageError(CommandLine::tr("--%1 needs %2").arg(option.names().constFirst(), what));
     };
-    if (parser.isSet(jsonOption) && !plan && !verifying)
-        return needs(jsonOption, u"--plan or --verify"_s);
+    if (parser.isSet(jsonOption) && !plan && !verifying && !importing)
+        return needs(jsonOption, u"--plan, --verify or --import-recording"_s);
     if (parser.isSet(shortestOption) && !plan)
         return needs(shortestOption, u"--plan"_s);
     if (parser.isSet(atOption))
@@ -203,6 +249,10 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
             return needs(option, u"--export"_s);
     if (parser.isSet(projectOption) && !exporting && !reporting)
         return needs(projectOption, u"--export or --report"_s);
+    for (const QCommandLineOption &option :
+         {outOption, intervalOption, segmentTableOption, gainOption, tiltGainOption, presetOption})
+        if (parser.isSet(option) && !importing)
+            return needs(option, u"--import-recording"_s);
 
     if (actions.isEmpty()) {
         request.action = Action::Window;
@@ -211,6 +261,73 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     request.json = parser.isSet(jsonOption);
     request.findShortestTime = parser.isSet(shortestOption);
 
+    if (importing) {
+        request.recordingPath = parser.value(importOption);
+        if (request.recordingPath.isEmpty())
+            return usageError(CommandLine::tr("--import-recording needs a recording file"));
+        if (!request.projectPath.isEmpty())
+            return usageError(CommandLine::tr("--import-recording writes the project given "
+                                              "with --out and takes no PROJECT, got %1")
+                                  .arg(request.projectPath));
+        if (!parser.isSet(outOption))
+            return needs(importOption, u"--out PROJECT"_s);
+        request.outputPath = parser.value(outOption);
+        if (request.outputPath.isEmpty())
+            return usageError(CommandLine::tr("--out needs a file name"));
+        if (QFileInfo(request.outputPath).absoluteFilePath() ==
+            QFileInfo(request.recordingPath).absoluteFilePath())
+            return usageError(CommandLine::tr("--out %1 is the recording itself; give another "
+                                              "file for the project")
+                                  .arg(request.outputPath));
+        RecordingImportSettings &settings = request.importSettings;
+        if (parser.isSet(intervalOption)) {
+            // QString::toDouble, as for --total-time: C locale, so "1,5" is an error, not 15.
+            const QString text = parser.value(intervalOption);
+            bool ok = false;
+            const double seconds = text.toDouble(&ok);
+            if (!ok || !(seconds >= kImportMinIntervalS && seconds <= kImportMaxIntervalS))
+                return usageError(
+                    CommandLine::tr("--interval: expected seconds from %1 to %2, got \"%3\"")
+                        .arg(kImportMinIntervalS)
+                        .arg(kImportMaxIntervalS)
+                        .arg(text));
+            settings.intervalS = seconds;
+        }
+        if (parser.isSet(segmentTableOption)) {
+            const QString name = parser.value(segmentTableOption);
+            if (name == u"paper"_s)
+                settings.fractions = planner::kPaperFractions;
+            else if (name == u"de-leva"_s)
+                settings.fractions = planner::kDeLevaFractions;
+            else
+                return usageError(CommandLine::tr("--segment-table: unknown table \"%1\", "
+                                                  "expected paper or de-leva")
+                                      .arg(name));
+        }
+        for (const auto &[option, gain] : {std::pair{&gainOption, &settings.translationGain},
+                                           std::pair{&tiltGainOption, &settings.tiltGain}}) {
+            if (!parser.isSet(*option))
+                continue;
+            const QString text = parser.value(*option);
+            bool ok = false;
+            const double value = text.toDouble(&ok);
+            if (!ok || !(value >= 0.0 && value <= kImportMaxGain))
+                return usageError(CommandLine::tr("--%1: expected a gain from 0 to %2, got \"%3\"")
+                                      .arg(option->names().constFirst())
+                                      .arg(kImportMaxGain)
+                                      .arg(text));
+            *gain = value;
+        }
+        if (parser.isSet(presetOption)) {
+            request.presetName = parser.value(presetOption);
+            const QStringList known = presetNames();
+            if (!known.contains(request.presetName))
+                return usageError(CommandLine::tr("--preset: unknown preset \"%1\", expected %2")
+                                      .arg(request.presetName, known.join(u", "_s)));
+        }
+        request.action = Action::ImportRecording;
+        return request;
+    }
     if (verifying) {
         if (!request.projectPath.isEmpty())
             return usageError(

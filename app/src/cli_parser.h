@@ -1,11 +1,12 @@
 // The arguments of balance-studio, parsed once by QCommandLineParser (cli_parser.cpp), which also
 // decides whether a window is wanted. The window is `balance-studio [PROJECT]` and
-// `--screenshot OUT.png [--at SECONDS] [PROJECT]`; `--plan`, `--export`, `--verify` and `--report`
-// are headless (cli_actions.cpp). README.md, "Command line", documents every option and exit
-// status.
+// `--screenshot OUT.png [--at SECONDS] [PROJECT]`; `--plan`, `--export`, `--verify`, `--report`
+// and `--import-recording` are headless (cli_actions.cpp). README.md, "Command line", documents
+// every option and exit status.
 #pragma once
 
 #include "model/pipeline.h"
+#include "model/recording_import.h"
 #include "planner/types.h"
 
 #include <QCoreApplication>
@@ -45,24 +46,31 @@ struct CommandLineRequest
         Report,     //!< --report OUT.png|OUT.pdf --project PROJECT: the four charts
         Window,     //!< [PROJECT] with no action: the window
         Screenshot, //!< --screenshot OUT.png [PROJECT]: the window, planned, to a PNG (--at)
+        //! --import-recording REC --out PROJECT: a recording to a project of pinned via points
+        ImportRecording,
         Help,       //!< --help: the full help on stdout
         Version,    //!< --version
         UsageError, //!< `error` says what is wrong with the arguments
     };
     Action action = Action::UsageError;
-    QString projectPath;                        //!< the PROJECT argument, as given
-    bool json = false;                          //!< --json: one JSON object on stdout
-    std::optional<planner::PolicyKind> policy;  //!< --policy: overrides the project's
-    std::optional<double> totalTime;            //!< --total-time: overrides the project's [s]
-    bool findShortestTime = false;              //!< --find-shortest-time (with --plan)
-    QString outputPath;                         //!< --export OUT / --report OUT / --screenshot OUT
+    QString projectPath;                       //!< the PROJECT argument, as given
+    bool json = false;                         //!< --json: one JSON object on stdout
+    std::optional<planner::PolicyKind> policy; //!< --policy: overrides the project's
+    std::optional<double> totalTime;           //!< --total-time: overrides the project's [s]
+    bool findShortestTime = false;             //!< --find-shortest-time (with --plan)
+    //! --export OUT / --report OUT / --screenshot OUT / --out PROJECT (--import-recording)
+    QString outputPath;
     QString motionPath;                         //!< --verify MOTION
     double rateHz = kDefaultSampleRateHz;       //!< --rate [Hz], kMinSampleRateHz-kMaxSampleRateHz
     ExportFormat format = ExportFormat::Motion; //!< --format, else from OUT's extension
     QString scenePath;                          //!< --scene FILE: overrides the project's scene
     std::optional<double> atSeconds;            //!< --at (with --screenshot): the cursor [s], >= 0
-    QString error;                              //!< one line, for UsageError
-    QString helpText;                           //!< the full help, for --help
+    QString recordingPath;                      //!< --import-recording REC
+    //! --interval, --segment-table, --gain, --tilt-gain (with --import-recording)
+    RecordingImportSettings importSettings;
+    QString presetName = QStringLiteral("g-balance"); //!< --preset (with --import-recording)
+    QString error;                                    //!< one line, for UsageError
+    QString helpText;                                 //!< the full help, for --help
 
     //! The window and the screenshot need a QApplication; everything else runs headless.
     bool needsWindow() const { return action == Action::Window || action == Action::Screenshot; }

@@ -39,3 +39,8 @@ add_dependencies(tst_cli_at balance-studio)
 bs_add_display_test(tst_screenshot_at SOURCES tst_screenshot_at.cpp app_run.h LIBS Qt6::Gui)
 target_compile_definitions(tst_screenshot_at PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
 add_dependencies(tst_screenshot_at balance-studio)
+# --import-recording (issue 13), run as a script runs it: a recording written in the test becomes
+# a project that plans, exports and verifies; the summary, --json, the mistakes and bad input.
+bs_add_test(tst_cli_import SOURCES tst_cli_import.cpp app_run.h LIBS Qt6::Core)
+target_compile_definitions(tst_cli_import PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
+add_dependencies(tst_cli_import balance-studio)
