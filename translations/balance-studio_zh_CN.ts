@@ -9,7 +9,7 @@
         <translation>%1：%2（参见 --help）</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="+65"/>
+        <location filename="../app/src/cli_actions.cpp" line="+68"/>
         <source>--total-time applies to the fixed and equal policies only, but the policy is %1</source>
         <translation>--total-time 仅适用于 fixed 和 equal 策略，但当前策略为 %1</translation>
     </message>
@@ -392,8 +392,34 @@
         <source>%1: the plan is infeasible, the report marks it: %2</source>
         <translation>%1：规划不可行，报告已标出：%2</translation>
     </message>
+    <message numerus="yes">
+        <location line="+97"/>
+        <source>Wrote the project %1 from the recording %2: %n via points, one every %3 s, pinned, over %4 s</source>
+        <translation>
+            <numerusform>已由记录 %2 写入项目 %1：%n 个途经点，每 %3 s 一个，均已固定，共 %4 s</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+27"/>
+        <location line="+8"/>
+        <source>Clamped: none, every via point is within the stroke</source>
+        <translation>限幅：无，所有途经点都在行程内</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Clamped into the stroke: %n via points (%1)</source>
+        <translation>
+            <numerusform>已限幅到行程内：%n 个途经点（%1）</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Gaps bridged by the reader: %n</source>
+        <translation>
+            <numerusform>读取时补齐的缺口：%n</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>%1: the window needs a display, and none is set (DISPLAY, WAYLAND_DISPLAY); without one use --plan, --export or --screenshot (see --help)</source>
         <translation>%1：窗口需要显示器，但未设置（DISPLAY、WAYLAND_DISPLAY）；没有显示器时请使用 --plan、--export 或 --screenshot（参见 --help）</translation>
     </message>
@@ -403,7 +429,7 @@
         <translation>%1：校验通过：%2 文件，%3 个样本，采样率 %4 Hz，时长 %5 s</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="-57"/>
+        <location filename="../app/src/cli_actions.cpp" line="-156"/>
         <location filename="../app/src/cli_summary.cpp" line="+5"/>
         <source>, checksum %1</source>
         <translation>，校验和 %1</translation>
@@ -414,26 +440,12 @@
         <translation>，场景 %1 一致</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_parser.cpp" line="+6"/>
-        <source>Balance Studio plans optimal-jerk motions for the six cylinders of the G-Balance training platform.
-
-Exit status: 0 a feasible plan (a written export, a motion file that passes --verify), 1 bad input (or a motion file that fails --verify), 2 bad usage, 3 no feasible plan.</source>
-        <translation>Balance Studio 为 G-Balance 训练平台的六个电动缸规划加加速度最优的运动。
-
-退出状态：0 规划可行（导出已写入，或运动文件通过 --verify），1 输入有误（或运动文件未通过 --verify），2 用法错误，3 无可行规划。</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location filename="../app/src/cli_parser.cpp" line="+14"/>
         <source>Plan PROJECT without a window and print a summary.</source>
         <translation>不打开窗口，规划 PROJECT 并打印摘要。</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>With --plan or --verify: print one JSON object instead of the summary.</source>
-        <translation>与 --plan 或 --verify 一起使用：输出一个 JSON 对象，而不是摘要。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>With --plan, --export or --report: use the time policy KIND (fixed, weighted, min_speed or equal) instead of the project&apos;s.</source>
         <translation>与 --plan、--export 或 --report 一起使用：使用时间策略 KIND（fixed、weighted、min_speed 或 equal），而不是项目中的时间策略。</translation>
     </message>
@@ -450,11 +462,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+3"/>
         <location line="+53"/>
+        <location line="+16"/>
         <source>SECONDS</source>
         <translation>SECONDS</translation>
     </message>
     <message>
-        <location line="-50"/>
+        <location line="-66"/>
         <source>With --plan and the fixed policy: also search the smallest total time with a feasible plan (keeping the pins and holds).</source>
         <translation>与 --plan 及 fixed 策略一起使用：同时搜索存在可行规划的最小总时长（保留固定到达时刻和停留）。</translation>
     </message>
@@ -476,11 +489,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+1"/>
+        <location line="+50"/>
         <source>PROJECT</source>
         <translation>PROJECT</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-43"/>
         <source>HZ</source>
         <translation>HZ</translation>
     </message>
@@ -530,7 +544,63 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>与 --screenshot 一起使用：在写出窗口之前，把时间光标放在运动开始后 SECONDS 秒处（0 或更大）。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+5"/>
+        <source>Read the recording REC (joints and trunk tilt over time) and write a project to --out: the centre of gravity&apos;s displacement and the tilt, every --interval seconds, as pinned via points.</source>
+        <translation>读取记录 REC（各关节位置和躯干倾斜随时间的变化），并将项目写入 --out：每隔 --interval 秒取重心的位移和倾斜，作为固定到达时间的途经点。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>REC</source>
+        <translation>REC</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>With --import-recording: the project file to write.</source>
+        <translation>与 --import-recording 一起使用：要写入的项目文件。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>With --import-recording: the seconds between via points, %1 to %2 (default 1, the paper&apos;s).</source>
+        <translation>与 --import-recording 一起使用：途经点之间的秒数，%1 至 %2（默认 1，即论文的取值）。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>With --import-recording: where the thigh&apos;s and the calf&apos;s centres of gravity lie between their joints: paper (0.39 and 0.42, the default) or de-leva (0.4095 and 0.4459).</source>
+        <translation>与 --import-recording 一起使用：大腿和小腿重心在其两端关节之间的位置：paper（0.39 和 0.42，默认）或 de-leva（0.4095 和 0.4459）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>TABLE</source>
+        <translation>TABLE</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>With --import-recording: times the centre of gravity&apos;s displacement, 0 to %1 (default 1).</source>
+        <translation>与 --import-recording 一起使用：重心位移的倍数，0 至 %1（默认 1）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+5"/>
+        <source>G</source>
+        <translation>G</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>With --import-recording: times the trunk tilt, 0 to %1 (default 1).</source>
+        <translation>与 --import-recording 一起使用：躯干倾斜的倍数，0 至 %1（默认 1）。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>With --import-recording: the platform preset the project is for (default g-balance).</source>
+        <translation>与 --import-recording 一起使用：项目所用的平台预设（默认 g-balance）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>NAME</source>
+        <translation>NAME</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>A project file (.json). With no option, the window opens on it.</source>
         <translation>项目文件（.json）。不带选项时，窗口会打开该文件。</translation>
     </message>
@@ -540,7 +610,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>[PROJECT]</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>--%1 needs %2 right after it, got the option %3</source>
         <translation>--%1 后面必须紧跟 %2，但给出的是选项 %3</translation>
     </message>
@@ -552,17 +622,31 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         </translation>
     </message>
     <message>
-        <location line="-79"/>
+        <location line="-122"/>
         <source>With --export: the sample rate in Hz, %1 to %2 (default %3).</source>
         <translation>与 --export 一起使用：采样率，单位 Hz，%1 到 %2（默认 %3）。</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-39"/>
+        <source>Balance Studio plans optimal-jerk motions for the six cylinders of the G-Balance training platform.
+
+Exit status: 0 a feasible plan (a written export, a motion file that passes --verify, a written import), 1 bad input (or a motion file that fails --verify), 2 bad usage, 3 no feasible plan.</source>
+        <translation>Balance Studio 为 G-Balance 训练平台的六个电动缸规划加加速度最优的运动。
+
+退出状态：0 规划可行（导出已写入，运动文件通过 --verify，或导入已写入），1 输入有误（或运动文件未通过 --verify），2 用法错误，3 无可行规划。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>With --plan, --verify or --import-recording: print one JSON object instead of the summary.</source>
+        <translation>与 --plan、--verify 或 --import-recording 一起使用：输出一个 JSON 对象，而不是摘要。</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>With --export: motion (the JSON motion file), csv (time and six lengths) or gltf (the scene with the platform&apos;s animation: binary for OUT.glb, text for OUT.gltf); default from OUT&apos;s extension, else motion.</source>
         <translation>与 --export 一起使用：motion（JSON 运动文件）、csv（时间和六个长度）或 gltf（带平台动画的场景：OUT.glb 为二进制，OUT.gltf 为文本）；默认由 OUT 的扩展名决定，否则为 motion。</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+123"/>
         <source>--screenshot OUT.png takes at most --at SECONDS and a PROJECT, and no other option</source>
         <translation>--screenshot OUT.png 最多接受 --at SECONDS 和一个 PROJECT，且不能带其他选项</translation>
     </message>
@@ -577,17 +661,57 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--at：应为以秒计的时间（0 或更大），实际为 &quot;%1&quot;</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>%1 cannot be combined</source>
         <translation>%1 不能同时使用</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>--%1 needs %2</source>
         <translation>--%1 需要 %2</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+31"/>
+        <source>--import-recording needs a recording file</source>
+        <translation>--import-recording 需要一个记录文件</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--import-recording writes the project given with --out and takes no PROJECT, got %1</source>
+        <translation>--import-recording 将项目写入 --out 指定的文件，不接受 PROJECT，但给出了 %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>--out needs a file name</source>
+        <translation>--out 需要一个文件名</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>--out %1 is the recording itself; give another file for the project</source>
+        <translation>--out %1 就是记录文件本身；请为项目指定另一个文件</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>--interval: expected seconds from %1 to %2, got &quot;%3&quot;</source>
+        <translation>--interval：应为 %1 至 %2 的秒数，实际为 &quot;%3&quot;</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>--segment-table: unknown table &quot;%1&quot;, expected paper or de-leva</source>
+        <translation>--segment-table：未知的表 &quot;%1&quot;，应为 paper 或 de-leva</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>--%1: expected a gain from 0 to %2, got &quot;%3&quot;</source>
+        <translation>--%1：应为 0 至 %2 的增益，实际为 &quot;%3&quot;</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>--preset: unknown preset &quot;%1&quot;, expected %2</source>
+        <translation>--preset：未知的预设 &quot;%1&quot;，应为 %2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>--verify takes no PROJECT, got %1</source>
         <translation>--verify 不接受 PROJECT，实际给出了 %1</translation>
     </message>
@@ -766,6 +890,40 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+4"/>
         <source>“%1” is not a number. Type a number %2, with “%3” or “.” as the decimal separator.</source>
         <translation>“%1”不是数字。请输入%2的数字，用“%3”或“.”作小数点。</translation>
+    </message>
+</context>
+<context>
+    <name>bs::DelimitedText</name>
+    <message>
+        <location filename="../model/src/delimited_text.cpp" line="+33"/>
+        <source>%1: is a folder, not a file</source>
+        <translation type="unfinished">%1：这是文件夹，不是文件</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+9"/>
+        <source>%1: is not a regular file (a device, a pipe or a socket cannot be read as a file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>%1: cannot be read (%2)</source>
+        <translation type="unfinished">%1：无法读取（%2）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: the file is %2 MiB, more than the %3 MiB allowed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>%1: line %2 is longer than %3 characters</source>
+        <translation type="unfinished">%1：第 %2 行超过 %3 个字符</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: line %2 cannot be read (%3)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2630,6 +2788,236 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location filename="../model/src/project_writer.cpp" line="+424"/>
         <source>%1 was not saved: it could not be opened again (%2)</source>
         <translation>%1 未保存：保存后将无法再次打开（%2）</translation>
+    </message>
+</context>
+<context>
+    <name>bs::Recording</name>
+    <message>
+        <location filename="../model/src/recording.cpp" line="+136"/>
+        <source>%1, line %2, column %3 (%4): %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>%1, line %2: unknown units &quot;%3&quot; (the units line reads &quot;# units: m&quot; or &quot;# units: mm&quot;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, line %2: the units line &quot;%3&quot; must come before the first sample (line %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1, line %2: the units &quot;%3&quot; contradict those of line %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1, line %2: an event reads &quot;# EVENT A - COUNT 1&quot; with a letter from A to F, got &quot;%3&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1, line %2: no header: the first line that is not a comment names the columns (time_s or TimeStamp, LHip.PosX, ..., Trunk.Pitch), got &quot;%3&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>%1, line %2: columns %3 (%4) and %5 (%6) are both a %7 column</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1, line %2: the header has no time column (time_s or TimeStamp)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, line %2: the header has no column &quot;%3&quot; (a recording has the six joints&apos; PosX, PosY and PosZ, Trunk.Roll and Trunk.Pitch)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1, line %2: %3 cells, but the header (line %4) has %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+268"/>
+        <source>%1, line %2: more than %3 samples</source>
+        <translation type="unfinished">%1：第 %2 行：样本数超过 %3 个 {1,?} {2:?} {3 ?}</translation>
+    </message>
+    <message>
+        <location line="-257"/>
+        <location line="+23"/>
+        <source>&quot;%1&quot; is not a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-20"/>
+        <source>the time must be a finite number, got &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>empty cell in %1 (column %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>NaN in %1 (column %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 %2 is farther than %3 m from the origin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 degrees is more than the %2 degrees a trunk may tilt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>the time %1 s is before the previous sample&apos;s, %2 s (line %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the time %1 s is that of line %2, with other values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>a duplicate of line %1, dropped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 s is more than %2 s after the first sample (line %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>repeated frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>%1: the file is empty: a recording has a header line and at least 2 samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: no header: every line is a comment or empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: a recording needs at least 2 samples after its header (line %2), the file has %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>%1 s to %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1, lines %2 to %3 (%4): the recording begins without a complete frame: %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1, lines %2 to %3 (%4): the recording ends without a complete frame: %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>a jump in time from %1 s to %2 s (the median step is %3 s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, lines %2 to %3: no complete frame for %4 s (from %5 s to %6 s: %7), more than the %8 s the reader bridges</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bs::RecordingImport</name>
+    <message>
+        <location filename="../model/src/recording_import.cpp" line="+47"/>
+        <source>import setting %1: expected %2 to %3, got %4</source>
+        <translation>导入设置 %1：应为 %2 至 %3，实际为 %4</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>import setting %1: expected a fraction between 0 and 1 (both excluded), got %2</source>
+        <translation>导入设置 %1：应为 0 与 1 之间的比例（不含 0 和 1），实际为 %2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>import setting weights: expected four finite weights of 0 or more with a positive sum, got %1</source>
+        <translation>导入设置 weights：应为四个不小于 0 的有限权重，且其和为正，实际为 %1</translation>
+    </message>
+    <message>
+        <location line="+98"/>
+        <source>recording</source>
+        <translation>记录</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: expected at least 2 samples with a time each, got %2 samples and %3 times</source>
+        <translation>%1：至少需要 2 个各带时间的样本，实际为 %2 个样本和 %3 个时间</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: sample 1: time %2 s is not a number</source>
+        <translation>%1：样本 1：时间 %2 s 不是数字</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: sample %2: time %3 s does not follow %4 s</source>
+        <translation>%1：样本 %2：时间 %3 s 不在 %4 s 之后</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: the recording lasts %2 s, shorter than one interval of %3 s</source>
+        <translation>%1：记录时长 %2 s，短于一个 %3 s 的间隔</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>platform: at home cylinder %1 is %2 mm long, not %3 mm inside the stroke %4-%5 mm</source>
+        <translation>平台：处于初始位置时电动缸 %1 长 %2 mm，未在行程 %4-%5 mm 之内留出 %3 mm</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Imported recording</source>
+        <translation>导入的记录</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Lines %1-%2: %n missing frames bridged between %3 s and %4 s (%5)</source>
+        <translation>
+            <numerusform>第 %1-%2 行：在 %3 s 与 %4 s 之间补齐了 %n 个缺失帧（%5）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1: the joints or the trunk tilt at %2 s are not numbers</source>
+        <translation>%1：%2 s 处的关节位置或躯干倾斜不是数字</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Via point %1 at %2 s: clamped to %3 % of the recorded motion (%4 mm and %5 deg closer to home) to stay %6 mm inside the stroke</source>
+        <translation>途经点 %1（%2 s）：限幅为记录运动的 %3 %（向初始位置靠近 %4 mm 和 %5 deg），以保持在行程内 %6 mm</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The last %1 s of the recording, after %2 s, are not used: they are shorter than one interval of %3 s</source>
+        <translation>记录在 %2 s 之后的最后 %1 s 未被使用：它短于一个 %3 s 的间隔</translation>
     </message>
 </context>
 <context>
