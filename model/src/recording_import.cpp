@@ -92,6 +92,12 @@ planner::BodyFrame frameAt(const Recording &recording, double t)
     return frame;
 }
 
+double rounded(double value, int decimals)
+{
+    const double unit = std::pow(10.0, decimals);
+    return std::round(value * unit) / unit + 0.0; // + 0.0: no "-0" in the file
+}
+
 planner::Pose scaled(const planner::Pose &pose, double s)
 {
     return {s * pose.x, s * pose.y, s * pose.z, s * pose.roll, s * pose.pitch, s * pose.yaw};
@@ -213,7 +219,7 @@ std::optional<RecordingImport> importRecording(const Recording &recording,
         planner::centreOfGravity(recording.frames.front(), settings.fractions, settings.weights);
     const int count = static_cast<int>(wholeIntervals) + 1;
     for (int i = 0; i < count; ++i) {
-        const double arrival = i * settings.intervalS;
+        const double arrival = rounded(i * settings.intervalS, 9);
         // The paper's "sample q at one-second intervals": the recording at that instant.
         const planner::BodyFrame frame = frameAt(recording, time.front() + arrival);
         const Eigen::Vector3d shift =
@@ -231,8 +237,11 @@ std::optional<RecordingImport> importRecording(const Recording &recording,
                               .arg(source, number(time.front() + arrival)));
         const double scale = reachableScale(geometry, stroke, wanted);
         const planner::Pose kept = scaled(wanted, scale);
-        project.viaPoints.push_back({kept.x, kept.y, kept.z, qRadiansToDegrees(kept.roll),
-                                     qRadiansToDegrees(kept.pitch), 0.0});
+        Row row{kept.x, kept.y, kept.z, qRadiansToDegrees(kept.roll), qRadiansToDegrees(kept.pitch),
+                0.0};
+        for (double &value : row)
+            value = rounded(value, kImportDecimals);
+        project.viaPoints.push_back(row);
         planner::ViaPointTiming timing;
         timing.arrival = arrival;
         project.timing.push_back(timing);
@@ -255,7 +264,7 @@ std::optional<RecordingImport> importRecording(const Recording &recording,
                                      number(kImportStrokeMarginMm));
         }
     }
-    const double used = (count - 1) * settings.intervalS;
+    const double used = project.timing.back().arrival;
     if (duration - used > 1e-9 * std::max(1.0, duration))
         result.notes << ImportText::tr("The last %1 s of the recording, after %2 s, are not "
                                        "used: they are shorter than one interval of %3 s")

@@ -11,6 +11,7 @@
 
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QtMath>
@@ -26,7 +27,8 @@ using namespace Qt::StringLiterals;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kTol = 1e-9; //!< [mm], [deg]: rounding only
+//! [mm], [deg]: the import rounds via points to kImportDecimals = 6 decimals
+constexpr double kTol = 1e-6;
 
 //! A standing body in the platform's axes [mm]: hips 900 mm up and 200 mm apart, knees at
 //! 500 mm, ankles at 80 mm, the left knee 20 mm forward.
@@ -358,7 +360,7 @@ void TestRecordingImport::hugeMotionIsClamped()
         // wanted motion would cross the margin.
         const ClampedViaPoint &c = imported->clamped[clamp - clampedRows.begin()];
         QVERIFY2(worstOutside(row, platform.geometry, min + kImportStrokeMarginMm,
-                              max - kImportStrokeMarginMm) <= 1e-9,
+                              max - kImportStrokeMarginMm) <= 1e-5,
                  qPrintable(u"via point %1: %2"_s.arg(i + 1).arg(rowText(row))));
         QVERIFY(worstOutside(wanted, platform.geometry, min, max) > 0); // it had to be clamped
         QVERIFY(c.scale > 0.0 && c.scale < 1.0);
@@ -369,7 +371,7 @@ void TestRecordingImport::hugeMotionIsClamped()
                               max - kImportStrokeMarginMm) > 0,
                  qPrintable(u"via point %1 could keep more than %2"_s.arg(i + 1).arg(c.scale)));
         for (int k = 0; k < 6; ++k)
-            QVERIFY(std::abs(row[k] - c.scale * wanted[k]) < 1e-9);
+            QVERIFY(std::abs(row[k] - c.scale * wanted[k]) < kTol);
         QCOMPARE(c.time, double(i));
         QVERIFY(std::abs(c.shiftMm - (1 - c.scale) * d.norm()) < 1e-9);
         QVERIFY(std::abs(c.tiltDeg - (1 - c.scale) * std::abs(wanted[3])) < 1e-9);
@@ -432,6 +434,12 @@ void TestRecordingImport::savedProjectReopensEqual()
     QVERIFY2(difference.isEmpty(), qPrintable(difference));
     QCOMPARE(reopened->timing, imported->project.timing);
     QVERIFY(text.contains("\"recording_import\""));
+    // Rounded to 6 decimals: no 11.756000000000004 in the file.
+    const QByteArray rows = text.mid(text.indexOf("\"via_points\""));
+    const QRegularExpression noise(u"\\d\\.\\d{7,}"_s);
+    const QRegularExpressionMatch match =
+        noise.match(QString::fromUtf8(rows.left(rows.indexOf("\"via_point_timing\""))));
+    QVERIFY2(!match.hasMatch(), qPrintable(match.captured()));
     QCOMPARE(serializeProject(*reopened), text);
 }
 

@@ -25,6 +25,9 @@ inline constexpr double kImportMaxGain = 10.0;      //!< of translationGain and 
 inline constexpr double kImportStrokeMarginMm = 1.0;
 //! The bisection of a clamp stops when the kept share of the motion is known to this [1].
 inline constexpr double kImportClampScaleTolerance = 1e-6;
+//! Via points are rounded to this many decimals (mm, deg) and arrivals to 9 (s): far below any
+//! motion capture's resolution, and the saved file reads 11.756 rather than 11.756000000000004.
+inline constexpr int kImportDecimals = 6;
 //! The top-level key of Project::extra that records where an imported project came from
 //! (docs/project-format.md, "Imported recordings").
 inline constexpr const char *kRecordingImportKey = "recording_import";
