@@ -37,3 +37,6 @@ target_include_directories(tst_motion_stream PRIVATE ${PROJECT_SOURCE_DIR}/model
                            ${PROJECT_SOURCE_DIR}/tests/planner)
 # Issue 13's recordings: the reader's formats, gaps and refusals; the bundled weight shift.
 bs_add_test(tst_recording SOURCES tst_recording.cpp test_files.h LIBS bs::model)
+# It re-runs assets/examples/tools/make_weight_shift.py: the bundled file is the script's output.
+find_package(Python3 COMPONENTS Interpreter)
+target_compile_definitions(tst_recording PRIVATE BS_PYTHON3="${Python3_EXECUTABLE}")

@@ -103,6 +103,8 @@ private slots:
     void refusesWhatIsNotARegularFile_data();
     void refusesWhatIsNotARegularFile();
     void refusesAnOverlongLine();
+    void bundledWeightShift();
+    void bundledWeightShiftIsItsScriptsOutput();
 
 private:
     QString write(const QByteArray &content, const QString &suffix = QStringLiteral(".tsv"));
@@ -571,6 +573,90 @@ void TestRecording::refusesAnOverlongLine()
     QString error;
     QVERIFY(!loadRecording(path, &error));
     QCOMPARE(error, path + QStringLiteral(": line 3 is longer than 1048576 characters"));
+}
+
+void TestRecording::bundledWeightShift()
+{
+    QString error;
+    const auto rec =
+        loadRecording(QStringLiteral(BS_SOURCE_DIR "/assets/examples/weight-shift.tsv"), &error);
+    QVERIFY2(rec, qPrintable(error));
+    // 60 s at 50 Hz, every frame there after the gaps are bridged.
+    QCOMPARE(rec->time.size(), std::size_t(3001));
+    QCOMPARE(rec->time.front(), 0.0);
+    QCOMPARE(rec->time.back(), 60.0);
+    QVERIFY(std::abs(rec->rateHz - 50.0) < 1e-6);
+    QVERIFY(!rec->millimetres);
+    // The nudge between events A and B: before, during and after.
+    QCOMPARE(rec->events.size(), std::size_t(2));
+    QCOMPARE(rec->events[0].name, QStringLiteral("A"));
+    QCOMPARE(rec->events[0].time, 28.0);
+    QCOMPARE(rec->events[1].name, QStringLiteral("B"));
+    QCOMPARE(rec->events[1].time, 34.0);
+    // The right knee lost for 6 frames, then 4 frames dropped (held at the last values).
+    QCOMPARE(rec->gaps.size(), std::size_t(2));
+    QCOMPARE(rec->gaps[0].firstLine, qsizetype(623));
+    QCOMPARE(rec->gaps[0].lastLine, qsizetype(628));
+    QCOMPARE(rec->gaps[0].frames, 6);
+    QCOMPARE(rec->gaps[0].reason, QStringLiteral("NaN in RKnee.PosX (column 12)"));
+    QVERIFY(std::abs(rec->gaps[0].from - 12.38) < 1e-9);
+    QVERIFY(std::abs(rec->gaps[0].to - 12.52) < 1e-9);
+    QCOMPARE(rec->gaps[1].firstLine, qsizetype(2305));
+    QCOMPARE(rec->gaps[1].lastLine, qsizetype(2308));
+    QCOMPARE(rec->gaps[1].frames, 4);
+    QCOMPARE(rec->gaps[1].reason, QStringLiteral("repeated frame"));
+    QVERIFY(std::abs(rec->gaps[1].from - 45.98) < 1e-9);
+    QVERIFY(std::abs(rec->gaps[1].to - 46.08) < 1e-9);
+    // A standing adult in the platform's axes [mm]: hips 0.9 m up and 0.2 m apart, knees 0.5 m
+    // up, ankles 80 mm up and still; the left joints on the left (y > 0); the hips moving by a
+    // few cm, the trunk by a few degrees.
+    using J = planner::Joint;
+    Eigen::Vector3d hipMin = Eigen::Vector3d::Constant(1e9), hipMax = -hipMin;
+    double tiltMax = 0.0;
+    for (const planner::BodyFrame &f : rec->frames) {
+        const auto &p = f.joints;
+        for (const J hip : {J::LeftHip, J::RightHip})
+            QVERIFY(std::abs(p[std::size_t(hip)].z() - 900.0) < 10.0);
+        const Eigen::Vector3d pelvis = (p[0] + p[1]) / 2.0;
+        hipMin = hipMin.cwiseMin(pelvis);
+        hipMax = hipMax.cwiseMax(pelvis);
+        QVERIFY(std::abs((p[0] - p[1]).norm() - 200.0) < 1.0);
+        QVERIFY(p[std::size_t(J::LeftHip)].y() > p[std::size_t(J::RightHip)].y());
+        for (const J knee : {J::LeftKnee, J::RightKnee})
+            QVERIFY(std::abs(p[std::size_t(knee)].z() - 500.0) < 10.0);
+        QCOMPARE(p[std::size_t(J::LeftAnkle)], Eigen::Vector3d(0.0, 100.0, 80.0));
+        QCOMPARE(p[std::size_t(J::RightAnkle)], Eigen::Vector3d(0.0, -100.0, 80.0));
+        tiltMax = std::max({tiltMax, std::abs(f.trunkRoll), std::abs(f.trunkPitch)});
+    }
+    const Eigen::Vector3d hipRange = hipMax - hipMin;
+    QVERIFY2(hipRange.x() > 20.0 && hipRange.x() < 80.0, qPrintable(QString::number(hipRange.x())));
+    QVERIFY2(hipRange.y() > 20.0 && hipRange.y() < 80.0, qPrintable(QString::number(hipRange.y())));
+    QVERIFY2(tiltMax > 2.0 * kDeg && tiltMax < 8.0 * kDeg,
+             qPrintable(QString::number(tiltMax / kDeg)));
+}
+
+void TestRecording::bundledWeightShiftIsItsScriptsOutput()
+{
+    const QString python = QStringLiteral(BS_PYTHON3);
+    if (python.isEmpty())
+        QSKIP("CMake found no python3 (.ci/setup installs it)");
+    const QString out = m_dir.filePath(QStringLiteral("weight-shift.tsv"));
+    QProcess script;
+    script.start(
+        python, {QStringLiteral(BS_SOURCE_DIR "/assets/examples/tools/make_weight_shift.py"), out});
+    QVERIFY2(script.waitForFinished(60000), qPrintable(script.errorString()));
+    QVERIFY2(script.exitStatus() == QProcess::NormalExit && script.exitCode() == 0,
+             script.readAllStandardError().constData());
+    const QByteArrayList made = readAll(out).split('\n');
+    const QByteArrayList committed =
+        readAll(QStringLiteral(BS_SOURCE_DIR "/assets/examples/weight-shift.tsv")).split('\n');
+    for (qsizetype k = 0; k < std::min(made.size(), committed.size()); ++k)
+        QVERIFY2(made[k] == committed[k],
+                 qPrintable(QStringLiteral("line %1: the script writes \"%2\", the file has \"%3\"")
+                                .arg(k + 1)
+                                .arg(QString::fromUtf8(made[k].left(80)),
+                                     QString::fromUtf8(committed[k].left(80)))));
+    QCOMPARE(made.size(), committed.size());
 }
 
 QTEST_APPLESS_MAIN(TestRecording)
