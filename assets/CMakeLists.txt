@@ -4,8 +4,10 @@
 include(GNUInstallDirs)
 
 install(TARGETS balance-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The examples' recordings with them: boat-ride.json reads boat-ride.csv, and weight-shift.tsv is
+# the bundled recording to import or assess; not tools/, the scripts that made them.
 install(DIRECTORY examples presets DESTINATION ${CMAKE_INSTALL_DATADIR}/balance-studio
-        FILES_MATCHING PATTERN "*.json")
+        FILES_MATCHING PATTERN "*.json" PATTERN "*.csv" PATTERN "*.tsv" PATTERN "tools" EXCLUDE)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
   install(DIRECTORY scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/balance-studio
           PATTERN "README.md" EXCLUDE PATTERN "*.py" EXCLUDE)
