@@ -1,6 +1,8 @@
 // Ground acceleration records (model/ground_motion.h).
 #include "model/ground_motion.h"
 
+#include "delimited_text.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QRegularExpression>
@@ -18,50 +20,20 @@ struct GroundMotionText
     Q_DECLARE_TR_FUNCTIONS(bs::GroundMotion)
 };
 
-//! One line of a record file at a time, with its number, refusing overlong lines.
-class LineReader
+//! The next line of `reader` as text without surrounding white space; false at the end or on an
+//! error (then reader.failed()).
+bool nextLine(detail::LineReader &reader, QString &line)
 {
-public:
-    LineReader(QFile &file, const QString &path)
-        : m_file(file)
-        , m_path(path)
-    {}
-    //! The next line without its end; false at the end of the file or on an error (then
-    //! `error` is set).
-    bool next(QString &line, QString &error)
-    {
-        if (m_file.atEnd())
-            return false;
-        QByteArray bytes = m_file.readLine(kGroundMotionMaxLineLength + 3);
-        ++m_number;
-        const bool complete = bytes.endsWith('\n') || m_file.atEnd();
-        while (bytes.endsWith('\n') || bytes.endsWith('\r'))
-            bytes.chop(1);
-        if (!complete || bytes.size() > kGroundMotionMaxLineLength) {
-            error = GroundMotionText::tr("%1: line %2 is longer than %3 characters")
-                        .arg(m_path)
-                        .arg(m_number)
-                        .arg(kGroundMotionMaxLineLength);
-            return false;
-        }
-        line = QString::fromUtf8(bytes).trimmed();
-        return true;
-    }
-    qsizetype number() const { return m_number; }
-
-private:
-    QFile &m_file;
-    const QString &m_path;
-    qsizetype m_number = 0;
-};
+    QByteArrayView bytes;
+    if (!reader.next(bytes))
+        return false;
+    line = QString::fromUtf8(bytes).trimmed();
+    return true;
+}
 
 std::optional<double> number(const QString &text)
 {
-    bool ok = false;
-    const double value = text.toDouble(&ok);
-    if (!ok || !std::isfinite(value))
-        return std::nullopt;
-    return value;
+    return detail::finiteNumber(text.toUtf8());
 }
 
 std::optional<planner::GroundMotion> fail(QString *error, const QString &message)
@@ -73,12 +45,12 @@ std::optional<planner::GroundMotion> fail(QString *error, const QString &message
 
 std::optional<planner::GroundMotion> readAt2(QFile &file, const QString &path, QString *error)
 {
-    LineReader reader(file, path);
-    QString line, problem;
+    detail::LineReader reader(file, kGroundMotionMaxLineLength);
+    QString line;
     for (int header = 1; header <= 4; ++header) {
-        if (!reader.next(line, problem))
-            return fail(error, !problem.isEmpty()
-                                   ? problem
+        if (!nextLine(reader, line))
+            return fail(error, reader.failed()
+                                   ? reader.failure(path)
                                    : GroundMotionText::tr("%1: the file ends after %2 of the 4 "
                                                           "header lines")
                                          .arg(path)
@@ -115,7 +87,7 @@ std::optional<planner::GroundMotion> readAt2(QFile &file, const QString &path, Q
     // Every value takes two bytes at least: a hostile NPTS cannot reserve more than the file holds.
     motion.acceleration.reserve(std::size_t(std::min<qint64>(npts, file.size() / 2)));
     static const QRegularExpression space(QStringLiteral("\\s+"));
-    while (reader.next(line, problem)) {
+    while (nextLine(reader, line)) {
         if (line.isEmpty())
             continue;
         for (const QString &field : line.split(space, Qt::SkipEmptyParts)) {
@@ -135,8 +107,8 @@ std::optional<planner::GroundMotion> readAt2(QFile &file, const QString &path, Q
             motion.acceleration.push_back(*value * kStandardGravity);
         }
     }
-    if (!problem.isEmpty())
-        return fail(error, problem);
+    if (reader.failed())
+        return fail(error, reader.failure(path));
     if (qsizetype(motion.acceleration.size()) < npts)
         return fail(error, GroundMotionText::tr("%1: line %2: the file ends after %3 of the "
                                                 "NPTS = %4 values")
@@ -150,22 +122,23 @@ std::optional<planner::GroundMotion> readAt2(QFile &file, const QString &path, Q
 std::optional<planner::GroundMotion> readCsv(QFile &file, const QString &path, bool inG,
                                              QString *error)
 {
-    LineReader reader(file, path);
-    QString line, problem;
+    detail::LineReader reader(file, kGroundMotionMaxLineLength);
     std::vector<double> times, values;
     std::vector<qsizetype> lineNumbers;
-    QChar separator;
+    char separator = 0;
     bool first = true;
-    while (reader.next(line, problem)) {
+    std::vector<QByteArrayView> fields;
+    QByteArrayView untrimmed;
+    while (reader.next(untrimmed)) {
+        const QByteArrayView line = untrimmed.trimmed();
         if (line.isEmpty())
             continue;
-        if (separator.isNull())
-            separator = line.contains(QLatin1Char(';'))    ? QLatin1Char(';')
-                        : line.contains(QLatin1Char('\t')) ? QLatin1Char('\t')
-                                                           : QLatin1Char(',');
-        const QStringList fields = line.split(separator);
-        const std::optional<double> t = number(fields[0].trimmed());
-        const std::optional<double> a = number(fields.value(1).trimmed());
+        if (separator == 0)
+            separator = detail::separatorOf(line, ";\t,");
+        detail::splitCells(line, separator, fields);
+        const std::optional<double> t = detail::finiteNumber(fields[0]);
+        const std::optional<double> a =
+            fields.size() > 1 ? detail::finiteNumber(fields[1]) : std::nullopt;
         // A header is a first line that does not start with a number.
         const bool header = first && !t;
         first = false;
@@ -178,11 +151,10 @@ std::optional<planner::GroundMotion> readCsv(QFile &file, const QString &path, b
                                    .arg(reader.number())
                                    .arg(fields.size()));
         if (!t || !a) {
-            const QString bad = (!t ? fields[0] : fields[1]).trimmed().left(40);
             return fail(error, GroundMotionText::tr("%1: line %2: not a number, got \"%3\"")
                                    .arg(path)
                                    .arg(reader.number())
-                                   .arg(bad));
+                                   .arg(detail::cellText(!t ? fields[0] : fields[1])));
         }
         if (qsizetype(times.size()) == kGroundMotionMaxSamples)
             return fail(error, GroundMotionText::tr("%1: line %2: more than %3 samples")
@@ -200,8 +172,8 @@ std::optional<planner::GroundMotion> readCsv(QFile &file, const QString &path, b
         values.push_back(inG ? *a * kStandardGravity : *a);
         lineNumbers.push_back(reader.number());
     }
-    if (!problem.isEmpty())
-        return fail(error, problem);
+    if (reader.failed())
+        return fail(error, reader.failure(path));
     if (times.size() < 4)
         return fail(error, GroundMotionText::tr("%1: a record needs at least 4 samples, got %2")
                                .arg(path)
@@ -231,10 +203,9 @@ std::optional<planner::GroundMotion> readCsv(QFile &file, const QString &path, b
 std::optional<planner::GroundMotion> loadGroundMotion(const QString &path, bool csvInG,
                                                       QString *error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return fail(error,
-                    GroundMotionText::tr("%1: cannot be read (%2)").arg(path, file.errorString()));
+    QFile file;
+    if (!detail::openTextFile(file, path, -1, error))
+        return std::nullopt;
     if (path.endsWith(QLatin1String(".at2"), Qt::CaseInsensitive))
         return readAt2(file, path, error);
     return readCsv(file, path, csvInG, error);

@@ -1,9 +1,10 @@
 // The vehicle recording of a washout segment (model/vehicle_recording.h).
 #include "model/vehicle_recording.h"
 
+#include "delimited_text.h"
+
 #include <QCoreApplication>
 #include <QFile>
-#include <QList>
 
 #include <cmath>
 #include <numbers>
@@ -27,21 +28,9 @@ bool fail(QString *error, const QString &message)
     return false;
 }
 
-//! The separator of the file: that of its first line (a tab, ';', or ',').
-char separatorOf(const QByteArray &line)
+bool isSample(QByteArrayView line)
 {
-    if (line.contains('\t'))
-        return '\t';
-    if (line.contains(';'))
-        return ';';
-    return ',';
-}
-
-bool isHeader(const QList<QByteArray> &cells)
-{
-    bool ok = false;
-    cells.value(0).trimmed().toDouble(&ok);
-    return !ok;
+    return !line.isEmpty() && !line.startsWith('#');
 }
 
 } // namespace
@@ -49,26 +38,22 @@ bool isHeader(const QList<QByteArray> &cells)
 std::optional<std::vector<planner::VehicleSample>> loadVehicleRecording(const QString &path,
                                                                         QString *error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        fail(error, VehicleRecordingText::tr("%1: the vehicle recording cannot be read (%2)")
-                        .arg(path, file.errorString()));
+    QFile file;
+    if (!detail::openTextFile(file, path, kVehicleRecordingMaxBytes, error))
         return std::nullopt;
-    }
-    if (file.size() > kVehicleRecordingMaxBytes) {
-        fail(error, VehicleRecordingText::tr(
-                        "%1: the vehicle recording is %2 MiB, more than the %3 MiB allowed")
-                        .arg(path)
-                        .arg(double(file.size()) / (1024.0 * 1024.0), 0, 'f', 1)
-                        .arg(kVehicleRecordingMaxBytes / (1024 * 1024)));
-        return std::nullopt;
-    }
-    const QList<QByteArray> lines = file.readAll().split('\n');
+    // The samples are counted before any value is parsed.
     qsizetype dataLines = 0;
-    for (const QByteArray &line : lines) {
-        const QByteArray t = line.trimmed();
-        if (!t.isEmpty() && !t.startsWith('#'))
-            ++dataLines;
+    {
+        detail::LineReader counter(file, kVehicleRecordingMaxLineLength);
+        QByteArrayView line;
+        while (counter.next(line)) {
+            if (isSample(line.trimmed()))
+                ++dataLines;
+        }
+        if (counter.failed()) {
+            fail(error, counter.failure(path));
+            return std::nullopt;
+        }
     }
     if (dataLines > kVehicleRecordingMaxSamples + 1) {
         fail(error, VehicleRecordingText::tr(
@@ -79,34 +64,38 @@ std::optional<std::vector<planner::VehicleSample>> loadVehicleRecording(const QS
                         .arg(kVehicleRecordingMaxSamples));
         return std::nullopt;
     }
+    file.seek(0);
+    detail::LineReader lines(file, kVehicleRecordingMaxLineLength);
 
     std::vector<planner::VehicleSample> samples;
     samples.reserve(std::size_t(dataLines));
     char separator = 0;
     bool first = true;
-    for (qsizetype i = 0; i < lines.size(); ++i) {
-        const QByteArray line = lines[i].trimmed();
-        const qsizetype lineNumber = i + 1;
-        if (line.isEmpty() || line.startsWith('#'))
+    std::vector<QByteArrayView> cells;
+    QByteArrayView untrimmed;
+    while (lines.next(untrimmed)) {
+        const QByteArrayView line = untrimmed.trimmed();
+        const qsizetype lineNumber = lines.number();
+        if (!isSample(line))
             continue;
         if (separator == 0)
-            separator = separatorOf(line);
-        const QList<QByteArray> cells = line.split(separator);
+            separator = detail::separatorOf(line, "\t;,");
+        detail::splitCells(line, separator, cells);
         if (first) {
             first = false;
-            if (isHeader(cells)) {
-                QList<QByteArray> names;
-                for (const QByteArray &c : cells)
-                    names.push_back(c.trimmed().toLower());
-                bool matches = names.size() == kColumns;
+            // A header is a first line that does not start with a number.
+            if (!detail::number(cells.front())) {
+                bool matches = cells.size() == std::size_t(kColumns);
                 for (int c = 0; matches && c < kColumns; ++c)
-                    matches = names[c] == kColumnNames[c];
+                    matches =
+                        cells[std::size_t(c)].compare(kColumnNames[c], Qt::CaseInsensitive) == 0;
                 if (!matches) {
                     fail(error, VehicleRecordingText::tr("%1, line %2: the header must be "
                                                          "\"time_s,ax,ay,az,p,q,r\", got \"%3\"")
                                     .arg(path)
                                     .arg(lineNumber)
-                                    .arg(QString::fromUtf8(line.left(200))));
+                                    .arg(QString::fromUtf8(
+                                        line.first(std::min<qsizetype>(line.size(), 200)))));
                     return std::nullopt;
                 }
                 continue;
@@ -125,18 +114,18 @@ std::optional<std::vector<planner::VehicleSample>> loadVehicleRecording(const QS
         }
         std::array<double, kColumns> v{};
         for (int c = 0; c < kColumns; ++c) {
-            const QByteArray cell = cells[c].trimmed();
-            bool ok = false;
-            v[std::size_t(c)] = cell.toDouble(&ok);
-            if (!ok || !std::isfinite(v[std::size_t(c)])) {
+            const QByteArrayView cell = cells[std::size_t(c)];
+            const std::optional<double> value = detail::finiteNumber(cell);
+            if (!value) {
                 fail(error,
                      VehicleRecordingText::tr("%1, line %2, column %3 (%4): \"%5\" is not a number")
                          .arg(path)
                          .arg(lineNumber)
                          .arg(c + 1)
-                         .arg(QLatin1String(kColumnNames[c]), QString::fromUtf8(cell.left(40))));
+                         .arg(QLatin1String(kColumnNames[c]), detail::cellText(cell)));
                 return std::nullopt;
             }
+            v[std::size_t(c)] = *value;
             const double bound = c == 0   ? kVehicleRecordingMaxTime
                                  : c <= 3 ? kVehicleRecordingMaxForce
                                           : kVehicleRecordingMaxRate;
@@ -180,6 +169,10 @@ std::optional<std::vector<planner::VehicleSample>> loadVehicleRecording(const QS
             s.angularVelocity[k] = v[4 + k] * kRad;
         }
         samples.push_back(s);
+    }
+    if (lines.failed()) {
+        fail(error, lines.failure(path));
+        return std::nullopt;
     }
     if (samples.size() < 2) {
         fail(error, VehicleRecordingText::tr(
