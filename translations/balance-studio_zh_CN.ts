@@ -769,6 +769,40 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
 </context>
 <context>
+    <name>bs::DelimitedText</name>
+    <message>
+        <location filename="../model/src/delimited_text.cpp" line="+33"/>
+        <source>%1: is a folder, not a file</source>
+        <translation>%1：这是文件夹，不是文件</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+9"/>
+        <source>%1: is not a regular file (a device, a pipe or a socket cannot be read as a file)</source>
+        <translation>%1：不是普通文件（设备、管道或套接字不能作为文件读取）</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>%1: cannot be read (%2)</source>
+        <translation>%1：无法读取（%2）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: the file is %2 MiB, more than the %3 MiB allowed</source>
+        <translation>%1：文件大小为 %2 MiB，超过允许的 %3 MiB</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>%1: line %2 is longer than %3 characters</source>
+        <translation>%1：第 %2 行超过 %3 个字符</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: line %2 cannot be read (%3)</source>
+        <translation>%1：第 %2 行无法读取（%3）</translation>
+    </message>
+</context>
+<context>
     <name>bs::Document</name>
     <message>
         <location filename="../model/src/document.cpp" line="+104"/>
@@ -1123,12 +1157,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::GroundMotion</name>
     <message>
-        <location filename="../model/src/ground_motion.cpp" line="+41"/>
-        <source>%1: line %2 is longer than %3 characters</source>
-        <translation>%1：第 %2 行超过 %3 个字符</translation>
-    </message>
-    <message>
-        <location line="+41"/>
+        <location filename="../model/src/ground_motion.cpp" line="+54"/>
         <source>%1: the file ends after %2 of the 4 header lines</source>
         <translation>%1：文件在 4 行文件头的第 %2 行后就结束了</translation>
     </message>
@@ -1164,12 +1193,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：第 %2 行：文件在 NPTS = %4 个数值中的第 %3 个之后就结束了</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>%1: line %2: expected 2 values (time [s] and acceleration), got %3</source>
         <translation>%1：第 %2 行：应有 2 个数值（时间 [s] 和加速度），实际为 %3 个</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>%1: line %2: more than %3 samples</source>
         <translation>%1：第 %2 行：样本数超过 %3 个</translation>
     </message>
@@ -1187,11 +1216,6 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+8"/>
         <source>%1: line %2: the samples must be evenly spaced (every %3 s), but the time is %4 s instead of %5 s</source>
         <translation>%1：第 %2 行：样本必须等间隔（每 %3 s），但时间为 %4 s 而不是 %5 s</translation>
-    </message>
-    <message>
-        <location line="+23"/>
-        <source>%1: cannot be read (%2)</source>
-        <translation>%1：无法读取（%2）</translation>
     </message>
 </context>
 <context>
@@ -2633,6 +2657,151 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
 </context>
 <context>
+    <name>bs::Recording</name>
+    <message>
+        <location filename="../model/src/recording.cpp" line="+155"/>
+        <source>%1, line %2: unknown units &quot;%3&quot; (the units line reads &quot;# units: m&quot; or &quot;# units: mm&quot;)</source>
+        <translation>%1，第 %2 行：未知单位“%3”（单位行应为“# units: m”或“# units: mm”）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, line %2: the units line &quot;%3&quot; must come before the first sample (line %4)</source>
+        <translation>%1，第 %2 行：单位行“%3”必须位于第一个采样（第 %4 行）之前</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1, line %2: the units &quot;%3&quot; contradict those of line %4</source>
+        <translation>%1，第 %2 行：单位“%3”与第 %4 行的单位矛盾</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1, line %2: an event reads &quot;# EVENT A - COUNT 1&quot; with a letter from A to F, got &quot;%3&quot;</source>
+        <translation>%1，第 %2 行：事件应写作“# EVENT A - COUNT 1”，字母为 A 到 F，实际为“%3”</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1, line %2: no header: the first line that is not a comment names the columns (time_s or TimeStamp, LHip.PosX, ..., Trunk.Pitch), got &quot;%3&quot;</source>
+        <translation>%1，第 %2 行：没有表头：第一个非注释行应列出各列名称（time_s 或 TimeStamp、LHip.PosX、……、Trunk.Pitch），实际为“%3”</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>%1, line %2: columns %3 (%4) and %5 (%6) name the same value</source>
+        <translation>%1，第 %2 行：第 %3 列（%4）和第 %5 列（%6）表示同一个量</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <location line="+25"/>
+        <source>%1, line %2, column %3 (%4): &quot;%5&quot; is not a number</source>
+        <translation>%1，第 %2 行，第 %3 列（%4）：“%5”不是数字</translation>
+    </message>
+    <message>
+        <location line="-21"/>
+        <source>%1, line %2, column %3 (%4): the time must be a finite number, got &quot;%5&quot;</source>
+        <translation>%1，第 %2 行，第 %3 列（%4）：时间必须是有限的数字，实际为“%5”</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>%1, line %2, column %3 (%4): %5 %6 is farther than %7 m from the origin</source>
+        <translation>%1，第 %2 行，第 %3 列（%4）：%5 %6 距原点超过 %7 m</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, line %2, column %3 (%4): %5 degrees is more than the %6 degrees a trunk may tilt</source>
+        <translation>%1，第 %2 行，第 %3 列（%4）：%5 度超过躯干可倾斜的 %6 度</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1, line %2, column %3 (%4): the time %5 s is before the previous sample&apos;s, %6 s (line %7)</source>
+        <translation>%1，第 %2 行，第 %3 列（%4）：时间 %5 s 早于上一个采样的时间 %6 s（第 %7 行）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1, line %2, column %3 (%4): the time %5 s is that of line %6, with other values</source>
+        <translation>%1，第 %2 行，第 %3 列（%4）：时间 %5 s 与第 %6 行相同，但数值不同</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1, line %2, column %3 (%4): %5 s is more than %6 s after the first sample (line %7)</source>
+        <translation>%1，第 %2 行，第 %3 列（%4）：%5 s 比第一个采样（第 %7 行）晚了超过 %6 s</translation>
+    </message>
+    <message>
+        <location line="+90"/>
+        <source>%1, lines %2 to %3 (%4 s to %5 s): the recording begins without a complete frame: %6</source>
+        <translation>%1，第 %2 至 %3 行（%4 s 至 %5 s）：记录开头没有完整的帧：%6</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1, lines %2 to %3 (%4 s to %5 s): the recording ends without a complete frame: %6</source>
+        <translation>%1，第 %2 至 %3 行（%4 s 至 %5 s）：记录结尾没有完整的帧：%6</translation>
+    </message>
+    <message>
+        <location line="-217"/>
+        <source>%1, line %2: the header has no time column (time_s or TimeStamp)</source>
+        <translation>%1，第 %2 行：表头中没有时间列（time_s 或 TimeStamp）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, line %2: the header has no column &quot;%3&quot; (a recording has the six joints&apos; PosX, PosY and PosZ, Trunk.Roll and Trunk.Pitch)</source>
+        <translation>%1，第 %2 行：表头中没有“%3”列（记录需包含六个关节的 PosX、PosY 和 PosZ，以及 Trunk.Roll 和 Trunk.Pitch）</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1, line %2: %3 cells, but the header (line %4) has %5</source>
+        <translation>%1，第 %2 行：有 %3 个单元格，但表头（第 %4 行）有 %5 个</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+268"/>
+        <source>%1, line %2: more than %3 samples</source>
+        <translation>%1，第 %2 行：采样数超过 %3 个</translation>
+    </message>
+    <message>
+        <location line="-241"/>
+        <source>empty cell in %1 (column %2)</source>
+        <translation>%1 中有空单元格（第 %2 列）</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>NaN in %1 (column %2)</source>
+        <translation>%1 中有 NaN（第 %2 列）</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>a duplicate of line %1, dropped</source>
+        <translation>与第 %1 行重复，已丢弃</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>repeated frame</source>
+        <translation>重复的帧</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>%1: the file is empty: a recording has a header line and at least 2 samples</source>
+        <translation>%1：文件为空：记录需要一个表头行和至少 2 个采样</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: no header: every line is a comment or empty</source>
+        <translation>%1：没有表头：每一行都是注释或空行</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: a recording needs at least 2 samples after its header (line %2), the file has %3</source>
+        <translation>%1：记录的表头（第 %2 行）之后至少需要 2 个采样，该文件只有 %3 个</translation>
+    </message>
+    <message>
+        <location line="+77"/>
+        <source>a jump in time from %1 s to %2 s (the median step is %3 s)</source>
+        <translation>时间从 %1 s 跳到 %2 s（步长中位数为 %3 s）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, lines %2 to %3: no complete frame for %4 s (from %5 s to %6 s: %7), more than the %8 s the reader bridges</source>
+        <translation>%1，第 %2 至 %3 行：%4 s 内没有完整的帧（%5 s 至 %6 s：%7），超过读取器可填补的 %8 s</translation>
+    </message>
+</context>
+<context>
     <name>bs::Scene</name>
     <message>
         <location filename="../model/src/scene_link.cpp" line="+40"/>
@@ -2739,37 +2908,27 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::VehicleRecording</name>
     <message>
-        <location filename="../model/src/vehicle_recording.cpp" line="+54"/>
-        <source>%1: the vehicle recording cannot be read (%2)</source>
-        <translation>%1：无法读取载具记录（%2）</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>%1: the vehicle recording is %2 MiB, more than the %3 MiB allowed</source>
-        <translation>%1：载具记录为 %2 MiB，超过允许的 %3 MiB</translation>
-    </message>
-    <message>
-        <location line="+15"/>
+        <location filename="../model/src/vehicle_recording.cpp" line="+59"/>
         <source>%1: %2 lines of samples, more than the %3 a vehicle recording may hold</source>
         <translation>%1：有 %2 行采样，超过载具记录可容纳的 %3 行</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+34"/>
         <source>%1, line %2: the header must be &quot;time_s,ax,ay,az,p,q,r&quot;, got &quot;%3&quot;</source>
         <translation>%1，第 %2 行：表头必须为“time_s,ax,ay,az,p,q,r”，实际为“%3”</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>%1, line %2: %3 values, expected 7 (time_s, ax, ay, az, p, q, r separated by &quot;%4&quot;)</source>
         <translation>%1，第 %2 行：有 %3 个值，应为 7 个（time_s、ax、ay、az、p、q、r，以“%4”分隔）</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+16"/>
         <source>%1, line %2, column %3 (%4): &quot;%5&quot; is not a number</source>
         <translation>%1，第 %2 行，第 %3 列（%4）：“%5”不是数字</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>%1, line %2, column %3 (%4): %5 is beyond the bound %6</source>
         <translation>%1，第 %2 行，第 %3 列（%4）：%5 超出界限 %6</translation>
     </message>
@@ -2784,7 +2943,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1，第 %2 行，第 1 列（time_s）：%3 s 比第一个采样晚了 %4 s 以上</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+23"/>
         <source>%1: a vehicle recording needs at least 2 samples, the file has %2</source>
         <translation>%1：载具记录至少需要 2 个采样，该文件只有 %2 个</translation>
     </message>

@@ -108,7 +108,8 @@ private:
     bool comment(QByteArrayView body, qsizetype line);
     bool header(QByteArrayView line, qsizetype number);
     bool row(QByteArrayView line, qsizetype number);
-    bool columnError(qsizetype line, int column, const QString &what);
+    //! `message` with the file, the line, the column's number and name for %1 to %4.
+    QString at(const QString &message, qsizetype line, int column) const;
     std::optional<Recording> finish();
 
     const QString &m_path;
@@ -131,13 +132,10 @@ private:
     bool m_haveComplete = false;
 };
 
-bool Reader::columnError(qsizetype line, int column, const QString &what)
+QString Reader::at(const QString &message, qsizetype line, int column) const
 {
-    return fail(RecordingText::tr("%1, line %2, column %3 (%4): %5")
-                    .arg(m_path)
-                    .arg(line)
-                    .arg(column + 1)
-                    .arg(m_names.value(column), what));
+    return message.arg(m_path, QString::number(line), QString::number(column + 1),
+                       m_names.value(column));
 }
 
 bool Reader::comment(QByteArrayView body, qsizetype line)
@@ -226,16 +224,14 @@ bool Reader::header(QByteArrayView line, qsizetype number)
         if (!slot)
             continue; // a column the reader does not need (FrameNumber, markers, forces)
         if (*slot >= 0)
-            return fail(RecordingText::tr("%1, line %2: columns %3 (%4) and %5 (%6) are both a "
-                                          "%7 column")
+            return fail(RecordingText::tr("%1, line %2: columns %3 (%4) and %5 (%6) name the "
+                                          "same value")
                             .arg(m_path)
                             .arg(number)
                             .arg(*slot + 1)
                             .arg(m_names.value(*slot))
                             .arg(c + 1)
-                            .arg(m_names.back(), slot == &m_timeColumn
-                                                     ? QStringLiteral("time")
-                                                     : QString::fromLatin1(name)));
+                            .arg(m_names.back()));
         *slot = int(c);
     }
     if (m_timeColumn < 0)
@@ -275,13 +271,14 @@ bool Reader::row(QByteArrayView line, qsizetype number)
     const QByteArrayView timeCell = m_cells[std::size_t(m_timeColumn)];
     const std::optional<double> time = detail::number(timeCell);
     if (!time)
-        return columnError(
-            number, m_timeColumn,
-            RecordingText::tr("\"%1\" is not a number").arg(detail::cellText(timeCell)));
+        return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): \"%5\" is not a number"),
+                       number, m_timeColumn)
+                        .arg(detail::cellText(timeCell)));
     if (!std::isfinite(*time))
-        return columnError(number, m_timeColumn,
-                           RecordingText::tr("the time must be a finite number, got \"%1\"")
-                               .arg(detail::cellText(timeCell)));
+        return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): the time must be a "
+                                         "finite number, got \"%5\""),
+                       number, m_timeColumn)
+                        .arg(detail::cellText(timeCell)));
     r.time = *time;
     const double toMetres = m_recording.millimetres ? 0.001 : 1.0;
     const QString unit = m_recording.millimetres ? QStringLiteral("mm") : QStringLiteral("m");
@@ -299,8 +296,9 @@ bool Reader::row(QByteArrayView line, qsizetype number)
         }
         const std::optional<double> value = detail::number(cell);
         if (!value)
-            return columnError(
-                number, c, RecordingText::tr("\"%1\" is not a number").arg(detail::cellText(cell)));
+            return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): \"%5\" is not a number"),
+                           number, c)
+                            .arg(detail::cellText(cell)));
         v = *value;
         if (std::isnan(v)) {
             if (r.missing.isEmpty())
@@ -310,17 +308,17 @@ bool Reader::row(QByteArrayView line, qsizetype number)
         }
         if (k < kPositions) {
             if (!(std::abs(v * toMetres) <= kRecordingMaxCoordinateM))
-                return columnError(number, c,
-                                   RecordingText::tr("%1 %2 is farther than %3 m from the "
-                                                     "origin")
-                                       .arg(detail::cellText(cell), unit)
-                                       .arg(kRecordingMaxCoordinateM));
+                return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): %5 %6 is "
+                                                 "farther than %7 m from the origin"),
+                               number, c)
+                                .arg(detail::cellText(cell), unit)
+                                .arg(kRecordingMaxCoordinateM));
         } else if (!(std::abs(v) <= kRecordingMaxTiltDeg)) {
-            return columnError(number, c,
-                               RecordingText::tr("%1 degrees is more than the %2 degrees a "
-                                                 "trunk may tilt")
-                                   .arg(detail::cellText(cell))
-                                   .arg(kRecordingMaxTiltDeg));
+            return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): %5 degrees is more "
+                                             "than the %6 degrees a trunk may tilt"),
+                           number, c)
+                            .arg(detail::cellText(cell))
+                            .arg(kRecordingMaxTiltDeg));
         }
     }
     // Events take the time of the first sample after them.
@@ -330,18 +328,18 @@ bool Reader::row(QByteArrayView line, qsizetype number)
     if (!m_rows.empty()) {
         const Row &previous = m_rows.back();
         if (r.time < previous.time)
-            return columnError(number, m_timeColumn,
-                               RecordingText::tr("the time %1 s is before the previous sample's, "
-                                                 "%2 s (line %3)")
-                                   .arg(detail::cellText(timeCell), text(previous.time))
-                                   .arg(previous.line));
+            return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): the time %5 s is "
+                                             "before the previous sample's, %6 s (line %7)"),
+                           number, m_timeColumn)
+                            .arg(detail::cellText(timeCell), text(previous.time))
+                            .arg(previous.line));
         if (r.time == previous.time) {
             if (!sameValues(r.values, previous.values))
-                return columnError(number, m_timeColumn,
-                                   RecordingText::tr("the time %1 s is that of line %2, with "
-                                                     "other values")
-                                       .arg(detail::cellText(timeCell))
-                                       .arg(previous.line));
+                return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): the time %5 s "
+                                                 "is that of line %6, with other values"),
+                               number, m_timeColumn)
+                                .arg(detail::cellText(timeCell))
+                                .arg(previous.line));
             // A duplicated line: dropped, and said so.
             RecordingGap gap;
             gap.from = gap.to = r.time;
@@ -351,12 +349,12 @@ bool Reader::row(QByteArrayView line, qsizetype number)
             return true;
         }
         if (r.time - m_rows.front().time > kRecordingMaxDuration)
-            return columnError(number, m_timeColumn,
-                               RecordingText::tr("%1 s is more than %2 s after the first "
-                                                 "sample (line %3)")
-                                   .arg(detail::cellText(timeCell))
-                                   .arg(kRecordingMaxDuration)
-                                   .arg(m_rows.front().line));
+            return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): %5 s is more than "
+                                             "%6 s after the first sample (line %7)"),
+                           number, m_timeColumn)
+                            .arg(detail::cellText(timeCell))
+                            .arg(kRecordingMaxDuration)
+                            .arg(m_rows.front().line));
     }
     if (r.missing.isEmpty()) {
         // D-Flow holds a frame it did not get at the last one's values.
@@ -435,33 +433,31 @@ std::optional<Recording> Reader::finish()
     const double jump = 1.5 * median;
     m_recording.rateHz = 1.0 / median;
 
-    const auto runText = [&](std::size_t first, std::size_t last) {
-        return RecordingText::tr("%1 s to %2 s")
-            .arg(text(m_rows[first].time), text(m_rows[last].time));
-    };
     // A recording begins and ends with a complete frame: nothing to bridge from or to.
     if (!m_rows.front().missing.isEmpty()) {
         std::size_t last = 0;
         while (last + 1 < n && !m_rows[last + 1].missing.isEmpty())
             ++last;
-        m_error = RecordingText::tr("%1, lines %2 to %3 (%4): the recording begins without a "
-                                    "complete frame: %5")
-                      .arg(m_path)
-                      .arg(m_rows.front().line)
-                      .arg(m_rows[last].line)
-                      .arg(runText(0, last), m_rows.front().missing);
+        m_error =
+            RecordingText::tr("%1, lines %2 to %3 (%4 s to %5 s): the recording begins "
+                              "without a complete frame: %6")
+                .arg(m_path)
+                .arg(m_rows.front().line)
+                .arg(m_rows[last].line)
+                .arg(text(m_rows.front().time), text(m_rows[last].time), m_rows.front().missing);
         return std::nullopt;
     }
     if (!m_rows.back().missing.isEmpty()) {
         std::size_t first = n - 1;
         while (!m_rows[first - 1].missing.isEmpty())
             --first;
-        m_error = RecordingText::tr("%1, lines %2 to %3 (%4): the recording ends without a "
-                                    "complete frame: %5")
-                      .arg(m_path)
-                      .arg(m_rows[first].line)
-                      .arg(m_rows.back().line)
-                      .arg(runText(first, n - 1), m_rows[first].missing);
+        m_error =
+            RecordingText::tr("%1, lines %2 to %3 (%4 s to %5 s): the recording ends "
+                              "without a complete frame: %6")
+                .arg(m_path)
+                .arg(m_rows[first].line)
+                .arg(m_rows.back().line)
+                .arg(text(m_rows[first].time), text(m_rows.back().time), m_rows[first].missing);
         return std::nullopt;
     }
 

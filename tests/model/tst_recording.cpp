@@ -449,7 +449,7 @@ void TestRecording::refusesBadRecordings_data()
     twice.header[twice.column("FP1.ForY")] = "lhip.posx";
     QTest::newRow("a column twice") << twice.text()
                                     << QStringLiteral(", line 1: columns 3 (LHip.PosX) and 23 "
-                                                      "(lhip.posx) are both a lhip.posx column");
+                                                      "(lhip.posx) name the same value");
     Table word = ok;
     word.rows[2][word.column("LAnkle.PosY")] = "0,080000";
     QTest::newRow("not a number") << word.text()
