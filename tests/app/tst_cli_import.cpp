@@ -74,6 +74,7 @@ private slots:
     void initTestCase();
     void importsTheKnownDisplacement();
     void importedProjectPlansExportsAndVerifies();
+    void bundledRecordingPlansExportsAndVerifies();
     void optionsReachTheImport();
     void jsonSummary();
     void clampedViaPointsAndGapsAreListed();
@@ -158,6 +159,29 @@ void TestCliImport::importedProjectPlansExportsAndVerifies()
     for (int i = 0; i < 11; ++i)
         QVERIFY(std::abs(arrivals[i].toDouble() - i) < 1e-9);
     const QString motion = m_dir.filePath(u"planned.motion.json"_s);
+    run = runApp({u"--export"_s, motion, u"--project"_s, out});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.describe()));
+    run = runApp({u"--verify"_s, motion});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.describe()));
+}
+
+void TestCliImport::bundledRecordingPlansExportsAndVerifies()
+{
+    // The bundled synthetic weight shift (60 s at 50 Hz, two bridged losses): 61 via points,
+    // none clamped, a feasible plan whose export passes --verify.
+    const QString rec = app_test::example("weight-shift.tsv");
+    const QString out = m_dir.filePath(u"weight-shift.json"_s);
+    Run run = runApp({u"--import-recording"_s, rec, u"--out"_s, out, u"--json"_s});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.describe()));
+    const QJsonObject summary = jsonOf(run.out);
+    QCOMPARE(summary[u"via_points"_s].toInt(), 61);
+    QCOMPARE(summary[u"total_time_s"_s].toDouble(), 60.0);
+    QVERIFY(summary[u"clamped"_s].toArray().isEmpty());
+    QCOMPARE(summary[u"gaps"_s].toArray().size(), 2);
+    QCOMPARE(summary[u"notes"_s].toArray().size(), 2);
+    run = runApp({u"--plan"_s, out});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.describe()));
+    const QString motion = m_dir.filePath(u"weight-shift.motion.json"_s);
     run = runApp({u"--export"_s, motion, u"--project"_s, out});
     QVERIFY2(run.exitCode == 0, qPrintable(run.describe()));
     run = runApp({u"--verify"_s, motion});
