@@ -99,4 +99,16 @@ target_sources(model PRIVATE
 target_sources(model PRIVATE
   include/model/assessment.h
   src/assessment.cpp
+# The one reader of delimited text files (recordings, vehicle recordings, ground motion records)
+# and the active-mode and assessment recordings it reads (issue 13).
+target_sources(model PRIVATE
+  src/delimited_text.h
+  src/delimited_text.cpp
+  include/model/recording.h
+  src/recording.cpp
+)
+# A recording of the trainee's joints becomes a project of pinned via points (issue 13).
+target_sources(model PRIVATE
+  include/model/recording_import.h
+  src/recording_import.cpp
 )
