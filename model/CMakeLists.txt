@@ -99,6 +99,7 @@ target_sources(model PRIVATE
 target_sources(model PRIVATE
   include/model/assessment.h
   src/assessment.cpp
+)
 # The one reader of delimited text files (recordings, vehicle recordings, ground motion records)
 # and the active-mode and assessment recordings it reads (issue 13).
 target_sources(model PRIVATE
