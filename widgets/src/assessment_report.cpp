@@ -4,6 +4,8 @@
 #include "model/atomic_file.h"
 #include "widgets/chart_style.h"
 
+#include <Eigen/Geometry>
+
 #include <QBuffer>
 #include <QCoreApplication>
 #include <QDateTime>
