@@ -5,7 +5,9 @@
 #include "model/motion_verify.h"
 #include "model/pipeline.h"
 #include "model/recording.h"
+#include "model/assessment.h"
 #include "model/recording_import.h"
+#include "widgets/assessment_report.h"
 #include "report.h"
 
 #include <QCoreApplication>
@@ -361,6 +363,118 @@ int importRecordingAction(const CommandLineRequest &request, QTextStream &out, Q
     return exitCode(ExitCode::Ok);
 }
 
+//! A failed --assess: the one line on stderr, and with --json the error object.
+int assessFailure(const CommandLineRequest &request, const QString &line, QTextStream &out,
+                  QTextStream &err)
+{
+    err << oneLine(line) << Qt::endl;
+    if (request.json)
+        writeJson(out, QJsonObject{{u"status"_s, u"error"_s},
+                                   {u"message"_s, oneLine(line)},
+                                   {u"recording_file"_s, request.recordingPath}});
+    return exitCode(ExitCode::BadInput);
+}
+
+//! One table of measures: one column per recording, and the change when there are two.
+void printMeasures(QTextStream &out, const planner::SwayMeasures &first,
+                   const planner::SwayMeasures *second)
+{
+    const std::vector<MeasureRow> rows = measureRows(first);
+    const std::vector<MeasureRow> others =
+        second ? measureRows(*second) : std::vector<MeasureRow>{};
+    int width = 0;
+    for (const MeasureRow &row : rows)
+        width = std::max(width, int(QStringLiteral("%1 [%2]").arg(row.name, row.unit).size()));
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const MeasureRow &row = rows[r];
+        out << u"  "_s << QStringLiteral("%1 [%2]").arg(row.name, row.unit).leftJustified(width)
+            << u"  "_s << widgets::measureText(row).rightJustified(12);
+        if (second)
+            out << u"  "_s << widgets::measureText(others[r]).rightJustified(12) << u"  "_s
+                << widgets::changeText(row.value, others[r].value).rightJustified(10);
+        out << Qt::endl;
+    }
+}
+
+//! --assess: read, assess (and the second recording), print or write the JSON, and the report.
+int assessAction(const CommandLineRequest &request, QTextStream &out, QTextStream &err)
+{
+    if (!request.outputPath.isEmpty())
+        if (const QString problem = checkOutputFile(request.outputPath); !problem.isEmpty())
+            return assessFailure(request, problem, out, err);
+    AssessmentSettings settings;
+    settings.fractions = request.importSettings.fractions;
+    settings.from = request.fromSeconds;
+    settings.to = request.toSeconds;
+    QString error;
+    const auto assessFile = [&](const QString &path) -> std::optional<Assessment> {
+        const std::optional<Recording> recording = loadRecording(path, &error);
+        if (!recording)
+            return std::nullopt;
+        return assessRecording(*recording, settings, &error);
+    };
+    const std::optional<Assessment> first = assessFile(request.recordingPath);
+    if (!first)
+        return assessFailure(request, error, out, err);
+    std::optional<Assessment> second;
+    if (!request.comparedPath.isEmpty()) {
+        second = assessFile(request.comparedPath);
+        if (!second)
+            return assessFailure(request, error, out, err);
+    }
+    if (!request.outputPath.isEmpty() &&
+        !widgets::renderAssessmentReport(*first, second ? &*second : nullptr, request.outputPath,
+                                         &error))
+        return assessFailure(request, error, out, err);
+
+    if (request.json) {
+        QJsonObject object = assessmentJson(*first);
+        object[u"status"_s] = u"ok"_s;
+        if (second)
+            object[u"compared"_s] = assessmentJson(*second);
+        if (!request.outputPath.isEmpty())
+            object[u"report_file"_s] = request.outputPath;
+        writeJson(out, object);
+        return exitCode(ExitCode::Ok);
+    }
+    const auto header = [&](const Assessment &a) {
+        return CommandLine::tr("%1: %2 s to %3 s, %4 samples at %5 Hz after preparation")
+            .arg(a.recordingPath, fixed(a.whole.from, 2), fixed(a.whole.to, 2))
+            .arg(a.whole.measures.samples)
+            .arg(a.settings.filter.resampleHz);
+    };
+    out << CommandLine::tr("Balance assessment of %1").arg(request.recordingPath) << Qt::endl;
+    out << header(*first) << Qt::endl;
+    if (second)
+        out << CommandLine::tr("Compared with %1").arg(header(*second)) << Qt::endl;
+    out << Qt::endl << first->whole.name << Qt::endl;
+    printMeasures(out, first->whole.measures, second ? &second->whole.measures : nullptr);
+    for (const AssessmentPhase &phase : first->phases) {
+        const AssessmentPhase *other = nullptr;
+        if (second)
+            for (const AssessmentPhase &c : second->phases)
+                if (c.fromEvent == phase.fromEvent && c.toEvent == phase.toEvent)
+                    other = &c;
+        out << Qt::endl
+            << CommandLine::tr("%1, %2 s to %3 s")
+                   .arg(phase.name, fixed(phase.from, 2), fixed(phase.to, 2))
+            << Qt::endl;
+        printMeasures(out, phase.measures, other ? &other->measures : nullptr);
+    }
+    QStringList notes = first->notes;
+    if (second)
+        for (const QString &n : second->notes)
+            notes << QStringLiteral("%1: %2").arg(request.comparedPath, n);
+    if (!notes.isEmpty()) {
+        out << Qt::endl;
+        for (const QString &note : notes)
+            out << u"  "_s << oneLine(note) << Qt::endl;
+    }
+    if (!request.outputPath.isEmpty())
+        out << CommandLine::tr("Wrote the report %1").arg(request.outputPath) << Qt::endl;
+    return exitCode(ExitCode::Ok);
+}
+
 } // namespace
 
 QString noDisplayLine()
@@ -399,6 +513,8 @@ int runCommandLine(const CommandLineRequest &request, QTextStream &out, QTextStr
         return report(request, out, err);
     case Action::ImportRecording:
         return importRecordingAction(request, out, err);
+    case Action::Assess:
+        return assessAction(request, out, err);
     }
     return exitCode(ExitCode::BadUsage);
 }

@@ -146,12 +146,35 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
         CommandLine::tr("With --import-recording: the platform preset the project is for "
                         "(default g-balance)."),
         CommandLine::tr("NAME"));
+    const QCommandLineOption assessOption(
+        u"assess"_s,
+        CommandLine::tr("Assess the balance in the recording REC: the sway measures of the "
+                        "centre of gravity (path length, velocity, RMS, range, 95 % ellipse and "
+                        "ellipsoid, mean and median frequency), for the whole range and per "
+                        "phase between its events."),
+        CommandLine::tr("REC"));
+    const QCommandLineOption compareOption(
+        u"compare"_s,
+        CommandLine::tr("With --assess: also assess REC2 and show the two side by side (say, "
+                        "before and after training)."),
+        CommandLine::tr("REC2"));
+    const QCommandLineOption fromOption(
+        u"from"_s,
+        CommandLine::tr("With --assess: start the range at SECONDS of the recording's time "
+                        "(default its start)."),
+        CommandLine::tr("SECONDS"));
+    const QCommandLineOption toOption(
+        u"to"_s,
+        CommandLine::tr("With --assess: end the range at SECONDS of the recording's time "
+                        "(default its end)."),
+        CommandLine::tr("SECONDS"));
     parser.addOptions({planOption,       jsonOption,         policyOption,  totalTimeOption,
                        shortestOption,   exportOption,       projectOption, rateOption,
                        formatOption,     sceneOption,        verifyOption,  reportOption,
                        screenshotOption, atOption,           importOption,  outOption,
                        intervalOption,   segmentTableOption, gainOption,    tiltGainOption,
-                       presetOption});
+                       presetOption,     assessOption,       compareOption, fromOption,
+                       toOption});
     parser.addPositionalArgument(
         u"PROJECT"_s,
         CommandLine::tr("A project file (.json). With no option, the window opens on it."),
@@ -182,7 +205,7 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
          {planOption, policyOption, totalTimeOption, exportOption, projectOption, rateOption,
           formatOption, sceneOption, verifyOption, reportOption, screenshotOption, atOption,
           importOption, outOption, intervalOption, segmentTableOption, gainOption, tiltGainOption,
-          presetOption}) {
+          presetOption, assessOption, compareOption, fromOption, toOption}) {
         if (parser.isSet(option) && parser.value(option).startsWith(u"--"_s))
             return usageError(
                 CommandLine::tr("--%1 needs %2 right after it, got the option %3")
@@ -220,23 +243,25 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     }
 
     // Exactly one of the actions.
+    // With --assess, --report names the assessment's report rather than being an action.
+    const bool assessing = parser.isSet(assessOption);
     QStringList actions;
     for (const QCommandLineOption &option :
-         {planOption, exportOption, verifyOption, reportOption, importOption})
-        if (parser.isSet(option))
+         {planOption, exportOption, verifyOption, reportOption, importOption, assessOption})
+        if (parser.isSet(option) && !(assessing && option.names() == reportOption.names()))
             actions << u"--"_s + option.names().constFirst();
     if (actions.size() > 1)
         return usageError(CommandLine::tr("%1 cannot be combined").arg(actions.join(u", "_s)));
     const bool plan = parser.isSet(planOption);
     const bool exporting = parser.isSet(exportOption);
     const bool verifying = parser.isSet(verifyOption);
-    const bool reporting = parser.isSet(reportOption);
+    const bool reporting = parser.isSet(reportOption) && !assessing;
     const bool importing = parser.isSet(importOption);
     const auto needs = [&](const QCommandLineOption &option, const QString &what) {
         return usageError(CommandLine::tr("--%1 needs %2").arg(option.names().constFirst(), what));
     };
-    if (parser.isSet(jsonOption) && !plan && !verifying && !importing)
-        return needs(jsonOption, u"--plan, --verify or --import-recording"_s);
+    if (parser.isSet(jsonOption) && !plan && !verifying && !importing && !assessing)
+        return needs(jsonOption, u"--plan, --verify, --import-recording or --assess"_s);
     if (parser.isSet(shortestOption) && !plan)
         return needs(shortestOption, u"--plan"_s);
     if (parser.isSet(atOption))
@@ -250,9 +275,14 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     if (parser.isSet(projectOption) && !exporting && !reporting)
         return needs(projectOption, u"--export or --report"_s);
     for (const QCommandLineOption &option :
-         {outOption, intervalOption, segmentTableOption, gainOption, tiltGainOption, presetOption})
+         {outOption, intervalOption, gainOption, tiltGainOption, presetOption})
         if (parser.isSet(option) && !importing)
             return needs(option, u"--import-recording"_s);
+    if (parser.isSet(segmentTableOption) && !importing && !assessing)
+        return needs(segmentTableOption, u"--import-recording or --assess"_s);
+    for (const QCommandLineOption &option : {compareOption, fromOption, toOption})
+        if (parser.isSet(option) && !assessing)
+            return needs(option, u"--assess"_s);
 
     if (actions.isEmpty()) {
         request.action = Action::Window;
@@ -261,6 +291,56 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
     request.json = parser.isSet(jsonOption);
     request.findShortestTime = parser.isSet(shortestOption);
 
+    // --segment-table, for --import-recording and --assess alike.
+    if (parser.isSet(segmentTableOption)) {
+        const QString name = parser.value(segmentTableOption);
+        if (name == u"paper"_s)
+            request.importSettings.fractions = planner::kPaperFractions;
+        else if (name == u"de-leva"_s)
+            request.importSettings.fractions = planner::kDeLevaFractions;
+        else
+            return usageError(CommandLine::tr("--segment-table: unknown table \"%1\", "
+                                              "expected paper or de-leva")
+                                  .arg(name));
+    }
+    if (assessing) {
+        request.recordingPath = parser.value(assessOption);
+        if (request.recordingPath.isEmpty())
+            return usageError(CommandLine::tr("--assess needs a recording file"));
+        if (!request.projectPath.isEmpty())
+            return usageError(
+                CommandLine::tr("--assess takes a recording and no PROJECT, got %1")
+                    .arg(request.projectPath));
+        request.comparedPath = parser.value(compareOption);
+        if (parser.isSet(compareOption) && request.comparedPath.isEmpty())
+            return usageError(CommandLine::tr("--compare needs a recording file"));
+        for (const auto &[option, seconds] : {std::pair{&fromOption, &request.fromSeconds},
+                                              std::pair{&toOption, &request.toSeconds}}) {
+            if (!parser.isSet(*option))
+                continue;
+            // QString::toDouble, as for --total-time: C locale, so "1,5" is an error, not 15.
+            const QString text = parser.value(*option);
+            bool ok = false;
+            const double value = text.toDouble(&ok);
+            if (!ok || !std::isfinite(value))
+                return usageError(CommandLine::tr("--%1: expected a time in seconds, got \"%2\"")
+                                      .arg(option->names().constFirst(), text));
+            *seconds = value;
+        }
+        if (request.fromSeconds && request.toSeconds && !(*request.toSeconds > *request.fromSeconds))
+            return usageError(CommandLine::tr("--to %1 must be after --from %2")
+                                  .arg(*request.toSeconds)
+                                  .arg(*request.fromSeconds));
+        if (parser.isSet(reportOption)) {
+            request.outputPath = parser.value(reportOption);
+            if (QFileInfo(request.outputPath).suffix().toLower() != u"pdf"_s)
+                return usageError(
+                    CommandLine::tr("--assess --report: OUT must end with .pdf, got \"%1\"")
+                        .arg(request.outputPath));
+        }
+        request.action = Action::Assess;
+        return request;
+    }
     if (importing) {
         request.recordingPath = parser.value(importOption);
         if (request.recordingPath.isEmpty())
@@ -292,17 +372,6 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
                         .arg(kImportMaxIntervalS)
                         .arg(text));
             settings.intervalS = seconds;
-        }
-        if (parser.isSet(segmentTableOption)) {
-            const QString name = parser.value(segmentTableOption);
-            if (name == u"paper"_s)
-                settings.fractions = planner::kPaperFractions;
-            else if (name == u"de-leva"_s)
-                settings.fractions = planner::kDeLevaFractions;
-            else
-                return usageError(CommandLine::tr("--segment-table: unknown table \"%1\", "
-                                                  "expected paper or de-leva")
-                                      .arg(name));
         }
         for (const auto &[option, gain] : {std::pair{&gainOption, &settings.translationGain},
                                            std::pair{&tiltGainOption, &settings.tiltGain}}) {

@@ -48,6 +48,8 @@ struct CommandLineRequest
         Screenshot, //!< --screenshot OUT.png [PROJECT]: the window, planned, to a PNG (--at)
         //! --import-recording REC --out PROJECT: a recording to a project of pinned via points
         ImportRecording,
+        //! --assess REC [--compare REC2] [--from S] [--to S] [--json] [--report OUT.pdf]
+        Assess,
         Help,       //!< --help: the full help on stdout
         Version,    //!< --version
         UsageError, //!< `error` says what is wrong with the arguments
@@ -69,6 +71,11 @@ struct CommandLineRequest
     //! --interval, --segment-table, --gain, --tilt-gain (with --import-recording)
     RecordingImportSettings importSettings;
     QString presetName = QStringLiteral("g-balance"); //!< --preset (with --import-recording)
+    //! --compare REC2 (with --assess; --assess REC is `recordingPath`, --report OUT.pdf is
+    //! `outputPath`, --segment-table is `importSettings.fractions`)
+    QString comparedPath;
+    std::optional<double> fromSeconds; //!< --from (with --assess) [s]
+    std::optional<double> toSeconds;   //!< --to (with --assess) [s]
     QString error;                                    //!< one line, for UsageError
     QString helpText;                                 //!< the full help, for --help
 
