@@ -16,6 +16,8 @@ option(BS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 
 # Every dependency comes from Debian 12's packages; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Boost.Math (header-only, libboost-dev): the F distribution's quantiles of the sway measures.
+find_package(Boost 1.74 REQUIRED)
 # libnlopt-dev and libnlopt-cxx-dev both install an "NLopt" config; nlopt.hpp is a header-only
 # wrapper over the C API that either library provides.
 find_package(NLopt 2.7 REQUIRED CONFIG)

@@ -29,3 +29,7 @@ target_sources(planner PRIVATE src/generators.cpp)
 # The classical washout of the passive-mode sessions (issue 10); the matrix exponential of its
 # exact discretisation comes from Eigen's unsupported MatrixFunctions.
 target_sources(planner PRIVATE src/washout.cpp)
+# The sway measures of posturography (issue 13): the F quantiles of the confidence ellipse and
+# ellipsoid from Boost.Math (header-only), the spectrum from Eigen's unsupported FFT.
+target_sources(planner PRIVATE src/sway.cpp)
+target_link_libraries(planner PRIVATE Boost::headers)

@@ -23,3 +23,5 @@ bs_add_test(tst_generators SOURCES tst_generators.cpp LIBS ${planner_test_libs})
 bs_add_test(tst_washout SOURCES tst_washout.cpp LIBS ${planner_test_libs})
 # The pose track of a plan (issue 11): arrivals are the via points' poses to 1e-6 mm and deg.
 bs_add_test(tst_pose_track SOURCES tst_pose_track.cpp paper_data.h LIBS ${planner_test_libs})
+# The sway measures of posturography (issue 13) against closed forms, a table and seeded data.
+bs_add_test(tst_sway SOURCES tst_sway.cpp LIBS ${planner_test_libs})
