@@ -274,7 +274,7 @@ private slots:
         // is sampled asymmetrically. Its power centroid stays on the tone (4e-6 bin seen; 1e-3
         // allowed); the median treats each bin's power as spread evenly over the bin, which is
         // exact on a bin and half-way between two (where the lobe is symmetric about a bin edge)
-        // and off by up to 0.05 bin in between (0.045 seen; 0.1 allowed).
+        // and off by up to 0.051 bin in between (at 0.3 and 0.7 bin off; 0.1 allowed).
         for (const double off : {12.37 * bin, 15.5 * bin, 0.93}) {
             const SwayMeasures o = swayMeasures(sampled(kFs, n, [&](double t) {
                 return Eigen::Vector3d(0.0, 7.0 * std::sin(2 * kPi * off * t + 0.3), 0.0);
@@ -351,7 +351,7 @@ private slots:
     }
 
     // The ellipsoid's F(0.95; 3, n - 3) against a printed table value: for n = 13, F(0.95; 3, 10)
-    // = 3.708 (NIST/SEMATECH e-Handbook of Statistical Methods, 1.3.6.7.2, upper critical values
+    // = 3.708 (NIST/SEMATECH e-Handbook of Statistical Methods, 1.3.6.7.3, upper critical values
     // of the F distribution). Volume 4/3 pi sqrt(det S) (3 F (n - 1) (n + 1) / (n (n - 3)))^(3/2),
     // S the sample covariance computed here; the table's 4 digits give 1.4e-4 in F, 2e-4 in the
     // volume.
