@@ -87,8 +87,7 @@ std::vector<Biquad> butterworthLowPass(int order, double cutoff)
     const double w = std::tan(std::numbers::pi * cutoff);
     std::vector<Biquad> sections;
     for (int k = 0; k < order / 2; ++k) {
-        // The prototype's pole pair -sin(phi) +- j cos(phi), scaled by w: s^2 + 2 sin(phi) w s +
-        // w^2.
+        // The prototype's poles -sin(phi) +- j cos(phi) times w: s^2 + 2 w sin(phi) s + w^2.
         const double phi = std::numbers::pi * double(2 * k + 1) / double(2 * order);
         const double c = 2.0 * std::sin(phi) * w;
         const double a0 = 1.0 + c + w * w;
@@ -160,7 +159,7 @@ double fQuantile95(int d1, int d2)
     return boost::math::quantile(f, 0.95);
 }
 
-//! The sample covariance (divisor n - 1) and the mean of the first `dims` coordinates.
+//! The sample covariance (divisor n - 1) and the mean of the first Dims coordinates.
 template <int Dims>
 Eigen::Matrix<double, Dims, Dims> covariance(const std::vector<Eigen::Vector3d> &points,
                                              Eigen::Matrix<double, Dims, 1> *mean)
