@@ -31,3 +31,7 @@ target_sources(planner PRIVATE src/generators.cpp)
 target_sources(planner PRIVATE src/washout.cpp)
 # The estimated centre of gravity of eq. (24)-(25), for recordings (issue 13).
 target_sources(planner PRIVATE src/body_cog.cpp)
+# The sway measures of posturography (issue 13): the F quantiles of the confidence ellipse and
+# ellipsoid from Boost.Math (header-only), the spectrum from Eigen's unsupported FFT.
+target_sources(planner PRIVATE src/sway.cpp)
+target_link_libraries(planner PRIVATE Boost::headers)

@@ -25,3 +25,5 @@ bs_add_test(tst_washout SOURCES tst_washout.cpp LIBS ${planner_test_libs})
 bs_add_test(tst_pose_track SOURCES tst_pose_track.cpp paper_data.h LIBS ${planner_test_libs})
 # The estimated centre of gravity of eq. (24)-(25) on hand-computed joints (issue 13).
 bs_add_test(tst_body_cog SOURCES tst_body_cog.cpp LIBS ${planner_test_libs})
+# The sway measures of posturography (issue 13) against closed forms, a table and seeded data.
+bs_add_test(tst_sway SOURCES tst_sway.cpp LIBS ${planner_test_libs})
