@@ -2659,7 +2659,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Recording</name>
     <message>
-        <location filename="../model/src/recording.cpp" line="+155"/>
+        <location filename="../model/src/recording.cpp" line="+188"/>
         <source>%1, line %2: unknown units &quot;%3&quot; (the units line reads &quot;# units: m&quot; or &quot;# units: mm&quot;)</source>
         <translation>%1，第 %2 行：未知单位“%3”（单位行应为“# units: m”或“# units: mm”）</translation>
     </message>
@@ -2689,7 +2689,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1，第 %2 行：第 %3 列（%4）和第 %5 列（%6）表示同一个量</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+45"/>
         <location line="+25"/>
         <source>%1, line %2, column %3 (%4): &quot;%5&quot; is not a number</source>
         <translation>%1，第 %2 行，第 %3 列（%4）：“%5”不是数字</translation>
@@ -2700,7 +2700,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1，第 %2 行，第 %3 列（%4）：时间必须是有限的数字，实际为“%5”</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+32"/>
         <source>%1, line %2, column %3 (%4): %5 %6 is farther than %7 m from the origin</source>
         <translation>%1，第 %2 行，第 %3 列（%4）：%5 %6 距原点超过 %7 m</translation>
     </message>
@@ -2725,17 +2725,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1，第 %2 行，第 %3 列（%4）：%5 s 比第一个采样（第 %7 行）晚了超过 %6 s</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+100"/>
         <source>%1, lines %2 to %3 (%4 s to %5 s): the recording begins without a complete frame: %6</source>
         <translation>%1，第 %2 至 %3 行（%4 s 至 %5 s）：记录开头没有完整的帧：%6</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>%1, lines %2 to %3 (%4 s to %5 s): the recording ends without a complete frame: %6</source>
         <translation>%1，第 %2 至 %3 行（%4 s 至 %5 s）：记录结尾没有完整的帧：%6</translation>
     </message>
     <message>
-        <location line="-217"/>
+        <location line="-223"/>
         <source>%1, line %2: the header has no time column (time_s or TimeStamp)</source>
         <translation>%1，第 %2 行：表头中没有时间列（time_s 或 TimeStamp）</translation>
     </message>
@@ -2751,32 +2751,32 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+7"/>
-        <location line="+268"/>
+        <location line="+250"/>
         <source>%1, line %2: more than %3 samples</source>
         <translation>%1，第 %2 行：采样数超过 %3 个</translation>
     </message>
     <message>
-        <location line="-241"/>
+        <location line="-391"/>
         <source>empty cell in %1 (column %2)</source>
         <translation>%1 中有空单元格（第 %2 列）</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="-4"/>
         <source>NaN in %1 (column %2)</source>
         <translation>%1 中有 NaN（第 %2 列）</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+224"/>
         <source>a duplicate of line %1, dropped</source>
         <translation>与第 %1 行重复，已丢弃</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="-216"/>
         <source>repeated frame</source>
         <translation>重复的帧</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+276"/>
         <source>%1: the file is empty: a recording has a header line and at least 2 samples</source>
         <translation>%1：文件为空：记录需要一个表头行和至少 2 个采样</translation>
     </message>
@@ -2791,12 +2791,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：记录的表头（第 %2 行）之后至少需要 2 个采样，该文件只有 %3 个</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+79"/>
         <source>a jump in time from %1 s to %2 s (the median step is %3 s)</source>
         <translation>时间从 %1 s 跳到 %2 s（步长中位数为 %3 s）</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>%1, lines %2 to %3: no complete frame for %4 s (from %5 s to %6 s: %7), more than the %8 s the reader bridges</source>
         <translation>%1，第 %2 至 %3 行：%4 s 内没有完整的帧（%5 s 至 %6 s：%7），超过读取器可填补的 %8 s</translation>
     </message>

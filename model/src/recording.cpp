@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 
 namespace bs {
@@ -46,13 +48,19 @@ QString text(double value)
     return QString::number(value, 'g', 12);
 }
 
-//! One data line as read: its values in the file's units, and whether it is a missing sample.
-struct Row
+//! Why a sample is missing: the first needed column whose cell is NaN or empty, or a repeated
+//! frame. Kept small: a recording may have millions of samples.
+struct Missing
 {
-    double time = 0.0;
-    std::array<double, kNeeded> values{}; //!< NaN where the cell is NaN or empty
-    qsizetype line = 0;
-    QString missing; //!< why the frame is missing (in the user's language), empty when complete
+    enum Kind : std::uint8_t
+    {
+        None,
+        Nan,
+        Empty,
+        Repeated,
+    };
+    Kind kind = None;
+    int column = -1; //!< the file's, from 0
 };
 
 //! A frame in the platform's axes [mm, rad] from D-Flow's (X right, Y up, Z backward): x = -Z,
@@ -110,6 +118,8 @@ private:
     bool row(QByteArrayView line, qsizetype number);
     //! `message` with the file, the line, the column's number and name for %1 to %4.
     QString at(const QString &message, qsizetype line, int column) const;
+    //! Why sample `i` is missing, in the user's language.
+    QString reason(std::size_t i) const;
     std::optional<Recording> finish();
 
     const QString &m_path;
@@ -124,13 +134,36 @@ private:
     QList<QString> m_names;              //!< the header's names as written
     // Units: from a "# units:" line before the first sample.
     qsizetype m_unitsLine = 0;
-    // The samples.
-    std::vector<Row> m_rows;
+    // The samples: their frames (NaN where missing) in m_recording.frames, and these.
+    std::vector<double> m_times;
+    std::vector<qsizetype> m_lines;
+    std::vector<Missing> m_missing;
+    std::array<double, kNeeded> m_previous{};     //!< the last sample's values, as in the file
+    std::array<double, kNeeded> m_lastComplete{}; //!< those of the last complete sample
+    bool m_haveComplete = false;
     std::vector<std::size_t> m_pendingEvents; //!< events waiting for the next sample's time
     std::vector<QByteArrayView> m_cells;
-    std::array<double, kNeeded> m_lastComplete{};
-    bool m_haveComplete = false;
 };
+
+QString Reader::reason(std::size_t i) const
+{
+    const Missing &m = m_missing[i];
+    switch (m.kind) {
+    case Missing::Nan:
+        return RecordingText::tr("NaN in %1 (column %2)")
+            .arg(m_names.value(m.column))
+            .arg(m.column + 1);
+    case Missing::Empty:
+        return RecordingText::tr("empty cell in %1 (column %2)")
+            .arg(m_names.value(m.column))
+            .arg(m.column + 1);
+    case Missing::Repeated:
+        return RecordingText::tr("repeated frame");
+    case Missing::None:
+        break;
+    }
+    return {};
+}
 
 QString Reader::at(const QString &message, qsizetype line, int column) const
 {
@@ -157,13 +190,13 @@ bool Reader::comment(QByteArrayView body, qsizetype line)
                             .arg(m_path)
                             .arg(line)
                             .arg(value.left(40)));
-        if (!m_rows.empty())
+        if (!m_lines.empty())
             return fail(RecordingText::tr("%1, line %2: the units line \"%3\" must come before "
                                           "the first sample (line %4)")
                             .arg(m_path)
                             .arg(line)
                             .arg(text.left(40))
-                            .arg(m_rows.front().line));
+                            .arg(m_lines.front()));
         const bool mm = unit == QLatin1String("mm");
         if (m_unitsLine > 0 && mm != m_recording.millimetres)
             return fail(RecordingText::tr("%1, line %2: the units \"%3\" contradict those of "
@@ -261,37 +294,35 @@ bool Reader::row(QByteArrayView line, qsizetype number)
                         .arg(m_cells.size())
                         .arg(m_headerLine)
                         .arg(m_columns));
-    if (qsizetype(m_rows.size()) == kRecordingMaxFrames)
+    if (qsizetype(m_times.size()) == kRecordingMaxFrames)
         return fail(RecordingText::tr("%1, line %2: more than %3 samples")
                         .arg(m_path)
                         .arg(number)
                         .arg(kRecordingMaxFrames));
-    Row r;
-    r.line = number;
     const QByteArrayView timeCell = m_cells[std::size_t(m_timeColumn)];
-    const std::optional<double> time = detail::number(timeCell);
-    if (!time)
+    const std::optional<double> parsedTime = detail::number(timeCell);
+    if (!parsedTime)
         return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): \"%5\" is not a number"),
                        number, m_timeColumn)
                         .arg(detail::cellText(timeCell)));
-    if (!std::isfinite(*time))
+    if (!std::isfinite(*parsedTime))
         return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): the time must be a "
                                          "finite number, got \"%5\""),
                        number, m_timeColumn)
                         .arg(detail::cellText(timeCell)));
-    r.time = *time;
+    const double time = *parsedTime;
+    std::array<double, kNeeded> values{};
+    Missing missing;
     const double toMetres = m_recording.millimetres ? 0.001 : 1.0;
     const QString unit = m_recording.millimetres ? QStringLiteral("mm") : QStringLiteral("m");
     for (int k = 0; k < kNeeded; ++k) {
         const int c = m_column[std::size_t(k)];
         const QByteArrayView cell = m_cells[std::size_t(c)];
-        double &v = r.values[std::size_t(k)];
+        double &v = values[std::size_t(k)];
         if (cell.isEmpty()) {
             v = std::numeric_limits<double>::quiet_NaN();
-            if (r.missing.isEmpty())
-                r.missing = RecordingText::tr("empty cell in %1 (column %2)")
-                                .arg(m_names.value(c))
-                                .arg(c + 1);
+            if (missing.kind == Missing::None)
+                missing = {Missing::Empty, c};
             continue;
         }
         const std::optional<double> value = detail::number(cell);
@@ -301,9 +332,8 @@ bool Reader::row(QByteArrayView line, qsizetype number)
                             .arg(detail::cellText(cell)));
         v = *value;
         if (std::isnan(v)) {
-            if (r.missing.isEmpty())
-                r.missing =
-                    RecordingText::tr("NaN in %1 (column %2)").arg(m_names.value(c)).arg(c + 1);
+            if (missing.kind == Missing::None)
+                missing = {Missing::Nan, c};
             continue;
         }
         if (k < kPositions) {
@@ -323,47 +353,51 @@ bool Reader::row(QByteArrayView line, qsizetype number)
     }
     // Events take the time of the first sample after them.
     for (const std::size_t e : m_pendingEvents)
-        m_recording.events[e].time = r.time;
+        m_recording.events[e].time = time;
     m_pendingEvents.clear();
-    if (!m_rows.empty()) {
-        const Row &previous = m_rows.back();
-        if (r.time < previous.time)
+    if (!m_times.empty()) {
+        const double previous = m_times.back();
+        if (time < previous)
             return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): the time %5 s is "
                                              "before the previous sample's, %6 s (line %7)"),
                            number, m_timeColumn)
-                            .arg(detail::cellText(timeCell), text(previous.time))
-                            .arg(previous.line));
-        if (r.time == previous.time) {
-            if (!sameValues(r.values, previous.values))
+                            .arg(detail::cellText(timeCell), text(previous))
+                            .arg(m_lines.back()));
+        if (time == previous) {
+            if (!sameValues(values, m_previous))
                 return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): the time %5 s "
                                                  "is that of line %6, with other values"),
                                number, m_timeColumn)
                                 .arg(detail::cellText(timeCell))
-                                .arg(previous.line));
+                                .arg(m_lines.back()));
             // A duplicated line: dropped, and said so.
             RecordingGap gap;
-            gap.from = gap.to = r.time;
+            gap.from = gap.to = time;
             gap.firstLine = gap.lastLine = number;
-            gap.reason = RecordingText::tr("a duplicate of line %1, dropped").arg(previous.line);
+            gap.reason = RecordingText::tr("a duplicate of line %1, dropped").arg(m_lines.back());
             m_recording.gaps.push_back(gap);
             return true;
         }
-        if (r.time - m_rows.front().time > kRecordingMaxDuration)
+        if (time - m_times.front() > kRecordingMaxDuration)
             return fail(at(RecordingText::tr("%1, line %2, column %3 (%4): %5 s is more than "
                                              "%6 s after the first sample (line %7)"),
                            number, m_timeColumn)
                             .arg(detail::cellText(timeCell))
                             .arg(kRecordingMaxDuration)
-                            .arg(m_rows.front().line));
+                            .arg(m_lines.front()));
     }
-    if (r.missing.isEmpty()) {
+    if (missing.kind == Missing::None) {
         // D-Flow holds a frame it did not get at the last one's values.
-        if (m_haveComplete && r.values == m_lastComplete)
-            r.missing = RecordingText::tr("repeated frame");
-        m_lastComplete = r.values;
+        if (m_haveComplete && values == m_lastComplete)
+            missing.kind = Missing::Repeated;
+        m_lastComplete = values;
         m_haveComplete = true;
     }
-    m_rows.push_back(std::move(r));
+    m_previous = values;
+    m_times.push_back(time);
+    m_lines.push_back(number);
+    m_missing.push_back(missing);
+    m_recording.frames.push_back(platformFrame(values, m_recording.millimetres ? 1.0 : 1000.0));
     return true;
 }
 
@@ -414,7 +448,7 @@ std::optional<Recording> Reader::read(QString *error)
 
 std::optional<Recording> Reader::finish()
 {
-    const std::size_t n = m_rows.size();
+    const std::size_t n = m_times.size();
     if (n < 2) {
         m_error = RecordingText::tr("%1: a recording needs at least 2 samples after its header "
                                     "(line %2), the file has %3")
@@ -423,134 +457,164 @@ std::optional<Recording> Reader::finish()
                       .arg(n);
         return std::nullopt;
     }
+    const std::vector<double> &t = m_times;
+    const auto isMissing = [&](std::size_t i) { return m_missing[i].kind != Missing::None; };
     // The median step, and what is a jump in time (docs/recording-format.md, "Missing samples").
     std::vector<double> steps(n - 1);
     for (std::size_t i = 1; i < n; ++i)
-        steps[i - 1] = m_rows[i].time - m_rows[i - 1].time;
+        steps[i - 1] = t[i] - t[i - 1];
     std::nth_element(steps.begin(), steps.begin() + std::ptrdiff_t(steps.size() / 2), steps.end());
     const double median = steps[steps.size() / 2];
     steps = {};
     const double jump = 1.5 * median;
+    // The frames missing in a jump of `step` (at least 1; the frame bound is checked below).
+    const auto jumpFrames = [&](double step) {
+        return qsizetype(
+            std::clamp(std::round(step / median) - 1.0, 1.0, double(kRecordingMaxFrames)));
+    };
     m_recording.rateHz = 1.0 / median;
 
     // A recording begins and ends with a complete frame: nothing to bridge from or to.
-    if (!m_rows.front().missing.isEmpty()) {
+    if (isMissing(0)) {
         std::size_t last = 0;
-        while (last + 1 < n && !m_rows[last + 1].missing.isEmpty())
+        while (last + 1 < n && isMissing(last + 1))
             ++last;
-        m_error =
-            RecordingText::tr("%1, lines %2 to %3 (%4 s to %5 s): the recording begins "
-                              "without a complete frame: %6")
-                .arg(m_path)
-                .arg(m_rows.front().line)
-                .arg(m_rows[last].line)
-                .arg(text(m_rows.front().time), text(m_rows[last].time), m_rows.front().missing);
+        m_error = RecordingText::tr("%1, lines %2 to %3 (%4 s to %5 s): the recording begins "
+                                    "without a complete frame: %6")
+                      .arg(m_path)
+                      .arg(m_lines.front())
+                      .arg(m_lines[last])
+                      .arg(text(t.front()), text(t[last]), reason(0));
         return std::nullopt;
     }
-    if (!m_rows.back().missing.isEmpty()) {
+    if (isMissing(n - 1)) {
         std::size_t first = n - 1;
-        while (!m_rows[first - 1].missing.isEmpty())
+        while (isMissing(first - 1))
             --first;
-        m_error =
-            RecordingText::tr("%1, lines %2 to %3 (%4 s to %5 s): the recording ends "
-                              "without a complete frame: %6")
-                .arg(m_path)
-                .arg(m_rows[first].line)
-                .arg(m_rows.back().line)
-                .arg(text(m_rows[first].time), text(m_rows.back().time), m_rows[first].missing);
+        m_error = RecordingText::tr("%1, lines %2 to %3 (%4 s to %5 s): the recording ends "
+                                    "without a complete frame: %6")
+                      .arg(m_path)
+                      .arg(m_lines[first])
+                      .arg(m_lines.back())
+                      .arg(text(t[first]), text(t.back()), reason(first));
         return std::nullopt;
     }
 
-    const double toMm = m_recording.millimetres ? 1.0 : 1000.0;
-    Recording &out = m_recording;
-    out.time.reserve(n);
-    out.frames.reserve(n);
-    out.time.push_back(m_rows.front().time);
-    out.frames.push_back(platformFrame(m_rows.front().values, toMm));
+    // The runs of missing samples, each between two complete samples g and h.
+    struct Run
+    {
+        std::size_t g, h;
+    };
+    std::vector<Run> runs;
     std::vector<RecordingGap> gaps;
-    std::size_t g = 0; // the last complete row
+    qsizetype inserted = 0; // frames the jumps add
+    std::size_t g = 0;
     for (std::size_t h = 1; h < n; ++h) {
-        if (!m_rows[h].missing.isEmpty())
+        if (isMissing(h))
             continue;
-        bool jumped = false;
-        for (std::size_t k = g; k < h && !jumped; ++k)
-            jumped = m_rows[k + 1].time - m_rows[k].time > jump;
-        const planner::BodyFrame frame = platformFrame(m_rows[h].values, toMm);
-        if (h == g + 1 && !jumped) {
-            out.time.push_back(m_rows[h].time);
-            out.frames.push_back(frame);
+        qsizetype added = 0;
+        for (std::size_t k = g; k < h; ++k) {
+            if (t[k + 1] - t[k] > jump)
+                added += jumpFrames(t[k + 1] - t[k]);
+        }
+        if (h == g + 1 && added == 0) {
             g = h;
             continue;
         }
-        // A run of missing samples between rows g and h.
-        const double from = m_rows[g].time, to = m_rows[h].time;
         RecordingGap gap;
-        gap.from = from;
-        gap.to = to;
+        gap.from = t[g];
+        gap.to = t[h];
         const bool rows = h > g + 1;
-        gap.firstLine = rows ? m_rows[g + 1].line : m_rows[g].line;
-        gap.lastLine = rows ? m_rows[h - 1].line : m_rows[h].line;
-        if (rows) {
-            gap.reason = m_rows[g + 1].missing;
-        } else {
-            gap.reason = RecordingText::tr("a jump in time from %1 s to %2 s (the median step is "
-                                           "%3 s)")
-                             .arg(text(from), text(to), text(median));
-        }
+        gap.firstLine = m_lines[rows ? g + 1 : g];
+        gap.lastLine = m_lines[rows ? h - 1 : h];
+        gap.frames = int(qsizetype(h - g - 1) + added);
+        gap.reason = rows ? reason(g + 1)
+                          : RecordingText::tr("a jump in time from %1 s to %2 s (the median "
+                                              "step is %3 s)")
+                                .arg(text(gap.from), text(gap.to), text(median));
         // Within a microsecond: times are written with 6 decimals.
-        if (to - from > kRecordingMaxGapS + 1e-6) {
+        if (gap.to - gap.from > kRecordingMaxGapS + 1e-6) {
             m_error = RecordingText::tr("%1, lines %2 to %3: no complete frame for %4 s (from %5 "
                                         "s to %6 s: %7), more than the %8 s the reader bridges")
                           .arg(m_path)
                           .arg(gap.firstLine)
                           .arg(gap.lastLine)
-                          .arg(text(to - from), text(from), text(to), gap.reason)
+                          .arg(text(gap.to - gap.from), text(gap.from), text(gap.to), gap.reason)
                           .arg(kRecordingMaxGapS);
             return std::nullopt;
         }
-        const planner::BodyFrame start = out.frames.back();
-        const auto fill = [&](double t) {
-            if (qsizetype(out.time.size()) >= kRecordingMaxFrames)
-                return false;
-            out.time.push_back(t);
-            out.frames.push_back(interpolate(start, frame, (t - from) / (to - from)));
-            ++gap.frames;
-            return true;
-        };
-        bool fits = true;
-        for (std::size_t k = g; k < h && fits; ++k) {
-            if (k > g)
-                fits = fill(m_rows[k].time);
-            const double step = m_rows[k + 1].time - m_rows[k].time;
-            if (step > jump) {
-                const double missing = std::round(step / median) - 1.0;
-                const int count = int(std::clamp(missing, 1.0, double(kRecordingMaxFrames)));
-                for (int j = 1; j <= count && fits; ++j)
-                    fits = fill(m_rows[k].time + step * double(j) / double(count + 1));
-            }
-        }
-        if (!fits) {
+        inserted += added;
+        if (qsizetype(n) + inserted > kRecordingMaxFrames) {
             m_error = RecordingText::tr("%1, line %2: more than %3 samples")
                           .arg(m_path)
                           .arg(gap.lastLine)
                           .arg(kRecordingMaxFrames);
             return std::nullopt;
         }
-        out.time.push_back(to);
-        out.frames.push_back(frame);
+        runs.push_back({g, h});
         gaps.push_back(gap);
         g = h;
     }
+
+    // Linear interpolation between the complete samples around each run, at the missing
+    // samples' own times and, in a jump, at evenly spaced times.
+    std::vector<planner::BodyFrame> &frames = m_recording.frames;
+    const auto bridge = [&](const Run &run, const auto &output) {
+        const planner::BodyFrame a = frames[run.g], b = frames[run.h];
+        const double from = t[run.g], to = t[run.h];
+        const auto put = [&](double time) {
+            output(time, interpolate(a, b, (time - from) / (to - from)));
+        };
+        for (std::size_t k = run.g; k < run.h; ++k) {
+            if (k > run.g)
+                put(t[k]);
+            const double step = t[k + 1] - t[k];
+            if (step > jump) {
+                const qsizetype count = jumpFrames(step);
+                for (qsizetype j = 1; j <= count; ++j)
+                    put(t[k] + step * double(j) / double(count + 1));
+            }
+        }
+    };
+    if (inserted == 0) {
+        // In place: the missing samples are where their lines were.
+        for (const Run &run : runs) {
+            std::size_t k = run.g;
+            bridge(run, [&](double, const planner::BodyFrame &f) { frames[++k] = f; });
+        }
+        m_recording.time = std::move(m_times);
+    } else {
+        std::vector<double> time;
+        std::vector<planner::BodyFrame> filled;
+        time.reserve(n + std::size_t(inserted));
+        filled.reserve(n + std::size_t(inserted));
+        auto run = runs.begin();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (isMissing(i))
+                continue;
+            if (run != runs.end() && run->h == i) {
+                bridge(*run, [&](double when, const planner::BodyFrame &f) {
+                    time.push_back(when);
+                    filled.push_back(f);
+                });
+                ++run;
+            }
+            time.push_back(t[i]);
+            filled.push_back(frames[i]);
+        }
+        m_recording.time = std::move(time);
+        frames = std::move(filled);
+    }
     // Dropped duplicates were noted while reading; the gaps in the order of their lines.
-    gaps.insert(gaps.end(), out.gaps.begin(), out.gaps.end());
-    std::stable_sort(gaps.begin(), gaps.end(), [](const RecordingGap &a, const RecordingGap &b) {
-        return a.firstLine < b.firstLine;
+    gaps.insert(gaps.end(), m_recording.gaps.begin(), m_recording.gaps.end());
+    std::stable_sort(gaps.begin(), gaps.end(), [](const RecordingGap &x, const RecordingGap &y) {
+        return x.firstLine < y.firstLine;
     });
-    out.gaps = std::move(gaps);
+    m_recording.gaps = std::move(gaps);
     // An event after the last sample: at the last sample's time.
     for (const std::size_t e : m_pendingEvents)
-        out.events[e].time = out.time.back();
-    return std::move(out);
+        m_recording.events[e].time = m_recording.time.back();
+    return std::move(m_recording);
 }
 
 } // namespace

@@ -337,6 +337,25 @@ void TestRecording::bridgesATimeJump()
              QStringLiteral("a jump in time from 10.06 s to 10.16 s (the median step is 0.02 s)"));
     QVERIFY(std::abs(rec->frames[6].joints[0].y() - (100.0 - 6.0)) < 1e-9);
     QVERIFY(std::abs(rec->rateHz - 50.0) < 1e-6);
+
+    // Missing rows and a jump in one run: rows 3 and 4 NaN, rows 5 and 6 never written.
+    Table both = dflow(12);
+    for (int k = 3; k <= 4; ++k)
+        both.rows[k][both.column("LHip.PosZ")] = "NaN";
+    both.rows.remove(5, 2);
+    const auto mixed = loadRecording(write(both.text()), &error);
+    QVERIFY2(mixed, qPrintable(error));
+    QCOMPARE(mixed->time.size(), std::size_t(12));
+    QCOMPARE(mixed->gaps.size(), std::size_t(1));
+    QCOMPARE(mixed->gaps[0].firstLine, qsizetype(5));
+    QCOMPARE(mixed->gaps[0].lastLine, qsizetype(6));
+    QCOMPARE(mixed->gaps[0].frames, 4);
+    QCOMPARE(mixed->gaps[0].reason, QStringLiteral("NaN in LHip.PosZ (column 5)"));
+    for (std::size_t k = 0; k < 12; ++k) {
+        QVERIFY(std::abs(mixed->time[k] - (10.0 + 0.02 * double(k))) < 1e-9);
+        QVERIFY(std::abs(mixed->frames[k].joints[0].y() - (100.0 - double(k))) < 1e-9);
+        QVERIFY(std::abs(mixed->frames[k].joints[0].x()) < 1e-9);
+    }
 }
 
 void TestRecording::dropsADuplicatedLine()
