@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace bs {
 
@@ -55,6 +56,13 @@ QJsonObject xyz(const Eigen::Vector3d &v)
         {QStringLiteral("x"), v.x()}, {QStringLiteral("y"), v.y()}, {QStringLiteral("z"), v.z()}};
 }
 
+//! A number, or null for one that is not finite (the frequencies of a path with no power in
+//! the spectrum's band).
+QJsonValue number(double value)
+{
+    return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
 QJsonObject measuresJson(const planner::SwayMeasures &m)
 {
     return QJsonObject{
@@ -74,8 +82,8 @@ QJsonObject measuresJson(const planner::SwayMeasures &m)
              {QStringLiteral("minor_semi_axis_mm"), m.ellipse.minor},
              {QStringLiteral("angle_deg"), m.ellipse.angle * 180.0 / std::numbers::pi}}},
         {QStringLiteral("ellipsoid_volume_95_mm3"), m.ellipsoidVolume95},
-        {QStringLiteral("mean_frequency_hz"), m.meanFrequency},
-        {QStringLiteral("median_frequency_hz"), m.medianFrequency},
+        {QStringLiteral("mean_frequency_hz"), number(m.meanFrequency)},
+        {QStringLiteral("median_frequency_hz"), number(m.medianFrequency)},
     };
 }
 
@@ -91,6 +99,9 @@ QJsonObject phaseJson(const AssessmentPhase &phase)
              phase.toEvent.isEmpty() ? QJsonValue() : QJsonValue(phase.toEvent));
     return o;
 }
+
+Assessment assess(const Recording &recording, const AssessmentSettings &settings,
+                  const planner::SwayPath &raw, double from, double to);
 
 } // namespace
 
@@ -157,10 +168,27 @@ std::optional<Assessment> assessRecording(const Recording &recording,
             planner::centreOfGravity(recording.frames[i], settings.fractions, settings.weights));
     }
 
+    // The sway measures' preconditions (planner/sway.h) hold for a range of 2 s or more of a
+    // recording the reader accepted; a breach is still an error here, never a crash.
+    try {
+        return assess(recording, settings, raw, from, to);
+    } catch (const std::invalid_argument &e) {
+        fail(error, AssessmentText::tr("%1: the recording cannot be assessed: %2")
+                        .arg(path, QString::fromStdString(e.what())));
+        return std::nullopt;
+    }
+}
+
+namespace {
+
+Assessment assess(const Recording &recording, const AssessmentSettings &settings,
+                  const planner::SwayPath &raw, double from, double to)
+{
+    const QString &path = recording.path;
     Assessment a;
     a.recordingPath = path;
-    a.recordingStart = first;
-    a.recordingEnd = last;
+    a.recordingStart = recording.time.front();
+    a.recordingEnd = recording.time.back();
     a.settings = settings;
     // The whole range is prepared once; phases are cut from it, so that the filter's ends fall
     // at the range's ends only.

@@ -221,6 +221,9 @@ void paint3dPath(QPainter &p, const QRectF &area, const std::vector<SwayTrace> &
 
 QString measureText(const MeasureRow &row)
 {
+    // A frequency of a path with no power in the spectrum's band is not a number: a dash.
+    if (!std::isfinite(row.value))
+        return QStringLiteral("\u2014");
     return number(row.value, row.decimals);
 }
 
