@@ -1,14 +1,14 @@
 #include "cli_actions.h"
 
 #include "cli_summary.h"
+#include "model/assessment.h"
 #include "model/messages.h"
 #include "model/motion_verify.h"
 #include "model/pipeline.h"
 #include "model/recording.h"
-#include "model/assessment.h"
 #include "model/recording_import.h"
-#include "widgets/assessment_report.h"
 #include "report.h"
+#include "widgets/assessment_report.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -461,7 +461,9 @@ int assessAction(const CommandLineRequest &request, QTextStream &out, QTextStrea
             << Qt::endl;
         printMeasures(out, phase.measures, other ? &other->measures : nullptr);
     }
-    QStringList notes = first->notes;
+    QStringList notes;
+    for (const QString &n : first->notes)
+        notes << (second ? QStringLiteral("%1: %2").arg(request.recordingPath, n) : n);
     if (second)
         for (const QString &n : second->notes)
             notes << QStringLiteral("%1: %2").arg(request.comparedPath, n);

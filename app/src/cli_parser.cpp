@@ -168,13 +168,12 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
         CommandLine::tr("With --assess: end the range at SECONDS of the recording's time "
                         "(default its end)."),
         CommandLine::tr("SECONDS"));
-    parser.addOptions({planOption,       jsonOption,         policyOption,  totalTimeOption,
-                       shortestOption,   exportOption,       projectOption, rateOption,
-                       formatOption,     sceneOption,        verifyOption,  reportOption,
-                       screenshotOption, atOption,           importOption,  outOption,
-                       intervalOption,   segmentTableOption, gainOption,    tiltGainOption,
-                       presetOption,     assessOption,       compareOption, fromOption,
-                       toOption});
+    parser.addOptions(
+        {planOption,   jsonOption,     policyOption,       totalTimeOption, shortestOption,
+         exportOption, projectOption,  rateOption,         formatOption,    sceneOption,
+         verifyOption, reportOption,   screenshotOption,   atOption,        importOption,
+         outOption,    intervalOption, segmentTableOption, gainOption,      tiltGainOption,
+         presetOption, assessOption,   compareOption,      fromOption,      toOption});
     parser.addPositionalArgument(
         u"PROJECT"_s,
         CommandLine::tr("A project file (.json). With no option, the window opens on it."),
@@ -202,10 +201,11 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
 
     // `--verify --json FILE`: the parser takes "--json" as --verify's value; say so.
     for (const QCommandLineOption &option :
-         {planOption, policyOption, totalTimeOption, exportOption, projectOption, rateOption,
-          formatOption, sceneOption, verifyOption, reportOption, screenshotOption, atOption,
-          importOption, outOption, intervalOption, segmentTableOption, gainOption, tiltGainOption,
-          presetOption, assessOption, compareOption, fromOption, toOption}) {
+         {planOption,         policyOption, totalTimeOption, exportOption, projectOption,
+          rateOption,         formatOption, sceneOption,     verifyOption, reportOption,
+          screenshotOption,   atOption,     importOption,    outOption,    intervalOption,
+          segmentTableOption, gainOption,   tiltGainOption,  presetOption, assessOption,
+          compareOption,      fromOption,   toOption}) {
         if (parser.isSet(option) && parser.value(option).startsWith(u"--"_s))
             return usageError(
                 CommandLine::tr("--%1 needs %2 right after it, got the option %3")
@@ -308,9 +308,8 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
         if (request.recordingPath.isEmpty())
             return usageError(CommandLine::tr("--assess needs a recording file"));
         if (!request.projectPath.isEmpty())
-            return usageError(
-                CommandLine::tr("--assess takes a recording and no PROJECT, got %1")
-                    .arg(request.projectPath));
+            return usageError(CommandLine::tr("--assess takes a recording and no PROJECT, got %1")
+                                  .arg(request.projectPath));
         request.comparedPath = parser.value(compareOption);
         if (parser.isSet(compareOption) && request.comparedPath.isEmpty())
             return usageError(CommandLine::tr("--compare needs a recording file"));
@@ -327,7 +326,8 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
                                       .arg(option->names().constFirst(), text));
             *seconds = value;
         }
-        if (request.fromSeconds && request.toSeconds && !(*request.toSeconds > *request.fromSeconds))
+        if (request.fromSeconds && request.toSeconds &&
+            !(*request.toSeconds > *request.fromSeconds))
             return usageError(CommandLine::tr("--to %1 must be after --from %2")
                                   .arg(*request.toSeconds)
                                   .arg(*request.fromSeconds));

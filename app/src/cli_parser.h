@@ -76,8 +76,8 @@ struct CommandLineRequest
     QString comparedPath;
     std::optional<double> fromSeconds; //!< --from (with --assess) [s]
     std::optional<double> toSeconds;   //!< --to (with --assess) [s]
-    QString error;                                    //!< one line, for UsageError
-    QString helpText;                                 //!< the full help, for --help
+    QString error;                     //!< one line, for UsageError
+    QString helpText;                  //!< the full help, for --help
 
     //! The window and the screenshot need a QApplication; everything else runs headless.
     bool needsWindow() const { return action == Action::Window || action == Action::Screenshot; }

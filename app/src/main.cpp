@@ -57,9 +57,9 @@ int main(int argc, char *argv[])
         return bs::app::runWindow(argc, argv, decided);
     // Headless: --plan, --export, --verify and --report never need a display: Qt's offscreen
     // platform unless the caller chose one. Only --report paints (fonts need a QGuiApplication).
-    const bool report = decided.action == CommandLineRequest::Action::Report ||
-                        (decided.action == CommandLineRequest::Action::Assess &&
-                         !decided.outputPath.isEmpty());
+    const bool report =
+        decided.action == CommandLineRequest::Action::Report ||
+        (decided.action == CommandLineRequest::Action::Assess && !decided.outputPath.isEmpty());
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     if (report)

@@ -249,6 +249,8 @@ Assessment assess(const Recording &recording, const AssessmentSettings &settings
     return a;
 }
 
+} // namespace
+
 std::vector<MeasureRow> measureRows(const planner::SwayMeasures &m)
 {
     const QString mm = QStringLiteral("mm");

@@ -44,3 +44,8 @@ add_dependencies(tst_screenshot_at balance-studio)
 bs_add_test(tst_cli_import SOURCES tst_cli_import.cpp app_run.h LIBS Qt6::Core)
 target_compile_definitions(tst_cli_import PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
 add_dependencies(tst_cli_import balance-studio)
+# Issue 13: --assess, its JSON against a synthetic circle, phases, range, --compare, the PDF
+# report and the newcomer's mistakes.
+bs_add_test(tst_cli_assess SOURCES tst_cli_assess.cpp app_run.h LIBS Qt6::Core)
+target_compile_definitions(tst_cli_assess PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
+add_dependencies(tst_cli_assess balance-studio)

@@ -82,3 +82,8 @@ target_include_directories(tst_platform_view_offscreen PRIVATE ${PROJECT_SOURCE_
 bs_add_display_test(tst_window_3d SOURCES tst_window_3d.cpp window_fixture.h LIBS bs::widgets)
 target_include_directories(tst_window_3d PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
 target_compile_definitions(tst_window_3d PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
+# Issue 13 in the window: File > Import recording and Tools > Assess balance (the comparison, the
+# phases, the report), with the bundled weight shift.
+bs_add_test(tst_recording_window SOURCES tst_recording_window.cpp window_fixture.h LIBS bs::widgets)
+target_include_directories(tst_recording_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
+target_compile_definitions(tst_recording_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})

@@ -200,6 +200,11 @@ void AssessDialog::reassess()
 {
     const QString first = m_recording->text().trimmed();
     const QString second = m_comparedEdit->text().trimmed();
+    // editingFinished also comes when a field merely loses the focus: nothing new to assess.
+    const Request request{first, second, m_rangeFrom, m_rangeTo};
+    if (m_requested && *m_requested == request && (m_assessment || m_pending > 0))
+        return; // a failed one may be tried again (the file fixed meanwhile)
+    m_requested = request;
     const int generation = ++m_generation;
     if (first.isEmpty()) {
         m_assessment.reset();
@@ -281,7 +286,10 @@ void AssessDialog::showResult()
     }
     QStringList notes;
     if (ok) {
-        notes = m_assessment->notes;
+        for (const QString &n : m_assessment->notes)
+            notes.push_back(m_compared ? QStringLiteral("%1: %2").arg(
+                                             QFileInfo(m_assessment->recordingPath).fileName(), n)
+                                       : n);
         if (m_compared)
             for (const QString &n : m_compared->notes)
                 notes.push_back(QStringLiteral("%1: %2").arg(

@@ -67,9 +67,13 @@ void drawLegend(QPainter &p, const QRectF &plot, const std::vector<SwayTrace> &t
     }
 }
 
+//! In the user's locale (its decimal separator), without group separators: "1657.1" reads
+//! unambiguously in a table, whatever the locale's grouping.
 QString number(double value, int decimals)
 {
-    return QLocale().toString(value, 'f', decimals);
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale.toString(value, 'f', decimals);
 }
 
 } // namespace
@@ -178,7 +182,7 @@ void paint3dPath(QPainter &p, const QRectF &area, const std::vector<SwayTrace> &
         for (const Eigen::Vector3d &q : t.phase->path.points)
             extent = std::max(extent, q.cwiseAbs().maxCoeff());
     extent *= 1.1;
-    const double scale = std::min(plot.width(), plot.height()) / 2.0 / (extent * 1.8);
+    const double scale = std::min(plot.width(), plot.height()) / 2.0 / (extent * 1.2);
     const auto toScreen = [&](const Eigen::Vector3d &q) {
         return QPointF(plot.center().x() + q.dot(right) * scale,
                        plot.center().y() - q.dot(up) * scale);
@@ -231,7 +235,9 @@ QString changeText(double before, double after)
 {
     if (!(std::abs(before) > 0.0) || !std::isfinite(after))
         return {};
-    const double percent = 100.0 * (after - before) / std::abs(before);
+    double percent = 100.0 * (after - before) / std::abs(before);
+    if (std::abs(percent) < 0.05)
+        percent = 0.0; // no "-0.0 %"
     return ReportText::tr("%1 %").arg((percent > 0 ? QStringLiteral("+") : QString()) +
                                       number(percent, 1));
 }
@@ -386,7 +392,10 @@ bool renderAssessmentReport(const Assessment &assessment, const Assessment *comp
                       .arg(phase.name, number(phase.from, 2), number(phase.to, 2)),
                   &phase, other);
         }
-        QStringList notes = assessment.notes;
+        // With two recordings each note says whose it is.
+        QStringList notes;
+        for (const QString &n : assessment.notes)
+            notes.push_back(compared ? QStringLiteral("%1: %2").arg(first, n) : n);
         if (compared)
             for (const QString &n : compared->notes)
                 notes.push_back(QStringLiteral("%1: %2").arg(second, n));

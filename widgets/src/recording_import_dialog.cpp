@@ -147,6 +147,12 @@ QString RecordingImportDialog::summaryText() const
 void RecordingImportDialog::reimport()
 {
     const QString path = m_file->text().trimmed();
+    // editingFinished also comes when the field merely loses the focus (the dialog closing on
+    // Import): the same request again would throw away the import being accepted.
+    const Request request{path, settings(), m_preset->currentText()};
+    if (m_requested && *m_requested == request && (m_result || m_pending > 0))
+        return; // a failed one may be tried again (the file fixed meanwhile)
+    m_requested = request;
     const int generation = ++m_generation;
     m_result.reset();
     m_buttons->button(QDialogButtonBox::Ok)->setEnabled(false);
@@ -174,7 +180,7 @@ void RecordingImportDialog::reimport()
             const double duration = p.timing.empty() || std::isnan(p.timing.back().arrival)
                                         ? p.policy.totalTime
                                         : p.timing.back().arrival;
-            QString text = tr("%n via point(s) over %1 s.", nullptr, int(p.viaPoints.size()))
+            QString text = tr("%n via points over %1 s.", nullptr, int(p.viaPoints.size()))
                                .arg(QLocale().toString(duration, 'f', 1));
             if (m_result->clamped.empty())
                 text += QLatin1Char(' ') + tr("Every pose is within the platform's reach.");

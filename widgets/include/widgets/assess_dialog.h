@@ -75,6 +75,14 @@ private:
     QPushButton *m_saveButton = nullptr;
     std::optional<double> m_rangeFrom, m_rangeTo;
     std::optional<Assessment> m_assessment, m_compared;
+    //! What the newest result (or the one on its way) was made from.
+    struct Request
+    {
+        QString first, second;
+        std::optional<double> from, to;
+        bool operator==(const Request &) const = default;
+    };
+    std::optional<Request> m_requested;
     int m_generation = 0; //!< of the newest request; older results are dropped
     int m_pending = 0;
 };

@@ -54,6 +54,15 @@ private:
     QLabel *m_summary = nullptr;
     QDialogButtonBox *m_buttons = nullptr;
     std::optional<RecordingImport> m_result;
+    //! What the newest result (or the one on its way) was made from.
+    struct Request
+    {
+        QString path;
+        RecordingImportSettings settings;
+        QString preset;
+        bool operator==(const Request &) const = default;
+    };
+    std::optional<Request> m_requested;
     int m_generation = 0;
     int m_pending = 0;
 };
