@@ -31,7 +31,15 @@ function(bs_add_display_test name)
              "xvfb-run is not installed: run .ci/setup (packages xvfb, xauth)")
     set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
   endif()
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  set(environment "QT_QPA_PLATFORM=xcb")
+  # Under the sanitizer preset LeakSanitizer is off for these tests alone: at exit, libdbus (of
+  # Qt's xcb platform) and Mesa's driver, unloaded by then, leave a few blocks (1144 bytes) that
+  # LeakSanitizer cannot attribute to a module, so no suppression can name them. The address and
+  # undefined-behaviour checks stay on; every other test still checks for leaks.
+  if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+    list(APPEND environment "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${environment}")
 endfunction()
 
 add_subdirectory(planner)
