@@ -9,7 +9,7 @@
         <translation>%1：%2（参见 --help）</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="+68"/>
+        <location filename="../app/src/cli_actions.cpp" line="+70"/>
         <source>--total-time applies to the fixed and equal policies only, but the policy is %1</source>
         <translation>--total-time 仅适用于 fixed 和 equal 策略，但当前策略为 %1</translation>
     </message>
@@ -419,7 +419,32 @@
         </translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+82"/>
+        <source>%1: %2 s to %3 s, %4 samples at %5 Hz after preparation</source>
+        <translation>%1：%2 s 至 %3 s，预处理后共 %4 个样本，采样率 %5 Hz</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Balance assessment of %1</source>
+        <translation>%1 的平衡评估</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Compared with %1</source>
+        <translation>对比 %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1, %2 s to %3 s</source>
+        <translation>%1，%2 s 至 %3 s</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Wrote the report %1</source>
+        <translation>已写出报告 %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>%1: the window needs a display, and none is set (DISPLAY, WAYLAND_DISPLAY); without one use --plan, --export or --screenshot (see --help)</source>
         <translation>%1：窗口需要显示器，但未设置（DISPLAY、WAYLAND_DISPLAY）；没有显示器时请使用 --plan、--export 或 --screenshot（参见 --help）</translation>
     </message>
@@ -429,7 +454,7 @@
         <translation>%1：校验通过：%2 文件，%3 个样本，采样率 %4 Hz，时长 %5 s</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="-156"/>
+        <location filename="../app/src/cli_actions.cpp" line="-270"/>
         <location filename="../app/src/cli_summary.cpp" line="+5"/>
         <source>, checksum %1</source>
         <translation>，校验和 %1</translation>
@@ -463,11 +488,13 @@
         <location line="+3"/>
         <location line="+53"/>
         <location line="+16"/>
+        <location line="+39"/>
+        <location line="+5"/>
         <source>SECONDS</source>
         <translation>SECONDS</translation>
     </message>
     <message>
-        <location line="-66"/>
+        <location line="-110"/>
         <source>With --plan and the fixed policy: also search the smallest total time with a feasible plan (keeping the pins and holds).</source>
         <translation>与 --plan 及 fixed 策略一起使用：同时搜索存在可行规划的最小总时长（保留固定到达时刻和停留）。</translation>
     </message>
@@ -550,11 +577,12 @@
     </message>
     <message>
         <location line="+3"/>
+        <location line="+39"/>
         <source>REC</source>
         <translation>REC</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-37"/>
         <source>With --import-recording: the project file to write.</source>
         <translation>与 --import-recording 一起使用：要写入的项目文件。</translation>
     </message>
@@ -600,7 +628,32 @@
         <translation>NAME</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+3"/>
+        <source>Assess the balance in the recording REC: the sway measures of the centre of gravity (path length, velocity, RMS, range, 95 % ellipse and ellipsoid, mean and median frequency), for the whole range and per phase between its events.</source>
+        <translation>评估记录 REC 中的平衡：重心的摆动指标（路径长度、速度、均方根、范围、95 % 椭圆和椭球、平均和中位频率），针对整个范围以及事件之间的各个阶段。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>With --assess: also assess REC2 and show the two side by side (say, before and after training).</source>
+        <translation>与 --assess 一起使用：同时评估 REC2，并将两者并列显示（例如训练前后）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>REC2</source>
+        <translation>REC2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>With --assess: start the range at SECONDS of the recording&apos;s time (default its start).</source>
+        <translation>与 --assess 一起使用：范围从记录时间的 SECONDS 秒开始（默认为记录开头）。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>With --assess: end the range at SECONDS of the recording&apos;s time (default its end).</source>
+        <translation>与 --assess 一起使用：范围在记录时间的 SECONDS 秒结束（默认为记录结尾）。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>A project file (.json). With no option, the window opens on it.</source>
         <translation>项目文件（.json）。不带选项时，窗口会打开该文件。</translation>
     </message>
@@ -610,7 +663,7 @@
         <translation>[PROJECT]</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>--%1 needs %2 right after it, got the option %3</source>
         <translation>--%1 后面必须紧跟 %2，但给出的是选项 %3</translation>
     </message>
@@ -622,7 +675,7 @@
         </translation>
     </message>
     <message>
-        <location line="-122"/>
+        <location line="-145"/>
         <source>With --export: the sample rate in Hz, %1 to %2 (default %3).</source>
         <translation>与 --export 一起使用：采样率，单位 Hz，%1 到 %2（默认 %3）。</translation>
     </message>
@@ -646,7 +699,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>与 --export 一起使用：motion（JSON 运动文件）、csv（时间和六个长度）或 gltf（带平台动画的场景：OUT.glb 为二进制，OUT.gltf 为文本）；默认由 OUT 的扩展名决定，否则为 motion。</translation>
     </message>
     <message>
-        <location line="+123"/>
+        <location line="+146"/>
         <source>--screenshot OUT.png takes at most --at SECONDS and a PROJECT, and no other option</source>
         <translation>--screenshot OUT.png 最多接受 --at SECONDS 和一个 PROJECT，且不能带其他选项</translation>
     </message>
@@ -661,7 +714,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--at：应为以秒计的时间（0 或更大），实际为 &quot;%1&quot;</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>%1 cannot be combined</source>
         <translation>%1 不能同时使用</translation>
     </message>
@@ -671,7 +724,37 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--%1 需要 %2</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+48"/>
+        <source>--assess needs a recording file</source>
+        <translation>--assess 需要一个记录文件</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--assess takes a recording and no PROJECT, got %1</source>
+        <translation>--assess 只接受一个记录文件，不接受 PROJECT，却得到 %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>--compare needs a recording file</source>
+        <translation>--compare 需要一个记录文件</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>--%1: expected a time in seconds, got &quot;%2&quot;</source>
+        <translation>--%1：应为以秒计的时间，却得到“%2”</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>--to %1 must be after --from %2</source>
+        <translation>--to %1 必须晚于 --from %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>--assess --report: OUT must end with .pdf, got &quot;%1&quot;</source>
+        <translation>--assess --report：OUT 必须以 .pdf 结尾，却得到“%1”</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>--import-recording needs a recording file</source>
         <translation>--import-recording 需要一个记录文件</translation>
     </message>
@@ -696,12 +779,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--interval：应为 %1 至 %2 的秒数，实际为 &quot;%3&quot;</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="-68"/>
         <source>--segment-table: unknown table &quot;%1&quot;, expected paper or de-leva</source>
         <translation>--segment-table：未知的表 &quot;%1&quot;，应为 paper 或 de-leva</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+82"/>
         <source>--%1: expected a gain from 0 to %2, got &quot;%3&quot;</source>
         <translation>--%1：应为 0 至 %2 的增益，实际为 &quot;%3&quot;</translation>
     </message>
@@ -862,6 +945,213 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+15"/>
         <source>%1: cannot encode the PNG</source>
         <translation>%1：无法编码 PNG</translation>
+    </message>
+</context>
+<context>
+    <name>bs::Assessment</name>
+    <message>
+        <location filename="../model/src/assessment.cpp" line="+113"/>
+        <source>%1: the recording has no samples to assess</source>
+        <translation>%1：该记录没有可评估的样本</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the segment fractions must lie between 0 and 1, got %1 (thigh) and %2 (calf)</source>
+        <translation>节段比例必须介于 0 和 1 之间，却得到 %1（大腿）和 %2（小腿）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the limb weights must be 0 or more with a positive sum</source>
+        <translation>肢体权重必须不小于 0 且总和为正</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1: the start of the range, %2 s, is not within the recording (%3 s to %4 s)</source>
+        <translation>%1：范围起点 %2 s 不在记录之内（%3 s 至 %4 s）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: the end of the range, %2 s, is not within the recording (%3 s to %4 s)</source>
+        <translation>%1：范围终点 %2 s 不在记录之内（%3 s 至 %4 s）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: the range %2 s to %3 s is shorter than the %4 s a measure needs</source>
+        <translation>%1：范围 %2 s 至 %3 s 短于测量所需的 %4 s</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>%1: the recording cannot be assessed: %2</source>
+        <translation>%1：无法评估该记录：%2</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Whole range</source>
+        <translation>整个范围</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Before %1</source>
+        <translation>%1 之前</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>After %1</source>
+        <translation>%1 之后</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 to %2</source>
+        <translation>%1 至 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 (%2 s to %3 s) is shorter than %4 s and is not measured</source>
+        <translation>%1（%2 s 至 %3 s）短于 %4 s，未作测量</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Lines %1 to %2: %3 frames bridged from %4 s to %5 s (%6)</source>
+        <translation>第 %1 至 %2 行：从 %4 s 到 %5 s 补插了 %3 帧（%6）</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Path length (3D)</source>
+        <translation>路径长度（三维）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Path length (horizontal)</source>
+        <translation>路径长度（水平）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mean velocity (3D)</source>
+        <translation>平均速度（三维）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Mean velocity (horizontal)</source>
+        <translation>平均速度（水平）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>RMS distance, %1</source>
+        <translation>均方根距离，%1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Range, %1</source>
+        <translation>范围，%1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>95 % confidence ellipse area</source>
+        <translation>95 % 置信椭圆面积</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>95 % confidence ellipsoid volume</source>
+        <translation>95 % 置信椭球体积</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Mean power frequency</source>
+        <translation>平均功率频率</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Median power frequency</source>
+        <translation>中位功率频率</translation>
+    </message>
+</context>
+<context>
+    <name>bs::AssessmentReport</name>
+    <message>
+        <location filename="../widgets/src/assessment_report.cpp" line="+94"/>
+        <source>Horizontal path, seen from above</source>
+        <translation>水平路径（俯视）</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>to the right [mm]</source>
+        <translation>向右 [mm]</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>forward [mm]</source>
+        <translation>向前 [mm]</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>3D path, oblique view</source>
+        <translation>三维路径（斜视）</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Measure</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Change</source>
+        <translation>变化</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1 s to %2 s (%3 s)</source>
+        <translation>%1 s 至 %2 s（%3 s）</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <location line="+18"/>
+        <source>Balance assessment</source>
+        <translation>平衡评估</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Recording: %1, %2</source>
+        <translation>记录：%1，%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Compared with: %1, %2</source>
+        <translation>对比：%1，%2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Centre of gravity from eq. (24)-(25) with the segment fractions %1 (thigh) and %2 (calf); resampled at %3 Hz, Butterworth low-pass of order %4 at %5 Hz run forwards and backwards, centred. Axes: x forward, y left, z up.</source>
+        <translation>重心按式 (24)-(25) 计算，节段比例为 %1（大腿）和 %2（小腿）；以 %3 Hz 重采样，经 %4 阶、截止 %5 Hz 的巴特沃斯低通滤波正反向各一次，并去均值。坐标轴：x 向前，y 向左，z 向上。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Created %1 by Balance Studio.</source>
+        <translation>由 Balance Studio 于 %1 生成。</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>%1 (%2 s to %3 s)</source>
+        <translation>%1（%2 s 至 %3 s）</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Notes:</source>
+        <translation>说明：</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: the report could not be drawn</source>
+        <translation>%1：无法绘制报告</translation>
     </message>
 </context>
 <context>
@@ -3341,6 +3631,144 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
 </context>
 <context>
+    <name>bs::widgets::AssessDialog</name>
+    <message>
+        <location filename="../widgets/src/assess_dialog.cpp" line="+80"/>
+        <source>Assess balance</source>
+        <translation>平衡评估</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Recording:</source>
+        <translation>记录(&amp;R)：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Choose the recording to assess</source>
+        <translation>选择要评估的记录</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A recording (.tsv or .csv)</source>
+        <translation>记录文件（.tsv 或 .csv）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Compare with:</source>
+        <translation>对比(&amp;C)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Choose the recording to compare with</source>
+        <translation>选择用于对比的记录</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Optional: a second recording, e.g. after training</source>
+        <translation>可选：第二个记录，例如训练之后的</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Whole recording</source>
+        <translation>整个记录(&amp;W)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>to</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;From:</source>
+        <translation>从(&amp;F)：</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Phase:</source>
+        <translation>阶段(&amp;P)：</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>&amp;Save report…</source>
+        <translation>保存报告(&amp;S)…</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Recordings (*.tsv *.csv *.txt);;All files (*)</source>
+        <translation>记录文件 (*.tsv *.csv *.txt);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>Choose a recording to assess.</source>
+        <translation>请选择要评估的记录。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Reading %1…</source>
+        <translation>正在读取 %1…</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>%1 compared with %2.</source>
+        <translation>%1 与 %2 对比。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: %2 samples over %3 s after preparation.</source>
+        <translation>%1：预处理后共 %2 个样本，时长 %3 s。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1 (%2 s to %3 s)</source>
+        <translation>%1（%2 s 至 %3 s）</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Measure</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Change</source>
+        <translation>变化</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Save assessment report</source>
+        <translation>保存评估报告</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF 文档 (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>There is no assessment to save.</source>
+        <translation>没有可保存的评估。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Saved the report to %1.</source>
+        <translation>报告已保存到 %1。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: the report could not be written</source>
+        <translation>%1：无法写出报告</translation>
+    </message>
+</context>
+<context>
     <name>bs::widgets::BoundaryDialog</name>
     <message>
         <location filename="../widgets/src/boundary_dialog.cpp" line="+15"/>
@@ -3500,7 +3928,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/src/main_window.cpp" line="+126"/>
+        <location filename="../widgets/src/main_window.cpp" line="+129"/>
         <source>Planning…</source>
         <translation>正在规划…</translation>
     </message>
@@ -3525,7 +3953,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>从 CSV 导入途经点(&amp;I)…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+10"/>
         <source>Export charts as &amp;PNG…</source>
         <translation>将图表导出为 PNG(&amp;P)…</translation>
     </message>
@@ -3540,7 +3968,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>导出运动(&amp;E)…</translation>
     </message>
     <message>
-        <location line="+1145"/>
+        <location line="+1201"/>
         <source>Nothing to export yet: plan the motion first (F5).</source>
         <translation>尚无可导出的内容：请先规划运动（F5）。</translation>
     </message>
@@ -3570,12 +3998,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>为平台控制器或 VR 场景写出规划好的运动</translation>
     </message>
     <message>
-        <location line="-1157"/>
+        <location line="-1213"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location line="-91"/>
+        <location line="-100"/>
         <source>Removed the scene cues of the deleted via points: %1</source>
         <translation>已删除被删途经点上的场景提示：%1</translation>
     </message>
@@ -3590,7 +4018,27 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>正在搜索最短可行时长…</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+67"/>
+        <source>Import &amp;recording…</source>
+        <translation>导入记录(&amp;R)…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Make a project from a recording of the trainee&apos;s movement (active mode)</source>
+        <translation>由受训者运动的记录生成项目（主动模式）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Assess balance…</source>
+        <translation>平衡评估(&amp;A)…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Sway measures of a recording&apos;s centre of gravity, or of two side by side</source>
+        <translation>记录中重心的摆动指标，或两个记录并列对比</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
@@ -3621,12 +4069,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+2"/>
-        <location line="+244"/>
+        <location line="+247"/>
         <source>&amp;Plan</source>
         <translation>规划(&amp;P)</translation>
     </message>
     <message>
-        <location line="-243"/>
+        <location line="-246"/>
         <source>Plan the motion (F5)</source>
         <translation>规划运动（F5）</translation>
     </message>
@@ -3676,7 +4124,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>通过规划搜索满足每一项限值的最短总时长；T_min 只是速度的下界</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+44"/>
         <source>Selected segment</source>
         <translation>所选片段</translation>
     </message>
@@ -3736,7 +4184,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
@@ -3757,6 +4205,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+11"/>
+        <source>&amp;Tools</source>
+        <translation>工具(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
@@ -3792,7 +4245,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>新建项目</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+89"/>
         <location line="+6"/>
         <location line="+155"/>
         <source>Open project</source>
@@ -3969,17 +4422,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-984"/>
+        <location line="-1040"/>
         <source>&amp;VR scene…</source>
         <translation>VR 场景(&amp;V)…</translation>
     </message>
     <message>
-        <location line="+102"/>
+        <location line="+104"/>
         <source>Ed&amp;it…</source>
         <translation>编辑(&amp;I)…</translation>
     </message>
     <message>
-        <location line="+170"/>
+        <location line="+174"/>
         <source>Toolbar</source>
         <translation>工具栏</translation>
     </message>
@@ -3989,7 +4442,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>工具栏(&amp;T)</translation>
     </message>
     <message>
-        <location line="+385"/>
+        <location line="+435"/>
         <source>⚠ Via point %1 is out of reach (%2). Hover over its row for details.</source>
         <translation>⚠ 途经点 %1 无法到达（%2）。将鼠标悬停在该行上可查看详情。</translation>
     </message>
@@ -4585,6 +5038,108 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+1"/>
         <source>A new language takes effect the next time Balance Studio starts.</source>
         <translation>新语言将在下次启动 Balance Studio 时生效。</translation>
+    </message>
+</context>
+<context>
+    <name>bs::widgets::RecordingImportDialog</name>
+    <message>
+        <location filename="../widgets/src/recording_import_dialog.cpp" line="+33"/>
+        <location line="+67"/>
+        <source>Import recording</source>
+        <translation>导入记录</translation>
+    </message>
+    <message>
+        <location line="-64"/>
+        <source>The trainee&apos;s centre of gravity (eq. (24)-(25)) and trunk tilt become via points, one every interval, pinned at the recording&apos;s times.</source>
+        <translation>受训者的重心（式 (24)-(25)）和躯干倾斜变为途经点，每个间隔一个，固定在记录中的时间。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>A recording (.tsv or .csv)</source>
+        <translation>记录文件（.tsv 或 .csv）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Recording:</source>
+        <translation>记录(&amp;R)：</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Platform:</source>
+        <translation>平台(&amp;P)：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Via point &amp;interval:</source>
+        <translation>途经点间隔(&amp;I)：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The paper&apos;s (thigh 0.39, calf 0.42)</source>
+        <translation>论文中的（大腿 0.39，小腿 0.42）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>De Leva 1996 (thigh 0.4095, calf 0.4459)</source>
+        <translation>De Leva 1996（大腿 0.4095，小腿 0.4459）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Segment &amp;fractions:</source>
+        <translation>节段比例(&amp;F)：</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Translation gain:</source>
+        <translation>平移增益(&amp;T)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>T&amp;ilt gain:</source>
+        <translation>倾斜增益(&amp;I)：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+86"/>
+        <source>Choose a recording.</source>
+        <translation>请选择一个记录。</translation>
+    </message>
+    <message>
+        <location line="-79"/>
+        <source>&amp;Import</source>
+        <translation>导入(&amp;I)</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Recordings (*.tsv *.csv *.txt);;All files (*)</source>
+        <translation>记录文件 (*.tsv *.csv *.txt);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>Reading %1…</source>
+        <translation>正在读取 %1…</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+19"/>
+        <source>%n via points over %1 s.</source>
+        <translation>
+            <numerusform>%n 个途经点，时长 %1 s。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Every pose is within the platform&apos;s reach.</source>
+        <translation>所有位姿都在平台可达范围内。</translation>
     </message>
 </context>
 <context>
