@@ -4205,8 +4205,8 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+11"/>
-        <source>&amp;Tools</source>
-        <translation>工具(&amp;T)</translation>
+        <source>Too&amp;ls</source>
+        <translation>工具(&amp;L)</translation>
     </message>
     <message>
         <location line="+3"/>

@@ -485,7 +485,7 @@ void MainWindow::buildMenus()
     view->addAction(m_view3dAction);
     view->addAction(m_historyAction);
 
-    QMenu *tools = menuBar()->addMenu(tr("&Tools"));
+    QMenu *tools = menuBar()->addMenu(tr("Too&ls"));
     tools->addAction(m_assessAction);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
