@@ -3643,12 +3643,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>浏览…</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+19"/>
         <source>&amp;Recording:</source>
         <translation>记录(&amp;R)：</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>Choose the recording to assess</source>
         <translation>选择要评估的记录</translation>
     </message>
@@ -3658,12 +3658,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>记录文件（.tsv 或 .csv）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>&amp;Compare with:</source>
         <translation>对比(&amp;C)：</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-2"/>
         <source>Choose the recording to compare with</source>
         <translation>选择用于对比的记录</translation>
     </message>
@@ -3673,7 +3673,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>可选：第二个记录，例如训练之后的</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source> s</source>
         <translation> s</translation>
     </message>
@@ -3698,7 +3698,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>阶段(&amp;P)：</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source>&amp;Save report…</source>
         <translation>保存报告(&amp;S)…</translation>
     </message>
@@ -5044,12 +5044,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <name>bs::widgets::RecordingImportDialog</name>
     <message>
         <location filename="../widgets/src/recording_import_dialog.cpp" line="+33"/>
-        <location line="+67"/>
+        <location line="+68"/>
         <source>Import recording</source>
         <translation>导入记录</translation>
     </message>
     <message>
-        <location line="-64"/>
+        <location line="-65"/>
         <source>The trainee&apos;s centre of gravity (eq. (24)-(25)) and trunk tilt become via points, one every interval, pinned at the recording&apos;s times.</source>
         <translation>受训者的重心（式 (24)-(25)）和躯干倾斜变为途经点，每个间隔一个，固定在记录中的时间。</translation>
     </message>
@@ -5064,7 +5064,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>浏览…</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>&amp;Recording:</source>
         <translation>记录(&amp;R)：</translation>
     </message>
@@ -5080,11 +5080,16 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+2"/>
-        <source>Via point &amp;interval:</source>
-        <translation>途经点间隔(&amp;I)：</translation>
+        <source>Via point i&amp;nterval:</source>
+        <translation>途经点间隔(&amp;N)：</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+14"/>
+        <source>Ti&amp;lt gain:</source>
+        <translation>倾斜增益(&amp;L)：</translation>
+    </message>
+    <message>
+        <location line="-12"/>
         <source>The paper&apos;s (thigh 0.39, calf 0.42)</source>
         <translation>论文中的（大腿 0.39，小腿 0.42）</translation>
     </message>
@@ -5104,12 +5109,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>平移增益(&amp;T)：</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>T&amp;ilt gain:</source>
-        <translation>倾斜增益(&amp;I)：</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <location line="+86"/>
         <source>Choose a recording.</source>
         <translation>请选择一个记录。</translation>

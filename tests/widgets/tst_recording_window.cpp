@@ -15,7 +15,9 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFile>
+#include <QLabel>
 #include <QPushButton>
+#include <QSet>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -81,6 +83,7 @@ private slots:
     void assessComparesTwoRecordings();
     void assessSavesAReport();
     void assessNamesABadFileAndGoesOn();
+    void dialogsHaveDistinctMnemonicsAndEnterNeverBrowses();
 
 private:
     std::unique_ptr<MainWindow> m_window;
@@ -276,6 +279,45 @@ void TestRecordingWindow::assessNamesABadFileAndGoesOn()
     dialog.setRange(std::nullopt, std::nullopt);
     QVERIFY(assessed.wait(kPlanTimeoutMs));
     QVERIFY(dialog.assessment());
+}
+
+namespace {
+
+//! The mnemonic letters of a dialog's labels and buttons, each as often as it is used.
+QStringList mnemonics(const QWidget &dialog)
+{
+    QStringList letters;
+    const auto add = [&](const QString &text) {
+        const qsizetype at = text.indexOf(u'&');
+        if (at >= 0 && at + 1 < text.size() && text[at + 1] != u'&')
+            letters << text.mid(at + 1, 1).toLower();
+    };
+    for (const QLabel *label : dialog.findChildren<QLabel *>())
+        if (label->buddy())
+            add(label->text());
+    for (const QAbstractButton *button : dialog.findChildren<QAbstractButton *>())
+        add(button->text());
+    return letters;
+}
+
+} // namespace
+
+void TestRecordingWindow::dialogsHaveDistinctMnemonicsAndEnterNeverBrowses()
+{
+    RecordingImportDialog import;
+    AssessDialog assess;
+    for (const QWidget *dialog :
+         {static_cast<QWidget *>(&import), static_cast<QWidget *>(&assess)}) {
+        const QStringList letters = mnemonics(*dialog);
+        QVERIFY(letters.size() >= 3);
+        QCOMPARE(QSet<QString>(letters.begin(), letters.end()).size(), letters.size());
+        // Every label of a field has a buddy (its "&" is a mnemonic, not shown as "&").
+        for (const QLabel *label : dialog->findChildren<QLabel *>())
+            QVERIFY2(!label->text().contains(u'&') || label->buddy(), qPrintable(label->text()));
+        for (const QPushButton *button : dialog->findChildren<QPushButton *>())
+            if (button->text().startsWith(QStringLiteral("Browse")))
+                QVERIFY2(!button->autoDefault(), "Enter would open a file chooser");
+    }
 }
 
 QTEST_MAIN(TestRecordingWindow)

@@ -84,6 +84,7 @@ AssessDialog::AssessDialog(QWidget *parent)
         edit = new QLineEdit;
         edit->setPlaceholderText(placeholder);
         auto *browseButton = new QPushButton(tr("Browse…"));
+        browseButton->setAutoDefault(false); // Enter in the dialog never opens a file chooser
         auto *row = new QHBoxLayout;
         row->addWidget(edit, 1);
         row->addWidget(browseButton);
@@ -92,11 +93,19 @@ AssessDialog::AssessDialog(QWidget *parent)
         connect(edit, &QLineEdit::editingFinished, this, &AssessDialog::reassess);
         return row;
     };
-    form->addRow(tr("&Recording:"), fileRow(m_recording, tr("Choose the recording to assess"),
-                                            tr("A recording (.tsv or .csv)")));
-    form->addRow(tr("&Compare with:"),
-                 fileRow(m_comparedEdit, tr("Choose the recording to compare with"),
-                         tr("Optional: a second recording, e.g. after training")));
+    // A row of a layout gets no buddy from QFormLayout: the labels are made here, so that their
+    // mnemonics work (and show as mnemonics, not as "&").
+    const auto labelFor = [](const QString &text, QWidget *buddy) {
+        auto *label = new QLabel(text);
+        label->setBuddy(buddy);
+        return label;
+    };
+    QHBoxLayout *recordingRow = fileRow(m_recording, tr("Choose the recording to assess"),
+                                        tr("A recording (.tsv or .csv)"));
+    form->addRow(labelFor(tr("&Recording:"), m_recording), recordingRow);
+    QHBoxLayout *comparedRow = fileRow(m_comparedEdit, tr("Choose the recording to compare with"),
+                                       tr("Optional: a second recording, e.g. after training"));
+    form->addRow(labelFor(tr("&Compare with:"), m_comparedEdit), comparedRow);
     m_from = new QDoubleSpinBox;
     m_to = new QDoubleSpinBox;
     for (QDoubleSpinBox *box : {m_from, m_to}) {
@@ -132,6 +141,8 @@ AssessDialog::AssessDialog(QWidget *parent)
     m_table->verticalHeader()->hide();
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setMinimumWidth(420);
+    // All fourteen measures without scrolling at the dialog's size.
+    m_table->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
     results->addWidget(m_table, 0);
     m_plot = new SwayPlot;
     results->addWidget(m_plot, 1);
@@ -154,7 +165,7 @@ AssessDialog::AssessDialog(QWidget *parent)
     connect(m_wholeButton, &QPushButton::clicked, this,
             [this] { setRange(std::nullopt, std::nullopt); });
     connect(m_phase, &QComboBox::currentIndexChanged, this, &AssessDialog::showPhase);
-    resize(1100, 640);
+    resize(1100, 700);
 }
 
 AssessDialog::~AssessDialog() = default;

@@ -41,6 +41,7 @@ RecordingImportDialog::RecordingImportDialog(QWidget *parent)
     m_file = new QLineEdit;
     m_file->setPlaceholderText(tr("A recording (.tsv or .csv)"));
     auto *browseButton = new QPushButton(tr("Browse…"));
+    browseButton->setAutoDefault(false); // Enter imports, never opens a file chooser
     auto *fileRow = new QHBoxLayout;
     fileRow->addWidget(m_file, 1);
     fileRow->addWidget(browseButton);
@@ -55,7 +56,7 @@ RecordingImportDialog::RecordingImportDialog(QWidget *parent)
     m_interval->setSingleStep(0.5);
     m_interval->setSuffix(tr(" s"));
     m_interval->setValue(1.0);
-    form->addRow(tr("Via point &interval:"), m_interval);
+    form->addRow(tr("Via point i&nterval:"), m_interval);
     m_table = new QComboBox;
     m_table->addItem(tr("The paper's (thigh 0.39, calf 0.42)"));
     m_table->addItem(tr("De Leva 1996 (thigh 0.4095, calf 0.4459)"));
@@ -69,7 +70,7 @@ RecordingImportDialog::RecordingImportDialog(QWidget *parent)
         box->setValue(1.0);
     }
     form->addRow(tr("&Translation gain:"), m_gain);
-    form->addRow(tr("T&ilt gain:"), m_tiltGain);
+    form->addRow(tr("Ti&lt gain:"), m_tiltGain);
     layout->addLayout(form);
     m_summary = new QLabel(tr("Choose a recording."));
     m_summary->setWordWrap(true);
