@@ -668,14 +668,21 @@
         <translation>--%1 后面必须紧跟 %2，但给出的是选项 %3</translation>
     </message>
     <message numerus="yes">
-        <location line="+6"/>
+        <location line="+8"/>
+        <source>--%1 is given %n times (%2); give it once</source>
+        <translation>
+            <numerusform>--%1 给出了 %n 次（%2）；请只给一次</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+7"/>
         <source>one PROJECT file expected, got %n: %1</source>
         <translation>
             <numerusform>应为一个 PROJECT 文件，实际为 %n 个：%1</numerusform>
         </translation>
     </message>
     <message>
-        <location line="-145"/>
+        <location line="-154"/>
         <source>With --export: the sample rate in Hz, %1 to %2 (default %3).</source>
         <translation>与 --export 一起使用：采样率，单位 Hz，%1 到 %2（默认 %3）。</translation>
     </message>
@@ -699,7 +706,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>与 --export 一起使用：motion（JSON 运动文件）、csv（时间和六个长度）或 gltf（带平台动画的场景：OUT.glb 为二进制，OUT.gltf 为文本）；默认由 OUT 的扩展名决定，否则为 motion。</translation>
     </message>
     <message>
-        <location line="+146"/>
+        <location line="+155"/>
         <source>--screenshot OUT.png takes at most --at SECONDS and a PROJECT, and no other option</source>
         <translation>--screenshot OUT.png 最多接受 --at SECONDS 和一个 PROJECT，且不能带其他选项</translation>
     </message>
@@ -976,6 +983,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+9"/>
+        <source>%1: the end of the range, %2 s, is not after its start, %3 s</source>
+        <translation>%1：范围终点 %2 s 不晚于其起点 %3 s</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>%1: the range %2 s to %3 s is shorter than the %4 s a measure needs</source>
         <translation>%1：范围 %2 s 至 %3 s 短于测量所需的 %4 s</translation>
     </message>
@@ -3289,6 +3301,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <source>The last %1 s of the recording, after %2 s, are not used: they are shorter than one interval of %3 s</source>
         <translation>记录在 %2 s 之后的最后 %1 s 未被使用：它短于一个 %3 s 的间隔</translation>
     </message>
+    <message>
+        <location line="+9"/>
+        <source>Via point 1 is tilted (roll %1 deg, pitch %2 deg, the trunk&apos;s tilt at the start): the platform leans so before the script begins; a tilt gain of 0 keeps it level</source>
+        <translation>途经点 1 是倾斜的（横滚 %1 度，俯仰 %2 度，即开始时躯干的倾斜）：平台在脚本开始前先倾斜到该位姿；倾斜增益设为 0 可保持水平</translation>
+    </message>
 </context>
 <context>
     <name>bs::Scene</name>
@@ -3633,7 +3650,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::AssessDialog</name>
     <message>
-        <location filename="../widgets/src/assess_dialog.cpp" line="+80"/>
+        <location filename="../widgets/src/assess_dialog.cpp" line="+81"/>
         <source>Assess balance</source>
         <translation>平衡评估</translation>
     </message>
@@ -3658,7 +3675,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>记录文件（.tsv 或 .csv）</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>&amp;Compare with:</source>
         <translation>对比(&amp;C)：</translation>
     </message>
@@ -3708,7 +3725,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>记录文件 (*.tsv *.csv *.txt);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+51"/>
         <source>Choose a recording to assess.</source>
         <translation>请选择要评估的记录。</translation>
     </message>
@@ -3718,7 +3735,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>正在读取 %1…</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+47"/>
         <source>%1 compared with %2.</source>
         <translation>%1 与 %2 对比。</translation>
     </message>
@@ -3743,7 +3760,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>变化</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+41"/>
         <source>Save assessment report</source>
         <translation>保存评估报告</translation>
     </message>
@@ -5043,13 +5060,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::RecordingImportDialog</name>
     <message>
-        <location filename="../widgets/src/recording_import_dialog.cpp" line="+33"/>
-        <location line="+68"/>
+        <location filename="../widgets/src/recording_import_dialog.cpp" line="+34"/>
+        <location line="+67"/>
         <source>Import recording</source>
         <translation>导入记录</translation>
     </message>
     <message>
-        <location line="-65"/>
+        <location line="-64"/>
         <source>The trainee&apos;s centre of gravity (eq. (24)-(25)) and trunk tilt become via points, one every interval, pinned at the recording&apos;s times.</source>
         <translation>受训者的重心（式 (24)-(25)）和躯干倾斜变为途经点，每个间隔一个，固定在记录中的时间。</translation>
     </message>
@@ -5109,8 +5126,8 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>平移增益(&amp;T)：</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+86"/>
+        <location line="+4"/>
+        <location line="+84"/>
         <source>Choose a recording.</source>
         <translation>请选择一个记录。</translation>
     </message>
@@ -5140,6 +5157,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+3"/>
         <source>Every pose is within the platform&apos;s reach.</source>
         <translation>所有位姿都在平台可达范围内。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%n via points are pulled in to stay within the stroke.</source>
+        <translation>
+            <numerusform>%n 个途经点被拉回以保持在行程之内。</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -211,6 +211,15 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
                 CommandLine::tr("--%1 needs %2 right after it, got the option %3")
                     .arg(option.names().constFirst(), option.valueName(), parser.value(option)));
     }
+    // QCommandLineParser keeps every value of an option given twice and value() returns the last:
+    // `--at 2 --at 3` or `--assess A --assess B` would silently use one of them.
+    for (const QString &name : parser.optionNames()) {
+        const QStringList values = parser.values(name);
+        if (values.size() > 1)
+            return usageError(CommandLine::tr("--%1 is given %n times (%2); give it once", nullptr,
+                                              static_cast<int>(values.size()))
+                                  .arg(name, values.join(u", "_s)));
+    }
 
     const QStringList positional = parser.positionalArguments();
     if (positional.size() > 1)

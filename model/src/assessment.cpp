@@ -147,6 +147,14 @@ std::optional<Assessment> assessRecording(const Recording &recording,
                         .arg(last));
         return std::nullopt;
     }
+    if (!(to > from)) {
+        fail(error, AssessmentText::tr("%1: the end of the range, %2 s, is not after its start, "
+                                       "%3 s")
+                        .arg(path)
+                        .arg(to)
+                        .arg(from));
+        return std::nullopt;
+    }
     if (to - from < kAssessmentMinDurationS) {
         fail(error, AssessmentText::tr("%1: the range %2 s to %3 s is shorter than the %4 s a "
                                        "measure needs")

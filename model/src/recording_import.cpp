@@ -271,6 +271,14 @@ std::optional<RecordingImport> importRecording(const Recording &recording,
                             .arg(fixed(duration - used, 3), fixed(used, 3),
                                  number(settings.intervalS));
 
+    // The tilt is the trunk's own, not its change from the start: a trunk that leans at the
+    // start gives a tilted first via point, which the platform takes before the script begins.
+    const Row &first = project.viaPoints.front();
+    if (std::hypot(first[3], first[4]) >= kImportStartTiltNoteDeg)
+        result.notes << ImportText::tr("Via point 1 is tilted (roll %1 deg, pitch %2 deg, the "
+                                       "trunk's tilt at the start): the platform leans so before "
+                                       "the script begins; a tilt gain of 0 keeps it level")
+                            .arg(fixed(first[3], 2), fixed(first[4], 2));
     project.policy.kind = planner::PolicyKind::Fixed;
     project.policy.totalTime = used;
     project.extra.insert(QLatin1String(kRecordingImportKey), provenance(recording, settings));

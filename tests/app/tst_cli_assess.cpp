@@ -214,6 +214,14 @@ void TestCliAssess::usageMistakes_data()
         << QStringList{QStringLiteral("--assess"), rec, QStringLiteral("--segment-table"),
                        QStringLiteral("leva")}
         << QStringLiteral("--segment-table: unknown table \"leva\"");
+    QTest::newRow("twice") << QStringList{QStringLiteral("--assess"), rec,
+                                          QStringLiteral("--assess"), QStringLiteral("y.tsv")}
+                           << QStringLiteral(
+                                  "--assess is given 2 times (x.tsv, y.tsv); give it once");
+    QTest::newRow("compare twice")
+        << QStringList{QStringLiteral("--assess"),  rec, QStringLiteral("--compare"), rec,
+                       QStringLiteral("--compare"), rec}
+        << QStringLiteral("--compare is given 2 times");
     QTest::newRow("gain") << QStringList{QStringLiteral("--assess"), rec, QStringLiteral("--gain"),
                                          QStringLiteral("2")}
                           << QStringLiteral("--gain needs --import-recording");

@@ -178,7 +178,7 @@ void TestCliImport::bundledRecordingPlansExportsAndVerifies()
     QCOMPARE(summary[u"total_time_s"_s].toDouble(), 60.0);
     QVERIFY(summary[u"clamped"_s].toArray().isEmpty());
     QCOMPARE(summary[u"gaps"_s].toArray().size(), 2);
-    QCOMPARE(summary[u"notes"_s].toArray().size(), 2);
+    QCOMPARE(summary[u"notes"_s].toArray().size(), 3); // the two gaps, the tilted start
     run = runApp({u"--plan"_s, out});
     QVERIFY2(run.exitCode == 0, qPrintable(run.describe()));
     const QString motion = m_dir.filePath(u"weight-shift.motion.json"_s);
@@ -229,7 +229,7 @@ void TestCliImport::jsonSummary()
     QCOMPARE(summary[u"recording_file"_s].toString(), m_recording);
     QVERIFY(summary[u"clamped"_s].isArray() && summary[u"clamped"_s].toArray().isEmpty());
     QVERIFY(summary[u"gaps"_s].isArray() && summary[u"gaps"_s].toArray().isEmpty());
-    QCOMPARE(summary[u"notes"_s].toArray().size(), 1); // the dropped 0.5 s
+    QCOMPARE(summary[u"notes"_s].toArray().size(), 2); // the tilted start, the dropped 0.5 s
 }
 
 void TestCliImport::clampedViaPointsAndGapsAreListed()
@@ -398,7 +398,7 @@ void TestCliImport::summaryInChinese()
     QCOMPARE(process.exitCode(), 0);
     const QString text = QString::fromUtf8(process.readAllStandardOutput());
     const QStringList lines = text.split(u'\n', Qt::SkipEmptyParts);
-    QCOMPARE(lines.size(), 4); // written, clamped, gaps, the dropped tail
+    QCOMPARE(lines.size(), 5); // written, clamped, gaps, the tilted start, the dropped tail
     for (const QString &line : lines)
         QVERIFY2(
             std::any_of(line.begin(), line.end(),

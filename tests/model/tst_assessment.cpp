@@ -182,7 +182,8 @@ void TestAssessment::refusesBadRanges_data()
         << 40.0 << qQNaN() << QStringLiteral("start of the range, 40 s");
     QTest::newRow("negative from") << -1.0 << qQNaN() << QStringLiteral("start of the range, -1 s");
     QTest::newRow("to past the end") << qQNaN() << 31.0 << QStringLiteral("end of the range, 31 s");
-    QTest::newRow("to before from") << 20.0 << 10.0 << QStringLiteral("shorter than the 2 s");
+    QTest::newRow("to before from")
+        << 20.0 << 10.0 << QStringLiteral("end of the range, 10 s, is not after its start, 20 s");
     QTest::newRow("too short") << 10.0 << 11.0 << QStringLiteral("shorter than the 2 s");
 }
 

@@ -14,6 +14,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
@@ -121,6 +122,10 @@ void TestRecordingWindow::importDialogPreviewsAndRefusesBadFiles()
     QVERIFY2(dialog.summaryText().contains(QStringLiteral("61 via points")),
              qPrintable(dialog.summaryText()));
     QVERIFY2(dialog.summaryText().contains(QStringLiteral("RKnee")),
+             qPrintable(dialog.summaryText()));
+    // The trunk leans at the start (roll 1.15, pitch 3.175 deg): said, with the way to avoid it.
+    QVERIFY2(dialog.summaryText().contains(QStringLiteral("Via point 1 is tilted (roll 1.15 deg, "
+                                                          "pitch 3.17 deg")),
              qPrintable(dialog.summaryText()));
     // A shorter interval re-imports on its own.
     RecordingImportSettings s = dialog.settings();
@@ -275,10 +280,30 @@ void TestRecordingWindow::assessNamesABadFileAndGoesOn()
     QVERIFY(assessed.wait(kPlanTimeoutMs));
     QVERIFY(!dialog.assessment());
     QVERIFY2(dialog.errorText().contains(QStringLiteral("70 s")), qPrintable(dialog.errorText()));
-    // And back to a good one.
-    dialog.setRange(std::nullopt, std::nullopt);
+    // The mistake does not lock the dialog: the range stays editable, Whole recording resets it.
+    auto *whole = dialog.findChild<QPushButton *>(QString(), Qt::FindChildrenRecursively);
+    for (QPushButton *b : dialog.findChildren<QPushButton *>())
+        if (b->text().contains(QStringLiteral("Whole")))
+            whole = b;
+    QVERIFY(whole->isEnabled());
+    for (QDoubleSpinBox *box : dialog.findChildren<QDoubleSpinBox *>())
+        QVERIFY(box->isEnabled());
+    // A reversed range is named as such.
+    dialog.setRange(50.0, 45.0);
+    QVERIFY(assessed.wait(kPlanTimeoutMs));
+    QVERIFY2(dialog.errorText().contains(QStringLiteral("not after its start")),
+             qPrintable(dialog.errorText()));
+    whole->click();
     QVERIFY(assessed.wait(kPlanTimeoutMs));
     QVERIFY(dialog.assessment());
+    // Another recording starts with its whole range, whatever range the last one had.
+    dialog.setRange(70.0, std::nullopt);
+    QVERIFY(assessed.wait(kPlanTimeoutMs));
+    QVERIFY(!dialog.assessment());
+    dialog.setRecordingPath(scaledCopy(m_dir, 1.0));
+    QVERIFY(assessed.wait(kPlanTimeoutMs));
+    QVERIFY2(dialog.assessment(), qPrintable(dialog.errorText()));
+    QCOMPARE(dialog.assessment()->whole.from, 0.0);
 }
 
 namespace {

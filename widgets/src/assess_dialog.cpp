@@ -16,6 +16,7 @@
 #include <QLineEdit>
 #include <QPainter>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
@@ -211,6 +212,11 @@ void AssessDialog::reassess()
 {
     const QString first = m_recording->text().trimmed();
     const QString second = m_comparedEdit->text().trimmed();
+    // Another recording starts with its whole range.
+    if (m_requested && m_requested->first != first) {
+        m_rangeFrom.reset();
+        m_rangeTo.reset();
+    }
     // editingFinished also comes when a field merely loses the focus: nothing new to assess.
     const Request request{first, second, m_rangeFrom, m_rangeTo};
     if (m_requested && *m_requested == request && (m_assessment || m_pending > 0))
@@ -261,9 +267,12 @@ void AssessDialog::showResult()
 {
     const bool ok = m_assessment.has_value();
     m_saveButton->setEnabled(ok);
-    m_wholeButton->setEnabled(ok);
+    // After a range the recording does not allow, the range stays editable (and Whole recording
+    // resets it): a mistake in it must never lock the dialog.
+    const bool rangeSet = m_rangeFrom.has_value() || m_rangeTo.has_value();
+    m_wholeButton->setEnabled(ok || rangeSet);
     for (QDoubleSpinBox *box : {m_from, m_to})
-        box->setEnabled(ok);
+        box->setEnabled(ok || rangeSet);
     if (ok) {
         const QSignalBlocker blockFrom(m_from), blockTo(m_to);
         // The range the spin boxes may take is the recording's; the values are the range used.
@@ -364,6 +373,13 @@ void AssessDialog::showPhase()
         }
     }
     m_table->resizeColumnsToContents();
+    // Wide enough for every column (a comparison has four): the drawings take what is left.
+    int width = 2 * m_table->frameWidth() + 4;
+    for (int c = 0; c < m_table->columnCount(); ++c)
+        width += m_table->columnWidth(c);
+    if (m_table->verticalScrollBar()->isVisible())
+        width += m_table->verticalScrollBar()->width();
+    m_table->setMinimumWidth(std::max(420, width));
     std::vector<SwayTrace> traces{{first, traceColour(0), firstName}};
     if (second)
         traces.push_back({second, traceColour(1), secondName});

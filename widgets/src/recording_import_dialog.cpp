@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
@@ -72,11 +73,10 @@ RecordingImportDialog::RecordingImportDialog(QWidget *parent)
     form->addRow(tr("&Translation gain:"), m_gain);
     form->addRow(tr("Ti&lt gain:"), m_tiltGain);
     layout->addLayout(form);
-    m_summary = new QLabel(tr("Choose a recording."));
-    m_summary->setWordWrap(true);
-    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_summary->setMinimumHeight(80);
-    m_summary->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    // Read-only text that scrolls: an import with many clamped via points lists them all.
+    m_summary = new QPlainTextEdit(tr("Choose a recording."));
+    m_summary->setReadOnly(true);
+    m_summary->setMinimumHeight(100);
     layout->addWidget(m_summary, 1);
     m_buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     m_buttons->button(QDialogButtonBox::Ok)->setText(tr("&Import"));
@@ -142,7 +142,7 @@ RecordingImportSettings RecordingImportDialog::settings() const
 
 QString RecordingImportDialog::summaryText() const
 {
-    return m_summary->text();
+    return m_summary->toPlainText();
 }
 
 void RecordingImportDialog::reimport()
@@ -158,11 +158,11 @@ void RecordingImportDialog::reimport()
     m_result.reset();
     m_buttons->button(QDialogButtonBox::Ok)->setEnabled(false);
     if (path.isEmpty()) {
-        m_summary->setText(tr("Choose a recording."));
+        m_summary->setPlainText(tr("Choose a recording."));
         emit imported();
         return;
     }
-    m_summary->setText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
+    m_summary->setPlainText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
     const RecordingImportSettings s = settings();
     const QString preset = m_preset->currentText();
     ++m_pending;
@@ -175,7 +175,7 @@ void RecordingImportDialog::reimport()
         Outcome outcome = watcher->result();
         m_result = std::move(outcome.result);
         if (!m_result) {
-            m_summary->setText(outcome.error);
+            m_summary->setPlainText(outcome.error);
         } else {
             const Project &p = m_result->project;
             const double duration = p.timing.empty() || std::isnan(p.timing.back().arrival)
@@ -185,9 +185,13 @@ void RecordingImportDialog::reimport()
                                .arg(QLocale().toString(duration, 'f', 1));
             if (m_result->clamped.empty())
                 text += QLatin1Char(' ') + tr("Every pose is within the platform's reach.");
+            else
+                text +=
+                    QLatin1Char(' ') + tr("%n via points are pulled in to stay within the stroke.",
+                                          nullptr, int(m_result->clamped.size()));
             for (const QString &note : m_result->notes)
                 text += QStringLiteral("\n• ") + note;
-            m_summary->setText(text);
+            m_summary->setPlainText(text);
         }
         m_buttons->button(QDialogButtonBox::Ok)->setEnabled(m_result.has_value());
         emit imported();

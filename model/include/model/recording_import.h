@@ -20,6 +20,9 @@ namespace bs {
 inline constexpr double kImportMinIntervalS = 0.05; //!< [s]
 inline constexpr double kImportMaxIntervalS = 60.0; //!< [s]
 inline constexpr double kImportMaxGain = 10.0;      //!< of translationGain and tiltGain (min 0)
+//! A first via point tilted by this much or more (hypot of roll and pitch) [deg] is noted: the
+//! platform leans so before the script begins.
+inline constexpr double kImportStartTiltNoteDeg = 0.5;
 //! How far inside the stroke a clamped via point is put [mm]: the planned spline through a
 //! clamped via point then has room to round its corner without leaving the stroke.
 inline constexpr double kImportStrokeMarginMm = 1.0;

@@ -15,6 +15,7 @@ class QDialogButtonBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QPlainTextEdit;
 
 namespace bs::widgets {
 
@@ -51,7 +52,7 @@ private:
     QComboBox *m_table = nullptr;
     QDoubleSpinBox *m_gain = nullptr;
     QDoubleSpinBox *m_tiltGain = nullptr;
-    QLabel *m_summary = nullptr;
+    QPlainTextEdit *m_summary = nullptr;
     QDialogButtonBox *m_buttons = nullptr;
     std::optional<RecordingImport> m_result;
     //! What the newest result (or the one on its way) was made from.
