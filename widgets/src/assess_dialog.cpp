@@ -169,7 +169,13 @@ AssessDialog::AssessDialog(QWidget *parent)
     resize(1100, 700);
 }
 
-AssessDialog::~AssessDialog() = default;
+AssessDialog::~AssessDialog()
+{
+    // ~QDialog hides the dialog, and a line edit losing the focus then emits editingFinished:
+    // it must not reach reassess() on an object that is no longer an AssessDialog.
+    for (QLineEdit *edit : {m_recording, m_comparedEdit})
+        edit->disconnect(this);
+}
 
 void AssessDialog::browse(QLineEdit *edit, const QString &title)
 {

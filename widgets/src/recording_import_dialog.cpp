@@ -95,6 +95,13 @@ RecordingImportDialog::RecordingImportDialog(QWidget *parent)
     resize(620, 460);
 }
 
+RecordingImportDialog::~RecordingImportDialog()
+{
+    // ~QDialog hides the dialog, and the line edit losing the focus then emits editingFinished:
+    // it must not reach reimport() on an object that is no longer a RecordingImportDialog.
+    m_file->disconnect(this);
+}
+
 void RecordingImportDialog::browse()
 {
     const QString path = QFileDialog::getOpenFileName(

@@ -24,6 +24,7 @@ class RecordingImportDialog : public QDialog
     Q_OBJECT
 public:
     explicit RecordingImportDialog(QWidget *parent = nullptr);
+    ~RecordingImportDialog() override;
 
     void setRecordingPath(const QString &path);
     void setSettings(const RecordingImportSettings &settings);
