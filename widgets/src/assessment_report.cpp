@@ -76,6 +76,34 @@ QString number(double value, int decimals)
     return locale.toString(value, 'f', decimals);
 }
 
+//! Starts a drawing: saves the painter, turns antialiasing on and writes `title` above it.
+void beginDrawing(QPainter &p, const QRectF &area, const QString &title)
+{
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing);
+    const QFontMetricsF fm(p.font());
+    p.setPen(Qt::black);
+    p.drawText(QRectF(area.left(), area.top(), area.width(), fm.height() * 1.4),
+               Qt::AlignHCenter | Qt::AlignVCenter, title);
+}
+
+//! A trace's path through `toScreen`, in its colour, a little transparent.
+template <typename ToScreen>
+void drawTrace(QPainter &p, const SwayTrace &trace, int alpha, const ToScreen &toScreen)
+{
+    QPainterPath path;
+    const auto &points = trace.phase->path.points;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const QPointF s = toScreen(points[i]);
+        i == 0 ? path.moveTo(s) : path.lineTo(s);
+    }
+    QColor line = trace.colour;
+    line.setAlpha(alpha);
+    p.setPen(QPen(line, 0.8));
+    p.setBrush(Qt::NoBrush);
+    p.drawPath(path);
+}
+
 } // namespace
 
 QColor traceColour(int index)
@@ -85,13 +113,8 @@ QColor traceColour(int index)
 
 void paintHorizontalPath(QPainter &p, const QRectF &area, const std::vector<SwayTrace> &traces)
 {
-    p.save();
-    p.setRenderHint(QPainter::Antialiasing);
+    beginDrawing(p, area, ReportText::tr("Horizontal path, seen from above"));
     const QFontMetricsF fm(p.font());
-    p.setPen(Qt::black);
-    p.drawText(QRectF(area.left(), area.top(), area.width(), fm.height() * 1.4),
-               Qt::AlignHCenter | Qt::AlignVCenter,
-               ReportText::tr("Horizontal path, seen from above"));
     const QRectF frame = area.adjusted(fm.horizontalAdvance(QStringLiteral("-000")) + 10,
                                        fm.height() * 1.6, -6, -fm.height() * 2.4);
     // Screen right is the trainee's right (-y), screen up is forward (+x).
@@ -136,17 +159,7 @@ void paintHorizontalPath(QPainter &p, const QRectF &area, const std::vector<Sway
 
     p.setClipRect(plot);
     for (const SwayTrace &t : traces) {
-        QPainterPath path;
-        const auto &points = t.phase->path.points;
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            const QPointF s = toScreen(points[i].x(), points[i].y());
-            i == 0 ? path.moveTo(s) : path.lineTo(s);
-        }
-        QColor line = t.colour;
-        line.setAlpha(170);
-        p.setPen(QPen(line, 0.8));
-        p.setBrush(Qt::NoBrush);
-        p.drawPath(path);
+        drawTrace(p, t, 170, [&](const Eigen::Vector3d &q) { return toScreen(q.x(), q.y()); });
         QPainterPath outline;
         const auto ellipse = ellipseOutline(t.phase->measures.ellipse);
         for (std::size_t i = 0; i < ellipse.size(); ++i) {
@@ -163,12 +176,8 @@ void paintHorizontalPath(QPainter &p, const QRectF &area, const std::vector<Sway
 
 void paint3dPath(QPainter &p, const QRectF &area, const std::vector<SwayTrace> &traces)
 {
-    p.save();
-    p.setRenderHint(QPainter::Antialiasing);
+    beginDrawing(p, area, ReportText::tr("3D path, oblique view"));
     const QFontMetricsF fm(p.font());
-    p.setPen(Qt::black);
-    p.drawText(QRectF(area.left(), area.top(), area.width(), fm.height() * 1.4),
-               Qt::AlignHCenter | Qt::AlignVCenter, ReportText::tr("3D path, oblique view"));
     const QRectF plot = area.adjusted(6, fm.height() * 1.6, -6, -fm.height() * 1.6);
     // The viewer stands in front and to the right of the trainee, a little above: azimuth
     // 30 degrees from straight ahead, elevation 20 degrees (an orthographic projection).
@@ -200,17 +209,7 @@ void paint3dPath(QPainter &p, const QRectF &area, const std::vector<SwayTrace> &
     }
     p.setClipRect(plot);
     for (const SwayTrace &t : traces) {
-        QPainterPath path;
-        const auto &points = t.phase->path.points;
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            const QPointF s = toScreen(points[i]);
-            i == 0 ? path.moveTo(s) : path.lineTo(s);
-        }
-        QColor line = t.colour;
-        line.setAlpha(190);
-        p.setPen(QPen(line, 0.8));
-        p.setBrush(Qt::NoBrush);
-        p.drawPath(path);
+        drawTrace(p, t, 190, toScreen);
     }
     p.setClipping(false);
     // A scale bar of a round length.

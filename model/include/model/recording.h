@@ -53,12 +53,12 @@ struct Recording
 {
     QString path;
     //! Evenly or unevenly timed, strictly increasing; gaps filled (see `gaps`).
-    std::vector<double> time;                  //!< [s], as in the file
-    std::vector<planner::BodyFrame> frames;    //!< platform axes, mm, rad
-    std::vector<RecordingEvent> events;        //!< in file order
-    std::vector<RecordingGap> gaps;            //!< what was bridged
-    bool millimetres = false;                  //!< the file said "# units: mm"
-    double rateHz = 0.0;                       //!< the median sampling rate
+    std::vector<double> time;               //!< [s], as in the file
+    std::vector<planner::BodyFrame> frames; //!< platform axes, mm, rad
+    std::vector<RecordingEvent> events;     //!< in file order
+    std::vector<RecordingGap> gaps;         //!< what was bridged
+    bool millimetres = false;               //!< the file said "# units: mm"
+    double rateHz = 0.0;                    //!< the median sampling rate
 };
 
 //! Reads `path` (docs/recording-format.md). At least 2 frames. On failure returns nullopt and sets
