@@ -38,7 +38,8 @@ struct RecordingEvent
 };
 
 //! Samples the reader did not take as they were: a run of missing frames (NaN or empty cells, a
-//! repeated frame, a jump in time) that it bridged by linear interpolation.
+//! repeated frame, a jump in time) that it bridged by linear interpolation, or a duplicated line
+//! (the same time and values as the line before) that it dropped (`frames` 0, from == to).
 struct RecordingGap
 {
     double from = 0.0;       //!< the last good sample before it [s]
