@@ -1080,12 +1080,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::AssessmentReport</name>
     <message>
-        <location filename="../widgets/src/assessment_report.cpp" line="+94"/>
+        <location filename="../widgets/src/assessment_report.cpp" line="+116"/>
         <source>Horizontal path, seen from above</source>
         <translation>水平路径（俯视）</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>to the right [mm]</source>
         <translation>向右 [mm]</translation>
     </message>
@@ -1095,12 +1095,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>向前 [mm]</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+22"/>
         <source>3D path, oblique view</source>
         <translation>三维路径（斜视）</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+41"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
@@ -2676,6 +2676,11 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+5"/>
+        <source>a recording of the trainee&apos;s joints (import it to make a project)</source>
+        <translation>受训者关节的记录（导入它即可生成项目）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>a glTF scene</source>
         <translation>glTF 场景</translation>
     </message>
@@ -3085,7 +3090,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Recording</name>
     <message>
-        <location filename="../model/src/recording.cpp" line="+188"/>
+        <location filename="../model/src/recording.cpp" line="+189"/>
         <source>%1, line %2: unknown units &quot;%3&quot; (the units line reads &quot;# units: m&quot; or &quot;# units: mm&quot;)</source>
         <translation>%1，第 %2 行：未知单位“%3”（单位行应为“# units: m”或“# units: mm”）</translation>
     </message>
@@ -3115,7 +3120,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1，第 %2 行：第 %3 列（%4）和第 %5 列（%6）表示同一个量</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+14"/>
+        <source>a Balance Studio project</source>
+        <translation>Balance Studio 项目</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: this is %2, not a recording</source>
+        <translation>%1：这是%2，不是记录文件</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <location line="+25"/>
         <source>%1, line %2, column %3 (%4): &quot;%5&quot; is not a number</source>
         <translation>%1，第 %2 行，第 %3 列（%4）：“%5”不是数字</translation>
@@ -3182,7 +3197,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1，第 %2 行：采样数超过 %3 个</translation>
     </message>
     <message>
-        <location line="-391"/>
+        <location line="-399"/>
         <source>empty cell in %1 (column %2)</source>
         <translation>%1 中有空单元格（第 %2 列）</translation>
     </message>
@@ -3192,17 +3207,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1 中有 NaN（第 %2 列）</translation>
     </message>
     <message>
-        <location line="+224"/>
+        <location line="+232"/>
         <source>a duplicate of line %1, dropped</source>
         <translation>与第 %1 行重复，已丢弃</translation>
     </message>
     <message>
-        <location line="-216"/>
+        <location line="-224"/>
         <source>repeated frame</source>
         <translation>重复的帧</translation>
     </message>
     <message>
-        <location line="+276"/>
+        <location line="+284"/>
         <source>%1: the file is empty: a recording has a header line and at least 2 samples</source>
         <translation>%1：文件为空：记录需要一个表头行和至少 2 个采样</translation>
     </message>
@@ -3720,7 +3735,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>保存报告(&amp;S)…</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+27"/>
         <source>Recordings (*.tsv *.csv *.txt);;All files (*)</source>
         <translation>记录文件 (*.tsv *.csv *.txt);;所有文件 (*)</translation>
     </message>
@@ -5061,12 +5076,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <name>bs::widgets::RecordingImportDialog</name>
     <message>
         <location filename="../widgets/src/recording_import_dialog.cpp" line="+34"/>
-        <location line="+67"/>
+        <location line="+74"/>
         <source>Import recording</source>
         <translation>导入记录</translation>
     </message>
     <message>
-        <location line="-64"/>
+        <location line="-71"/>
         <source>The trainee&apos;s centre of gravity (eq. (24)-(25)) and trunk tilt become via points, one every interval, pinned at the recording&apos;s times.</source>
         <translation>受训者的重心（式 (24)-(25)）和躯干倾斜变为途经点，每个间隔一个，固定在记录中的时间。</translation>
     </message>
@@ -5127,17 +5142,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+4"/>
-        <location line="+84"/>
+        <location line="+91"/>
         <source>Choose a recording.</source>
         <translation>请选择一个记录。</translation>
     </message>
     <message>
-        <location line="-79"/>
+        <location line="-86"/>
         <source>&amp;Import</source>
         <translation>导入(&amp;I)</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+27"/>
         <source>Recordings (*.tsv *.csv *.txt);;All files (*)</source>
         <translation>记录文件 (*.tsv *.csv *.txt);;所有文件 (*)</translation>
     </message>

@@ -339,6 +339,12 @@ QString describeNonProjectFile(const QString &path)
         return PipelineText::tr("a binary glTF scene");
     if (head.startsWith("# format: balance-studio-motion-csv"))
         return PipelineText::tr("a motion CSV");
+    // A recording of the trainee's joints (docs/recording-format.md): its header names a time
+    // column and the joints' positions.
+    const QByteArray start = file.peek(4096);
+    if ((start.contains("TimeStamp") || start.contains("time_s")) && start.contains(".PosX"))
+        return PipelineText::tr("a recording of the trainee's joints (import it to make a "
+                                "project)");
     if (!head.trimmed().startsWith('{'))
         return {};
     const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();

@@ -2,6 +2,7 @@
 #include "model/recording.h"
 
 #include "delimited_text.h"
+#include "model/pipeline.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -266,6 +267,14 @@ bool Reader::header(QByteArrayView line, qsizetype number)
                             .arg(c + 1)
                             .arg(m_names.back()));
         *slot = int(c);
+    }
+    // A project, a motion file or a glTF scene given as a recording: named for what it is.
+    if (m_timeColumn < 0 && line.trimmed().startsWith('{')) {
+        QString what = describeNonProjectFile(m_path);
+        if (what.isEmpty() && loadProject(m_path, nullptr))
+            what = RecordingText::tr("a Balance Studio project");
+        if (!what.isEmpty())
+            return fail(RecordingText::tr("%1: this is %2, not a recording").arg(m_path, what));
     }
     if (m_timeColumn < 0)
         return fail(RecordingText::tr("%1, line %2: the header has no time column (time_s or "

@@ -63,6 +63,7 @@ private slots:
     void usageMistakes();
     void badFiles_data();
     void badFiles();
+    void aRecordingIsNotAProject();
 
 private:
     QString write(const QString &name, const QByteArray &content);
@@ -247,6 +248,9 @@ void TestCliAssess::badFiles_data()
                              << QStringLiteral("missing.tsv");
     QTest::newRow("not a recording")
         << QStringLiteral("notes.tsv") << QStringList{} << QStringLiteral("notes.tsv, line 1");
+    QTest::newRow("a project") << QStringLiteral("project.json") << QStringList{}
+                               << QStringLiteral("project.json: this is a Balance Studio project, "
+                                                 "not a recording");
     QTest::newRow("range past the end")
         << QStringLiteral("circle.tsv")
         << QStringList{QStringLiteral("--from"), QStringLiteral("40")}
@@ -263,6 +267,8 @@ void TestCliAssess::badFiles()
     QFETCH(QStringList, extra);
     QFETCH(QString, expected);
     write(QStringLiteral("notes.tsv"), "shopping list\nmilk\n");
+    QFile::remove(m_dir.filePath(QStringLiteral("project.json")));
+    QFile::copy(example("paper-table3.json"), m_dir.filePath(QStringLiteral("project.json")));
     const QString path = m_dir.filePath(file);
     for (bool json : {false, true}) {
         QStringList arguments{QStringLiteral("--assess"), path};
@@ -277,6 +283,16 @@ void TestCliAssess::badFiles()
             QCOMPARE(QJsonDocument::fromJson(run.out).object().value(u"status").toString(),
                      QStringLiteral("error"));
     }
+}
+
+void TestCliAssess::aRecordingIsNotAProject()
+{
+    const Run run = runApp({QStringLiteral("--plan"), m_circle});
+    QCOMPARE(run.exitCode, 1);
+    QVERIFY2(run.errLines().value(0).contains(
+                 QStringLiteral("this is a recording of the trainee's joints (import it to make "
+                                "a project), not a Balance Studio project")),
+             qPrintable(run.describe()));
 }
 
 QTEST_GUILESS_MAIN(TestCliAssess)
