@@ -264,9 +264,10 @@ int verify(const CommandLineRequest &request, QTextStream &out, QTextStream &err
     return exitCode(ExitCode::Ok);
 }
 
-//! --import-recording stopped by `line`: on `err` (and as JSON with --json), exit status 1.
-int importFailure(const CommandLineRequest &request, const QString &line, QTextStream &out,
-                  QTextStream &err)
+//! --import-recording or --assess stopped by `line`: on `err` (and as JSON with --json, naming
+//! the recording), exit status 1.
+int recordingFailure(const CommandLineRequest &request, const QString &line, QTextStream &out,
+                     QTextStream &err)
 {
     err << oneLine(line) << Qt::endl;
     if (request.json) {
@@ -318,20 +319,20 @@ int importRecordingAction(const CommandLineRequest &request, QTextStream &out, Q
 {
     // A wrong --out costs no reading.
     if (const QString problem = checkOutputFile(request.outputPath); !problem.isEmpty())
-        return importFailure(request, problem, out, err);
+        return recordingFailure(request, problem, out, err);
     QString error;
     const std::optional<PlatformSpec> platform = loadPreset(request.presetName, &error);
     if (!platform)
-        return importFailure(request, error, out, err);
+        return recordingFailure(request, error, out, err);
     const std::optional<Recording> recording = loadRecording(request.recordingPath, &error);
     if (!recording)
-        return importFailure(request, error, out, err);
+        return recordingFailure(request, error, out, err);
     const std::optional<RecordingImport> imported =
         importRecording(*recording, *platform, request.importSettings, &error);
     if (!imported)
-        return importFailure(request, error, out, err);
+        return recordingFailure(request, error, out, err);
     if (!saveProject(imported->project, request.outputPath, &error))
-        return importFailure(request, error, out, err);
+        return recordingFailure(request, error, out, err);
 
     if (request.json) {
         writeJson(out, importJson(request, *recording, *imported));
@@ -363,18 +364,6 @@ int importRecordingAction(const CommandLineRequest &request, QTextStream &out, Q
     return exitCode(ExitCode::Ok);
 }
 
-//! A failed --assess: the one line on stderr, and with --json the error object.
-int assessFailure(const CommandLineRequest &request, const QString &line, QTextStream &out,
-                  QTextStream &err)
-{
-    err << oneLine(line) << Qt::endl;
-    if (request.json)
-        writeJson(out, QJsonObject{{u"status"_s, u"error"_s},
-                                   {u"message"_s, oneLine(line)},
-                                   {u"recording_file"_s, request.recordingPath}});
-    return exitCode(ExitCode::BadInput);
-}
-
 //! One table of measures: one column per recording, and the change when there are two.
 void printMeasures(QTextStream &out, const planner::SwayMeasures &first,
                    const planner::SwayMeasures *second)
@@ -401,7 +390,7 @@ int assessAction(const CommandLineRequest &request, QTextStream &out, QTextStrea
 {
     if (!request.outputPath.isEmpty())
         if (const QString problem = checkOutputFile(request.outputPath); !problem.isEmpty())
-            return assessFailure(request, problem, out, err);
+            return recordingFailure(request, problem, out, err);
     AssessmentSettings settings;
     settings.fractions = request.importSettings.fractions;
     settings.from = request.fromSeconds;
@@ -415,17 +404,17 @@ int assessAction(const CommandLineRequest &request, QTextStream &out, QTextStrea
     };
     const std::optional<Assessment> first = assessFile(request.recordingPath);
     if (!first)
-        return assessFailure(request, error, out, err);
+        return recordingFailure(request, error, out, err);
     std::optional<Assessment> second;
     if (!request.comparedPath.isEmpty()) {
         second = assessFile(request.comparedPath);
         if (!second)
-            return assessFailure(request, error, out, err);
+            return recordingFailure(request, error, out, err);
     }
     if (!request.outputPath.isEmpty() &&
         !widgets::renderAssessmentReport(*first, second ? &*second : nullptr, request.outputPath,
                                          &error))
-        return assessFailure(request, error, out, err);
+        return recordingFailure(request, error, out, err);
 
     if (request.json) {
         QJsonObject object = assessmentJson(*first);
