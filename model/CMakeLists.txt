@@ -9,6 +9,10 @@ add_library(model STATIC
   src/json_text.h
   include/model/atomic_file.h
   src/atomic_file.cpp
+  src/input_file.h
+  src/input_file.cpp
+  src/json_keys.h
+  src/json_keys.cpp
   src/pipeline.cpp
   src/project_reader.cpp
   src/project_reader.h

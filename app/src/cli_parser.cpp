@@ -1,5 +1,7 @@
 #include "cli_parser.h"
 
+#include "model/cell_value.h"
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -444,10 +446,12 @@ CommandLineRequest parseCommandLine(const QStringList &arguments)
         const QString text = parser.value(totalTimeOption);
         bool ok = false;
         const double seconds = text.toDouble(&ok);
-        if (!ok || !std::isfinite(seconds) || seconds <= 0.0)
-            return usageError(
-                CommandLine::tr("--total-time: expected a positive number of seconds, got \"%1\"")
-                    .arg(text));
+        // The bounds of the project file's total_time_s.
+        if (!ok || !std::isfinite(seconds) || seconds <= 0.0 || seconds > kMaxTotalTimeS)
+            return usageError(CommandLine::tr("--total-time: expected a number of seconds above 0 "
+                                              "and at most %1, got \"%2\"")
+                                  .arg(kMaxTotalTimeS, 0, 'f', 0)
+                                  .arg(text));
         request.totalTime = seconds;
     }
 

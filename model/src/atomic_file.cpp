@@ -8,8 +8,31 @@ namespace bs {
 bool writeFileAtomically(const QString &path, const QByteArray &data, QString *error)
 {
     return writeFileAtomically(
-        path, [&data](QIODevice &file) { return file.write(data) == data.size(); }, error);
+        path, [&data](QIODevice &file) { return writeFully(file, data.constData(), data.size()); },
+        error);
 }
+
+bool writeFully(QIODevice &device, const char *data, qint64 size)
+{
+    for (qint64 done = 0; done < size;) {
+        const qint64 written = device.write(data + done, size - done);
+        if (written <= 0)
+            return false;
+        done += written;
+    }
+    return true;
+}
+
+namespace {
+
+//! QFileDevice::flush() as writeFully() writes: a flush that stops short sets no reason, the next
+//! attempt fails with the system's.
+bool flushFully(QSaveFile &file)
+{
+    return file.flush() || file.flush();
+}
+
+} // namespace
 
 bool writeFileAtomically(const QString &path, const std::function<bool(QIODevice &file)> &write,
                          QString *error)
@@ -23,7 +46,9 @@ bool writeFileAtomically(const QString &path, const std::function<bool(QIODevice
     };
     if (!file.open(QIODevice::WriteOnly))
         return failed(QT_TRANSLATE_NOOP("bs::File", "%1: cannot write the file: %2"));
-    if (!write(file))
+    // flush() before commit(): commit() closes the file, which clears the reason of a failed
+    // write ("No space left on device") to "Unknown error".
+    if (!write(file) || !flushFully(file) || file.error() != QFileDevice::NoError)
         return failed(QT_TRANSLATE_NOOP("bs::File", "%1: cannot write the file: %2"));
     if (!file.commit())
         return failed(QT_TRANSLATE_NOOP("bs::File", "%1: cannot save the file: %2"));

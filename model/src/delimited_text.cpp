@@ -1,59 +1,11 @@
 // The one reader of the model's delimited text files (delimited_text.h).
 #include "delimited_text.h"
 
-#include <QFileInfo>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace bs::detail {
-
-namespace {
-
-struct DelimitedText
-{
-    Q_DECLARE_TR_FUNCTIONS(bs::DelimitedText)
-};
-
-bool fail(QString *error, const QString &message)
-{
-    if (error)
-        *error = message;
-    return false;
-}
-
-} // namespace
-
-bool openTextFile(QFile &file, const QString &path, qint64 maxBytes, QString *error)
-{
-    // Before open(): opening a FIFO would wait for a writer, and a device never ends.
-    const QFileInfo info(path);
-    if (info.isDir())
-        return fail(error, DelimitedText::tr("%1: is a folder, not a file").arg(path));
-    if (info.exists() && !info.isFile())
-        return fail(error, DelimitedText::tr("%1: is not a regular file (a device, a pipe or a "
-                                             "socket cannot be read as a file)")
-                               .arg(path));
-    file.setFileName(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return fail(error,
-                    DelimitedText::tr("%1: cannot be read (%2)").arg(path, file.errorString()));
-    if (file.isSequential()) {
-        file.close();
-        return fail(error, DelimitedText::tr("%1: is not a regular file (a device, a pipe or a "
-                                             "socket cannot be read as a file)")
-                               .arg(path));
-    }
-    if (maxBytes >= 0 && file.size() > maxBytes) {
-        file.close();
-        return fail(error, DelimitedText::tr("%1: the file is %2 MiB, more than the %3 MiB allowed")
-                               .arg(path)
-                               .arg(double(file.size()) / (1024.0 * 1024.0), 0, 'f', 1)
-                               .arg(double(maxBytes) / (1024.0 * 1024.0), 0, 'f', 1));
-    }
-    return true;
-}
 
 LineReader::LineReader(QIODevice &device, qsizetype maxLength)
     : m_device(device)

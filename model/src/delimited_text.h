@@ -1,6 +1,6 @@
 // The one reader of the model's delimited text files (internal): recordings, vehicle recordings
-// and ground motion records. A file is opened only when it is a regular file within its size
-// bound, read one bounded line at a time (never whole), split into trimmed cells at a separator
+// and ground motion records. A file is opened by openInputFile() (input_file.h), read one bounded
+// line at a time (never whole), split into trimmed cells at a separator
 // and its numbers read in the C locale ('.' decimals), whatever the user's locale.
 #pragma once
 
@@ -14,12 +14,6 @@
 #include <vector>
 
 namespace bs::detail {
-
-//! Opens `file` (named `path`) for reading. Refuses, with a message naming the path and the
-//! reason, a folder, something that is not a regular file (a FIFO, a device such as /dev/zero),
-//! a file that cannot be opened and, when `maxBytes` >= 0, a file larger than `maxBytes`, all
-//! before a byte is read.
-bool openTextFile(QFile &file, const QString &path, qint64 maxBytes, QString *error);
 
 //! One line of a text file at a time, with its number; a line longer than the bound is refused,
 //! not read whole.

@@ -4,6 +4,9 @@
 #include "model/commands.h"
 #include "model/scene_link.h"
 
+#include "input_file.h"
+#include "project_reader.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -518,17 +521,12 @@ bool Document::importCsv(const QString &path, QString *error)
             *error = noScriptMessage();
         return false;
     }
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
-        if (error)
-            *error = QCoreApplication::translate("bs::Document", "%1: cannot open the file: %2")
-                         .arg(path, file.errorString());
+    const auto data = detail::readInputFile(path, detail::kMaxProjectBytes, error);
+    if (!data)
         return false;
-    }
     std::optional<ViaPointSpace> headerSpace;
     QString problem;
-    const auto rows =
-        parseRows(QString::fromUtf8(file.readAll()), m_project.space, &problem, &headerSpace);
+    const auto rows = parseRows(QString::fromUtf8(*data), m_project.space, &problem, &headerSpace);
     if (!rows || rows->size() < 2) {
         if (error) {
             *error = rows

@@ -1,5 +1,8 @@
 #include "model/gltf_export.h"
 
+#include "input_file.h"
+#include "model/scene_link.h"
+
 #include "planner/forward_kinematics.h"
 
 #include <QCoreApplication>
@@ -128,6 +131,8 @@ bool exportGltf(const Motion &motion, const QString &path, QString *error,
     if (!poses)
         return failed(problem);
 
+    if (!detail::checkInputFile(link.path, kMaxSceneBytes, &problem))
+        return failed(problem);
     QByteArray bytes;
     try {
         Assimp::Importer importer;

@@ -2,6 +2,7 @@
 #include "model/ground_motion.h"
 
 #include "delimited_text.h"
+#include "input_file.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -203,8 +204,8 @@ std::optional<planner::GroundMotion> readCsv(QFile &file, const QString &path, b
 std::optional<planner::GroundMotion> loadGroundMotion(const QString &path, bool csvInG,
                                                       QString *error)
 {
-    QFile file;
-    if (!detail::openTextFile(file, path, -1, error))
+    detail::InputFile file;
+    if (!detail::openInputFile(file, path, kGroundMotionMaxBytes, error))
         return std::nullopt;
     if (path.endsWith(QLatin1String(".at2"), Qt::CaseInsensitive))
         return readAt2(file, path, error);

@@ -5,6 +5,7 @@
 
 #include "model/session_input.h"
 
+#include "model/atomic_file.h"
 #include "model/messages.h"
 
 #include "json_text.h"
@@ -140,7 +141,7 @@ public:
     bool flush()
     {
         if (m_ok && !m_buffer.empty())
-            m_ok = m_out.write(m_buffer.data(), qint64(m_buffer.size())) == qint64(m_buffer.size());
+            m_ok = writeFully(m_out, m_buffer.data(), qint64(m_buffer.size()));
         m_flushed += qint64(m_buffer.size());
         m_buffer.clear();
         return m_ok;
@@ -151,7 +152,8 @@ public:
         if (!flush())
             return false;
         const qint64 end = m_out.pos();
-        m_ok = m_out.seek(offset) && m_out.write(text) == text.size() && m_out.seek(end);
+        m_ok = m_out.seek(offset) && writeFully(m_out, text.constData(), text.size()) &&
+               m_out.seek(end);
         return m_ok;
     }
 

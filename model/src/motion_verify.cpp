@@ -4,9 +4,8 @@
 // formats share (motion_verify_samples.cpp).
 #include "model/motion_verify.h"
 
+#include "input_file.h"
 #include "motion_verify_samples.h"
-
-#include <QFile>
 
 #include <exception>
 
@@ -14,19 +13,19 @@ namespace bs {
 
 namespace {
 
-constexpr qint64 kMaxMotionBytes = qint64(1) << 30;
+constexpr qint64 kMaxMotionBytes = qint64(1) << 30; //!< docs/motion-format.md
 
 MotionCheck detectAndVerify(const QString &path)
 {
     using namespace verify;
     SampleVerifier unknown(path);
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return unknown.fail(
-            MotionVerifyText::tr("cannot open the file: %1").arg(file.errorString()));
-    if (file.size() > kMaxMotionBytes)
-        return unknown.fail(
-            MotionVerifyText::tr("the file is too large (%1 bytes)").arg(file.size()));
+    detail::InputFile file;
+    QString refused;
+    if (!detail::openInputFile(file, path, kMaxMotionBytes, &refused)) {
+        MotionCheck check;
+        check.message = refused;
+        return check;
+    }
     // The kind of file from its first bytes; each verifier reads the file in pieces.
     const QByteArray head = file.peek(4096);
     if (file.error() != QFileDevice::NoError)

@@ -31,8 +31,14 @@ public:
                 return fail(MotionVerifyText::tr("the header is truncated"));
             const QByteArray line = raw.mid(1, raw.size() - 2).trimmed();
             const qsizetype colon = line.indexOf(':');
-            if (colon > 0 && line.left(colon).trimmed() != "cue")
-                header.insert(line.left(colon).trimmed(), line.mid(colon + 1).trimmed());
+            const QByteArray key = line.left(colon).trimmed();
+            if (colon <= 0 || key == "cue")
+                continue;
+            // As in a JSON file: a header that says two things is refused, not read by its last.
+            if (header.contains(key))
+                return fail(badField(QString::fromUtf8(key.left(60)),
+                                     MotionVerifyText::tr("is given more than once")));
+            header.insert(key, line.mid(colon + 1).trimmed());
         }
         if (header.value("format") != kCsvFormat)
             return fail(
@@ -86,6 +92,10 @@ public:
             return fail(badField(QStringLiteral("acceleration_limit_mm_s2"),
                                  MotionVerifyText::tr("must be 6 numbers")));
         std::copy(v.begin(), v.end(), m_limits.acceleration.begin());
+        if (auto r = checkDeclaredBounds(
+                {QStringLiteral("stroke_mm"), QStringLiteral("velocity_limit_mm_s"),
+                 QStringLiteral("acceleration_limit_mm_s2"), QStringLiteral("total_time_s")}))
+            return *r;
         if (header.contains("limit_use_percent")) {
             if (!headerNumbers("limit_use_percent", 1, v))
                 v = {NAN};

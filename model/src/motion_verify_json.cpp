@@ -3,6 +3,7 @@
 // form, the samples against the pieces, then the shared sample checks.
 #include "motion_verify_samples.h"
 
+#include "json_keys.h"
 #include "model/messages.h"
 #include "motion_verify_json_reader.h"
 #include "sha256.h"
@@ -141,6 +142,11 @@ private:
             return fail(badField(QStringLiteral("total_time_s"),
                                  MotionVerifyText::tr("must be a positive number")));
         m_check.totalTime = m_total;
+        if (auto r = checkDeclaredBounds({QStringLiteral("platform.stroke_mm"),
+                                          QStringLiteral("platform.velocity_limit_mm_s"),
+                                          QStringLiteral("platform.acceleration_limit_mm_s2"),
+                                          QStringLiteral("total_time_s")}))
+            return *r;
 
         // Knots and pieces.
         const QJsonArray knotArray = root.value(QLatin1String("knots")).toArray();
@@ -802,6 +808,10 @@ MotionCheck verifyMotionJson(const QString &path, QIODevice &file)
     const QJsonDocument doc = QJsonDocument::fromJson(where.skeleton, &error);
     if (error.error != QJsonParseError::NoError)
         return reader.invalidJson(fileOffset(where, error.offset), error.errorString());
+    // Qt keeps the last of two equal keys, another reader the first: the file would say two
+    // things (samples.data's rows are not in the skeleton, but its key is).
+    if (const QString twice = detail::duplicateJsonKey(where.skeleton); !twice.isEmpty())
+        return reader.fail(reader.badField(twice, MotionVerifyText::tr("is given more than once")));
     const QJsonObject root = doc.object();
     if (root.value(QLatin1String("asset")).isObject()) // a .gltf
         return verifyMotionGltf(path);

@@ -2,6 +2,7 @@
 // docs/motion-format.md.
 #include "motion_verify_samples.h"
 
+#include "model/cell_value.h"
 #include "model/messages.h"
 
 #include <QDir>
@@ -18,6 +19,32 @@ MotionCheck SampleVerifier::fail(const QString &what, std::optional<MotionViolat
     m_check.message = MotionVerifyText::tr("%1: %2").arg(m_path, what).simplified();
     m_check.violation = std::move(violation);
     return m_check;
+}
+
+std::optional<MotionCheck> SampleVerifier::checkDeclaredBounds(const LimitFields &fields)
+{
+    // A 1e308 limit would let any motion pass: the project format's bounds, not the file's word.
+    auto beyond = [&](const QString &field, double value, double bound,
+                      const QString &unit) -> std::optional<MotionCheck> {
+        if (value > 0.0 && value <= bound)
+            return std::nullopt;
+        return fail(badField(field, MotionVerifyText::tr("%1 %3 is outside the (0, %2] %3 a "
+                                                         "project file allows")
+                                        .arg(num(value), num(bound), unit)),
+                    MotionViolation{NAN, 0, field, value, bound, unit});
+    };
+    for (const double length : {m_limits.strokeMin, m_limits.strokeMax})
+        if (auto r = beyond(fields.stroke, length, kMaxLengthMm, QStringLiteral("mm")))
+            return r;
+    for (int j = 0; j < kCylinders; ++j) {
+        if (auto r =
+                beyond(fields.velocity, m_limits.velocity[j], kMaxRate, QStringLiteral("mm/s")))
+            return r;
+        if (auto r = beyond(fields.acceleration, m_limits.acceleration[j], kMaxRate,
+                            QStringLiteral("mm/s^2")))
+            return r;
+    }
+    return beyond(fields.totalTime, m_total, kMaxTotalTimeS, QStringLiteral("s"));
 }
 
 MotionCheck SampleVerifier::violated(const QString &where, double time, int cylinder,

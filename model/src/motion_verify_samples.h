@@ -81,6 +81,15 @@ public:
     //! are that share of the stated ones, as the plan was made against them.
     std::optional<MotionCheck> applyLimitUse(const QString &field, double percent);
 
+    //! The declared limits (m_limits) and total time (m_total) within the bounds a project file
+    //! has (cell_value.h): a stroke in (0, kMaxLengthMm], limits in (0, kMaxRate], a total time
+    //! in (0, kMaxTotalTimeS]. The fields are named as the format names them.
+    struct LimitFields
+    {
+        QString stroke, velocity, acceleration, totalTime;
+    };
+    std::optional<MotionCheck> checkDeclaredBounds(const LimitFields &fields);
+
     //! Nominal time of sample k: k / rate, the last one (of m_count) the total time.
     double nominalTime(std::size_t k) const;
 

@@ -7,6 +7,9 @@
 #include "model/messages.h"
 #include "model/scene_link.h"
 
+#include "input_file.h"
+#include "project_reader.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -331,8 +334,8 @@ ExportResult exportPlan(const ExportRequest &request)
 
 QString describeNonProjectFile(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
+    detail::InputFile file;
+    if (!detail::openInputFile(file, path, detail::kMaxProjectBytes, nullptr))
         return {};
     const QByteArray head = file.peek(64);
     if (head.startsWith("glTF"))
@@ -347,7 +350,9 @@ QString describeNonProjectFile(const QString &path)
                                 "project)");
     if (!head.trimmed().startsWith('{'))
         return {};
-    const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+    file.close();
+    const auto data = detail::readInputFile(path, detail::kMaxProjectBytes, nullptr);
+    const QJsonObject root = data ? QJsonDocument::fromJson(*data).object() : QJsonObject();
     if (root.value(QLatin1String("asset")).isObject())
         return PipelineText::tr("a glTF scene");
     if (root.value(QLatin1String("format")).toString() == QLatin1String(kMotionFormat))

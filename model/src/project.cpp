@@ -3,6 +3,7 @@
 // project_writer.cpp; docs/project-format.md describes the format: keep them in step.
 #include "model/project.h"
 
+#include "input_file.h"
 #include "model/messages.h"
 #include "planner/plan.h"
 #include "project_reader.h"
@@ -65,7 +66,7 @@ std::optional<PlatformSpec> loadPreset(const QString &name, QString *error)
         return std::nullopt;
     }
     const QString path = presetPath(name);
-    const auto data = detail::readFile(path, error);
+    const auto data = detail::readInputFile(path, detail::kMaxProjectBytes, error);
     if (!data)
         return std::nullopt;
     auto spec = detail::readPreset(*data, path, error);
@@ -81,7 +82,7 @@ std::optional<Project> parseProject(const QByteArray &json, const QString &sourc
 
 std::optional<Project> loadProject(const QString &path, QString *error)
 {
-    const auto data = detail::readFile(path, error);
+    const auto data = detail::readInputFile(path, detail::kMaxProjectBytes, error);
     if (!data)
         return std::nullopt;
     return parseProject(*data, path, error);

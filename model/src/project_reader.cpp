@@ -2,6 +2,8 @@
 // field and the value: "<source>: <field>: <what is wrong>, got <value>" (docs/project-format.md).
 #include "project_reader.h"
 
+#include "json_keys.h"
+
 #include "model/cell_value.h"
 
 #include <QCoreApplication>
@@ -27,13 +29,10 @@ namespace {
 
 constexpr const char *kPresetFormat = "balance-studio-preset";
 constexpr int kPresetFormatVersion = 1;
-constexpr qint64 kMaxFileBytes = qint64(64) * 1024 * 1024;
 
 // "Absurd" bounds (docs/project-format.md): far beyond any platform, small enough that the
 // planner's arithmetic stays well inside double precision.
 // kMaxCoordinateMm, kMaxAngleDeg and kMaxLengthMm (cell_value.h) bound the via points too.
-constexpr double kMaxRate = 1e6;   //!< limits and boundary values [mm/s], [mm/s^2]
-constexpr double kMaxTimeS = 1e5;  //!< total time
 constexpr double kMaxWeight = 1e6; //!< time and jerk weights
 
 const char *const kPoseNames[planner::kCylinders] = {"x", "y", "z", "roll", "pitch", "yaw"};
@@ -62,10 +61,10 @@ constexpr Rule kSpeedLimit{Rule::Positive, kMaxRate, "mm/s"};
 constexpr Rule kAccelerationLimit{Rule::Positive, kMaxRate, "mm/s^2"};
 constexpr Rule kBoundarySpeed{Rule::Symmetric, kMaxRate, "mm/s"};
 constexpr Rule kBoundaryAcceleration{Rule::Symmetric, kMaxRate, "mm/s^2"};
-constexpr Rule kTime{Rule::Positive, kMaxTimeS, "s"};
+constexpr Rule kTime{Rule::Positive, kMaxTotalTimeS, "s"};
 constexpr Rule kWeight{Rule::NonNegative, kMaxWeight, ""};
 constexpr Rule kPercent{Rule::Positive, 100.0, "%"};
-constexpr Rule kTimePoint{Rule::NonNegative, kMaxTimeS, "s"}; //!< a pin, a hold, a cue's time
+constexpr Rule kTimePoint{Rule::NonNegative, kMaxTotalTimeS, "s"}; //!< a pin, a hold, a cue's time
 
 // Sessions (issue 10): the ranges of planner/generators.h and washout.h, with absurd upper bounds.
 constexpr qsizetype kMaxSegments = 10000;
@@ -1581,6 +1580,10 @@ public:
                         QCoreApplication::translate("bs::Project", "must be a JSON object"),
                         doc.isArray() ? describe(doc.array()) : QStringLiteral("null"));
         }
+        // Qt keeps the last of two equal keys; the file would say two things.
+        if (const QString twice = duplicateJsonKey(json); !twice.isEmpty())
+            return fail(twice,
+                        QCoreApplication::translate("bs::Project", "is given more than once"));
         root = doc.object();
         return true;
     }
@@ -1629,38 +1632,6 @@ double degreesForFile(double radians)
             return down;
     }
     return degrees;
-}
-
-//! Reads the whole of a file, or says why not.
-std::optional<QByteArray> readFile(const QString &path, QString *error)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (error) {
-            *error = QCoreApplication::translate("bs::Project", "%1: cannot open the file: %2")
-                         .arg(path, file.errorString());
-        }
-        return std::nullopt;
-    }
-    if (file.size() > kMaxFileBytes) {
-        if (error) {
-            *error = QCoreApplication::translate(
-                         "bs::Project", "%1: the file is too large (%2 bytes; at most %3 bytes)")
-                         .arg(path)
-                         .arg(file.size())
-                         .arg(kMaxFileBytes);
-        }
-        return std::nullopt;
-    }
-    QByteArray data = file.readAll();
-    if (file.error() != QFileDevice::NoError) {
-        if (error) {
-            *error = QCoreApplication::translate("bs::Project", "%1: cannot read the file: %2")
-                         .arg(path, file.errorString());
-        }
-        return std::nullopt;
-    }
-    return data;
 }
 
 std::optional<Project> readProject(const QByteArray &json, const QString &source, QString *error)

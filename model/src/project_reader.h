@@ -21,8 +21,8 @@ QString formatNumber(double value);
 double radiansFromFile(double degrees);
 double degreesForFile(double radians);
 
-//! The whole of a file, or nullopt with `error` = "<path>: cannot open the file: <OS reason>".
-std::optional<QByteArray> readFile(const QString &path, QString *error);
+//! The largest project or preset file read (docs/project-format.md) [bytes].
+inline constexpr qint64 kMaxProjectBytes = qint64(64) * 1024 * 1024;
 
 //! A project document; see parseProject().
 std::optional<Project> readProject(const QByteArray &json, const QString &source, QString *error);

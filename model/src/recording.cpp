@@ -2,6 +2,7 @@
 #include "model/recording.h"
 
 #include "delimited_text.h"
+#include "input_file.h"
 #include "model/pipeline.h"
 
 #include <QCoreApplication>
@@ -418,8 +419,8 @@ std::optional<Recording> Reader::read(QString *error)
         return std::nullopt;
     };
     m_recording.path = m_path;
-    QFile file;
-    if (!detail::openTextFile(file, m_path, kRecordingMaxBytes, &m_error))
+    detail::InputFile file;
+    if (!detail::openInputFile(file, m_path, kRecordingMaxBytes, &m_error))
         return failed();
     detail::LineReader lines(file, kRecordingMaxLineLength);
     QByteArrayView line;

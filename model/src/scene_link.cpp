@@ -1,5 +1,7 @@
 #include "model/scene_link.h"
 
+#include "input_file.h"
+
 #include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QDir>
@@ -34,14 +36,9 @@ QString quoted(const QString &text)
 
 std::optional<QString> fileSha256(const QString &path, QString *error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (error) {
-            *error = QCoreApplication::translate("bs::Scene", "%1: cannot open the file: %2")
-                         .arg(path, file.errorString());
-        }
+    detail::InputFile file;
+    if (!detail::openInputFile(file, path, kMaxSceneBytes, error))
         return std::nullopt;
-    }
     QCryptographicHash hash(QCryptographicHash::Sha256);
     if (!hash.addData(&file)) {
         if (error) {
@@ -70,7 +67,7 @@ QStringList sceneFilePatterns()
 std::optional<SceneInfo> loadSceneInfo(const QString &path, QString *error)
 {
     const QFileInfo info(path);
-    if (!info.isFile()) {
+    if (!info.exists()) {
         if (error) {
             *error = QCoreApplication::translate("bs::Scene", "%1: the scene file does not exist")
                          .arg(path);

@@ -1,5 +1,8 @@
 #include "model/scene_mesh.h"
 
+#include "input_file.h"
+#include "model/scene_link.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -73,8 +76,11 @@ std::optional<SceneMesh> loadSceneMesh(const QString &path, const QString &platf
                          .arg(path, reason);
         return std::nullopt;
     };
-    if (!QFileInfo(path).isFile())
-        return fail(QCoreApplication::translate("bs::Scene", "the file does not exist"));
+    if (QString refused; !detail::checkInputFile(path, kMaxSceneBytes, &refused)) {
+        if (error)
+            *error = refused;
+        return std::nullopt;
+    }
     try {
         Assimp::Importer importer;
         const aiScene *scene =

@@ -2,6 +2,7 @@
 #include "model/vehicle_recording.h"
 
 #include "delimited_text.h"
+#include "input_file.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -38,8 +39,8 @@ bool isSample(QByteArrayView line)
 std::optional<std::vector<planner::VehicleSample>> loadVehicleRecording(const QString &path,
                                                                         QString *error)
 {
-    QFile file;
-    if (!detail::openTextFile(file, path, kVehicleRecordingMaxBytes, error))
+    detail::InputFile file;
+    if (!detail::openInputFile(file, path, kVehicleRecordingMaxBytes, error))
         return std::nullopt;
     // The samples are counted before any value is parsed.
     qsizetype dataLines = 0;

@@ -49,3 +49,8 @@ add_dependencies(tst_cli_import balance-studio)
 bs_add_test(tst_cli_assess SOURCES tst_cli_assess.cpp app_run.h LIBS Qt6::Core)
 target_compile_definitions(tst_cli_assess PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
 add_dependencies(tst_cli_assess balance-studio)
+# Issue 14 from the command line: devices, FIFOs and folders as inputs, duplicated keys, absurd
+# declared limits, a write that fails for real (RLIMIT_FSIZE), --total-time's bounds.
+bs_add_test(tst_cli_hostile SOURCES tst_cli_hostile.cpp app_run.h LIBS Qt6::Core)
+target_compile_definitions(tst_cli_hostile PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
+add_dependencies(tst_cli_hostile balance-studio)

@@ -189,7 +189,8 @@ void TestExportCli::verifyFailures()
     }
     const Run missing = runApp({u"--verify"_s, m_dir.filePath(u"absent.json"_s)});
     QCOMPARE(missing.exitCode, 1);
-    QVERIFY2(missing.err.contains("cannot open the file"), qPrintable(missing.describe()));
+    QVERIFY2(missing.err.contains("cannot be read (No such file or directory)"),
+             qPrintable(missing.describe()));
 }
 
 void TestExportCli::badUsage_data()
@@ -262,7 +263,7 @@ void TestExportCli::badInput_data()
         << "is a folder";
     QTest::newRow("project missing")
         << QStringList{u"--export"_s, out, u"--project"_s, m_dir.filePath(u"nope.json"_s)} << 1
-        << "cannot open the file";
+        << "cannot be read (No such file or directory)";
     QTest::newRow("infeasible plan")
         << QStringList{u"--export"_s, out, u"--project"_s, p3, u"--total-time"_s, u"2"_s} << 3
         << "nothing written";

@@ -45,3 +45,7 @@ target_compile_definitions(tst_recording PRIVATE BS_PYTHON3="${Python3_EXECUTABL
 # Issue 13: a recording becomes a project of pinned via points (eq. (24)-(25)), clamped into the
 # stroke, planned, exported and verified, saved and re-opened.
 bs_add_test(tst_recording_import SOURCES tst_recording_import.cpp project_compare.h LIBS bs::model)
+# Issue 14, limits on hostile input: folders, FIFOs, devices, unreadable and oversized files given
+# to every reader; duplicated JSON keys; absurd declared limits in --verify; a failed write's cause.
+bs_add_test(tst_hostile_inputs SOURCES tst_hostile_inputs.cpp plan_example.h LIBS bs::model)
+target_include_directories(tst_hostile_inputs PRIVATE ${PROJECT_SOURCE_DIR}/model/src)

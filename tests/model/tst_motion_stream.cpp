@@ -471,7 +471,10 @@ void TestMotionStream::samplesDataTwiceIsRefused()
         writeAll(path, edited);
         const MotionCheck twice = verifyMotionFile(path);
         QVERIFY2(!twice.ok, after.constData());
-        QVERIFY2(twice.message.endsWith(QStringLiteral("samples.data: is given more than once")),
+        // A second "samples" is named as the key given twice (issue 14: every duplicated key).
+        const QString key = after.contains("\"samples\"") ? QStringLiteral("samples")
+                                                          : QStringLiteral("samples.data");
+        QVERIFY2(twice.message.endsWith(key + QStringLiteral(": is given more than once")),
                  qPrintable(twice.message));
     }
 }

@@ -419,7 +419,7 @@ void ProjectTest::missingFileNamesPathAndReason()
     const QString path = QStringLiteral("/nonexistent-folder/project.json");
     QString error;
     QVERIFY(!loadProject(path, &error));
-    QCOMPARE(error, path + QStringLiteral(": cannot open the file: No such file or directory"));
+    QCOMPARE(error, path + QStringLiteral(": cannot be read (No such file or directory)"));
 }
 
 void ProjectTest::directoryIsNotAProject()
@@ -428,8 +428,7 @@ void ProjectTest::directoryIsNotAProject()
     QVERIFY(dir.isValid());
     QString error;
     QVERIFY(!loadProject(dir.path(), &error));
-    QVERIFY2(error.startsWith(dir.path() + QStringLiteral(": cannot open the file: ")),
-             qPrintable(error));
+    QCOMPARE(error, dir.path() + QStringLiteral(": is a folder, not a file"));
 }
 
 void ProjectTest::unreadableFile()
@@ -446,7 +445,7 @@ void ProjectTest::unreadableFile()
     QVERIFY(file.setPermissions(QFileDevice::WriteOwner));
     QString error;
     QVERIFY(!loadProject(path, &error));
-    QCOMPARE(error, path + QStringLiteral(": cannot open the file: Permission denied"));
+    QCOMPARE(error, path + QStringLiteral(": cannot be read (Permission denied)"));
 }
 
 void ProjectTest::readErrorNamesPathAndReason()

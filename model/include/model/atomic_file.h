@@ -19,4 +19,9 @@ bool writeFileAtomically(const QString &path, const QByteArray &data, QString *e
 bool writeFileAtomically(const QString &path, const std::function<bool(QIODevice &file)> &write,
                          QString *error);
 
+//! Writes all `size` bytes of `data` to `device`, again after a short write: a write that stops
+//! short (a full disk) sets no reason, the next one fails with the system's ("No space left on
+//! device"), which the device's errorString() then gives. False when not all could be written.
+bool writeFully(QIODevice &device, const char *data, qint64 size);
+
 } // namespace bs

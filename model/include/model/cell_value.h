@@ -17,6 +17,11 @@ inline constexpr double kMaxCoordinateMm = 1e5; //!< translations, hinge points,
 inline constexpr double kMaxAngleDeg = 180.0;   //!< roll, pitch, yaw [deg]
 inline constexpr double kMaxLengthMm = 1e6;     //!< cylinder lengths and strokes [mm]
 inline constexpr double kMaxTimingS = 1e5;      //!< pinned arrivals, holds, interval bounds [s]
+//! Cylinder velocity and acceleration limits, boundary values [mm/s], [mm/s^2]; --verify holds a
+//! motion file's declared limits to them too.
+inline constexpr double kMaxRate = 1e6;
+//! A plan's total time, total_time_s [s] (above 0): the project file, --total-time, --verify.
+inline constexpr double kMaxTotalTimeS = 1e5;
 
 //! The values column `column` (0-5) of a via point may hold.
 struct CellRange

@@ -15,6 +15,8 @@ inline constexpr double kStandardGravity = 9.80665;
 //! The most samples a record may hold, and the longest line a record file may have [bytes].
 inline constexpr qsizetype kGroundMotionMaxSamples = 10'000'000;
 inline constexpr qsizetype kGroundMotionMaxLineLength = 4096;
+//! The largest record file read [bytes].
+inline constexpr qint64 kGroundMotionMaxBytes = 512LL * 1024 * 1024;
 
 //! Reads a ground acceleration record: a file ending in ".at2" (any case) as PEER NGA AT2 (four
 //! header lines, the fourth with NPTS and DT, then the NPTS values in g, several to a line), any

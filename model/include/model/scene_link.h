@@ -19,7 +19,11 @@ struct SceneInfo
     QStringList nodeNames; //!< every node, depth first from the root, the root first
 };
 
-//! Lower-case hex SHA-256 of a file, or nullopt with `error` naming the path and the reason.
+//! The largest scene file read (docs/project-format.md, "scene") [bytes].
+inline constexpr qint64 kMaxSceneBytes = 256LL * 1024 * 1024;
+
+//! Lower-case hex SHA-256 of a scene file (a regular file of at most kMaxSceneBytes), or nullopt
+//! with `error` naming the path and the reason.
 std::optional<QString> fileSha256(const QString &path, QString *error);
 
 //! The file name patterns of every format this build of Assimp reads ("*.gltf", "*.glb", ...).
