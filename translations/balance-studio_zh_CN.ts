@@ -4,7 +4,7 @@
 <context>
     <name>CommandLine</name>
     <message>
-        <location filename="../app/src/cli_parser.cpp" line="+27"/>
+        <location filename="../app/src/cli_parser.cpp" line="+29"/>
         <source>%1: %2 (see --help)</source>
         <translation>%1：%2（参见 --help）</translation>
     </message>
@@ -393,7 +393,7 @@
         <translation>%1：规划不可行，报告已标出：%2</translation>
     </message>
     <message numerus="yes">
-        <location line="+97"/>
+        <location line="+98"/>
         <source>Wrote the project %1 from the recording %2: %n via points, one every %3 s, pinned, over %4 s</source>
         <translation>
             <numerusform>已由记录 %2 写入项目 %1：%n 个途经点，每 %3 s 一个，均已固定，共 %4 s</numerusform>
@@ -419,7 +419,7 @@
         </translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+70"/>
         <source>%1: %2 s to %3 s, %4 samples at %5 Hz after preparation</source>
         <translation>%1：%2 s 至 %3 s，预处理后共 %4 个样本，采样率 %5 Hz</translation>
     </message>
@@ -454,7 +454,7 @@
         <translation>%1：校验通过：%2 文件，%3 个样本，采样率 %4 Hz，时长 %5 s</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="-270"/>
+        <location filename="../app/src/cli_actions.cpp" line="-259"/>
         <location filename="../app/src/cli_summary.cpp" line="+5"/>
         <source>, checksum %1</source>
         <translation>，校验和 %1</translation>
@@ -682,7 +682,12 @@
         </translation>
     </message>
     <message>
-        <location line="-154"/>
+        <location line="+223"/>
+        <source>--total-time: expected a number of seconds above 0 and at most %1, got &quot;%2&quot;</source>
+        <translation>--total-time：应为大于 0 且不超过 %1 的秒数，实际为 &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <location line="-377"/>
         <source>With --export: the sample rate in Hz, %1 to %2 (default %3).</source>
         <translation>与 --export 一起使用：采样率，单位 Hz，%1 到 %2（默认 %3）。</translation>
     </message>
@@ -826,12 +831,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>--policy：未知策略 &quot;%1&quot;，应为 fixed、weighted、min_speed 或 equal</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <source>--total-time: expected a positive number of seconds, got &quot;%1&quot;</source>
-        <translation>--total-time：应为正的秒数，实际为 &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <location line="+9"/>
+        <location line="+22"/>
         <source>--report: OUT must end with .png or .pdf, got &quot;%1&quot;</source>
         <translation>--report：OUT 必须以 .png 或 .pdf 结尾，实际为 &quot;%1&quot;</translation>
     </message>
@@ -1197,28 +1197,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::DelimitedText</name>
     <message>
-        <location filename="../model/src/delimited_text.cpp" line="+33"/>
-        <source>%1: is a folder, not a file</source>
-        <translation>%1：这是文件夹，不是文件</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+9"/>
-        <source>%1: is not a regular file (a device, a pipe or a socket cannot be read as a file)</source>
-        <translation>%1：不是普通文件（设备、管道或套接字不能作为文件读取）</translation>
-    </message>
-    <message>
-        <location line="-3"/>
-        <source>%1: cannot be read (%2)</source>
-        <translation>%1：无法读取（%2）</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>%1: the file is %2 MiB, more than the %3 MiB allowed</source>
-        <translation>%1：文件大小为 %2 MiB，超过允许的 %3 MiB</translation>
-    </message>
-    <message>
-        <location line="+40"/>
+        <location filename="../model/src/delimited_text.cpp" line="+42"/>
         <source>%1: line %2 is longer than %3 characters</source>
         <translation>%1：第 %2 行超过 %3 个字符</translation>
     </message>
@@ -1231,7 +1210,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Document</name>
     <message>
-        <location filename="../model/src/document.cpp" line="+104"/>
+        <location filename="../model/src/document.cpp" line="+107"/>
         <source>this session has no script here: select a via-points segment first</source>
         <translation>此会话在此处没有脚本：请先选择一个途经点片段</translation>
     </message>
@@ -1341,12 +1320,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>粘贴途经点</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <source>%1: cannot open the file: %2</source>
-        <translation>%1：无法打开文件：%2</translation>
-    </message>
-    <message>
-        <location line="+11"/>
+        <location line="+22"/>
         <source>%1: at least 2 via points are needed</source>
         <translation>%1：至少需要 2 个途经点</translation>
     </message>
@@ -1474,8 +1448,8 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::File</name>
     <message>
-        <location filename="../model/src/atomic_file.cpp" line="+25"/>
-        <location line="+2"/>
+        <location filename="../model/src/atomic_file.cpp" line="+48"/>
+        <location line="+4"/>
         <source>%1: cannot write the file: %2</source>
         <translation>%1：无法写入文件：%2</translation>
     </message>
@@ -1488,7 +1462,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Gltf</name>
     <message>
-        <location filename="../model/src/gltf_export.cpp" line="+50"/>
+        <location filename="../model/src/gltf_export.cpp" line="+53"/>
         <source>Assimp wrote a glTF that is not JSON: %1</source>
         <translation>Assimp 写出的 glTF 不是 JSON：%1</translation>
     </message>
@@ -1499,13 +1473,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+29"/>
-        <location line="+123"/>
+        <location line="+125"/>
         <location line="+26"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-146"/>
+        <location line="-148"/>
         <source>forward kinematics: no platform pose found for the lengths at t = %1 s</source>
         <translation>正运动学：t = %1 s 时的缸长找不到对应的平台位姿</translation>
     </message>
@@ -1525,7 +1499,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>glTF 导出需要场景，而该运动没有场景：请在项目中关联一个场景</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+14"/>
         <source>cannot read the scene %1: %2</source>
         <translation>无法读取场景 %1：%2</translation>
     </message>
@@ -1583,7 +1557,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::GroundMotion</name>
     <message>
-        <location filename="../model/src/ground_motion.cpp" line="+54"/>
+        <location filename="../model/src/ground_motion.cpp" line="+55"/>
         <source>%1: the file ends after %2 of the 4 header lines</source>
         <translation>%1：文件在 4 行文件头的第 %2 行后就结束了</translation>
     </message>
@@ -1642,6 +1616,34 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+8"/>
         <source>%1: line %2: the samples must be evenly spaced (every %3 s), but the time is %4 s instead of %5 s</source>
         <translation>%1：第 %2 行：样本必须等间隔（每 %3 s），但时间为 %4 s 而不是 %5 s</translation>
+    </message>
+</context>
+<context>
+    <name>bs::InputFile</name>
+    <message>
+        <location filename="../model/src/input_file.cpp" line="+24"/>
+        <source>%1: is not a regular file (a device, a pipe or a socket cannot be read as a file)</source>
+        <translation>%1：不是普通文件（设备、管道或套接字不能作为文件读取）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: cannot be read (%2)</source>
+        <translation>%1：无法读取（%2）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: is a folder, not a file</source>
+        <translation>%1：这是文件夹，不是文件</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: the file is %2 MiB, more than the %3 MiB allowed</source>
+        <translation>%1：文件大小为 %2 MiB，超过允许的 %3 MiB</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: the file is larger than the %2 MiB allowed</source>
+        <translation>%1：文件大于允许的 %2 MiB</translation>
     </message>
 </context>
 <context>
@@ -2076,7 +2078,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Motion</name>
     <message>
-        <location filename="../model/src/motion_file.cpp" line="+272"/>
+        <location filename="../model/src/motion_file.cpp" line="+274"/>
         <source>%1: scene: the project links no scene, so the scene %2 has no platform node; add a &quot;scene&quot; object with a &quot;platform_node&quot;</source>
         <translation>%1：scene：项目未关联场景，因此场景 %2 没有平台节点；请添加带有 &quot;platform_node&quot; 的 &quot;scene&quot; 对象</translation>
     </message>
@@ -2124,24 +2126,14 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::MotionVerify</name>
     <message>
-        <location filename="../model/src/motion_verify.cpp" line="+26"/>
-        <source>cannot open the file: %1</source>
-        <translation>无法打开文件：%1</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>the file is too large (%1 bytes)</source>
-        <translation>文件过大（%1 字节）</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <location filename="../model/src/motion_verify_csv.cpp" line="+134"/>
-        <location filename="../model/src/motion_verify_json.cpp" line="+791"/>
+        <location filename="../model/src/motion_verify.cpp" line="+33"/>
+        <location filename="../model/src/motion_verify_csv.cpp" line="+144"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="+797"/>
         <source>cannot read the file: %1</source>
         <translation>无法读取文件：%1</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+40"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="+67"/>
         <source>not valid JSON at offset %1 (%2): a truncated or damaged file</source>
         <translation>偏移 %1 处不是有效的 JSON（%2）：文件被截断或已损坏</translation>
     </message>
@@ -2152,13 +2144,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+13"/>
-        <location filename="../model/src/motion_verify_samples.cpp" line="-22"/>
-        <location line="+15"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="-48"/>
+        <location line="+41"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_json.cpp" line="-718"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="-723"/>
         <source>must be &quot;%1&quot;, got %2</source>
         <translation>必须为 &quot;%1&quot;，实际为 %2</translation>
     </message>
@@ -2187,12 +2179,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="+3"/>
         <location line="+4"/>
         <location line="+24"/>
-        <location line="+98"/>
+        <location line="+103"/>
         <source>must be a list of 6 numbers</source>
         <translation>必须是含 6 个数字的列表</translation>
     </message>
     <message>
-        <location line="-118"/>
+        <location line="-123"/>
         <source>limits must be positive</source>
         <translation>限值必须为正数</translation>
     </message>
@@ -2202,7 +2194,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>必须是正数</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+21"/>
         <location line="+3"/>
         <location line="+16"/>
         <source>knots, knot %1</source>
@@ -2280,12 +2272,14 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>必须是 10 到 1000 之间的数字</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location filename="../model/src/motion_verify_csv.cpp" line="-104"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="+10"/>
+        <location line="+522"/>
         <source>is given more than once</source>
         <translation>出现了不止一次</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location filename="../model/src/motion_verify_json.cpp" line="-515"/>
         <source>%1 samples, but samples.count says %2</source>
         <translation>有 %1 个样本，但 samples.count 为 %2</translation>
     </message>
@@ -2416,7 +2410,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>与所属分段不符，分段给出</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_samples.cpp" line="-80"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="-124"/>
+        <source>%1 %3 is outside the (0, %2] %3 a project file allows</source>
+        <translation>%1 %3 超出项目文件允许的 (0, %2] %3 范围</translation>
+    </message>
+    <message>
+        <location line="+44"/>
         <source>must be a number above 0 and at most 100, got %1</source>
         <translation>必须是大于 0 且不大于 100 的数字，实际为 %1</translation>
     </message>
@@ -2460,12 +2459,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>不是途经点 %1 的时间：</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_csv.cpp" line="-103"/>
+        <location filename="../model/src/motion_verify_csv.cpp" line="-9"/>
         <source>the header is truncated</source>
         <translation>文件头被截断</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+15"/>
         <source>must be &quot;%1&quot;</source>
         <translation>必须为 &quot;%1&quot;</translation>
     </message>
@@ -2496,7 +2495,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>必须为 6 个数字</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+43"/>
         <source>line %1 of the samples: must be 7 numbers (t, L1..L6)</source>
         <translation>样本第 %1 行：必须为 7 个数字（t, L1..L6）</translation>
     </message>
@@ -2585,7 +2584,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Pipeline</name>
     <message>
-        <location filename="../model/src/pipeline.cpp" line="+44"/>
+        <location filename="../model/src/pipeline.cpp" line="+47"/>
         <source>a total time applies to the fixed and equal policies only, but the policy is %1</source>
         <translation>总时间仅适用于 fixed 和 equal 策略，但当前策略为 %1</translation>
     </message>
@@ -2680,7 +2679,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>受训者关节的记录（导入它即可生成项目）</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>a glTF scene</source>
         <translation>glTF 场景</translation>
     </message>
@@ -2693,7 +2692,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Project</name>
     <message>
-        <location filename="../model/src/project.cpp" line="+61"/>
+        <location filename="../model/src/project.cpp" line="+62"/>
         <source>unknown preset &quot;%1&quot;; known presets: %2</source>
         <translation>未知预设 &quot;%1&quot;；已知预设：%2</translation>
     </message>
@@ -2703,7 +2702,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../model/src/project_reader.cpp" line="+123"/>
+        <location filename="../model/src/project_reader.cpp" line="+122"/>
         <source>nothing</source>
         <translation>无</translation>
     </message>
@@ -3047,22 +3046,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>必须是 JSON 对象</translation>
     </message>
     <message>
-        <location line="+59"/>
-        <source>%1: cannot open the file: %2</source>
-        <translation>%1：无法打开文件：%2</translation>
+        <location line="+6"/>
+        <source>is given more than once</source>
+        <translation>出现了不止一次</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>%1: the file is too large (%2 bytes; at most %3 bytes)</source>
-        <translation>%1：文件过大（%2 字节；最多 %3 字节）</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>%1: cannot read the file: %2</source>
-        <translation>%1：无法读取文件：%2</translation>
-    </message>
-    <message>
-        <location line="+44"/>
+        <location line="+87"/>
         <source>give either via_points or joint_via_points_mm, not both</source>
         <translation>请给出 via_points 或 joint_via_points_mm，不能同时给出</translation>
     </message>
@@ -3090,7 +3079,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Recording</name>
     <message>
-        <location filename="../model/src/recording.cpp" line="+189"/>
+        <location filename="../model/src/recording.cpp" line="+190"/>
         <source>%1, line %2: unknown units &quot;%3&quot; (the units line reads &quot;# units: m&quot; or &quot;# units: mm&quot;)</source>
         <translation>%1，第 %2 行：未知单位“%3”（单位行应为“# units: m”或“# units: mm”）</translation>
     </message>
@@ -3325,12 +3314,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Scene</name>
     <message>
-        <location filename="../model/src/scene_link.cpp" line="+40"/>
-        <source>%1: cannot open the file: %2</source>
-        <translation>%1：无法打开文件：%2</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location filename="../model/src/scene_link.cpp" line="+45"/>
         <source>%1: cannot read the file: %2</source>
         <translation>%1：无法读取文件：%2</translation>
     </message>
@@ -3341,7 +3325,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+28"/>
-        <location filename="../model/src/scene_mesh.cpp" line="+72"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+75"/>
         <source>%1: cannot read the scene: %2</source>
         <translation>%1：无法读取场景：%2</translation>
     </message>
@@ -3356,7 +3340,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：%2：%3</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>the scene file %1 does not exist (looked for %2)</source>
         <translation>场景文件 %1 不存在（查找位置：%2）</translation>
     </message>
@@ -3368,7 +3352,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+8"/>
         <location line="+8"/>
-        <location filename="../model/src/scene_mesh.cpp" line="+16"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+19"/>
         <source>the scene has no node named %1</source>
         <translation>场景中没有名为 %1 的节点</translation>
     </message>
@@ -3376,11 +3360,6 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <location line="-1"/>
         <source>scene.cues, cue %1, node</source>
         <translation>scene.cues，第 %1 个提示，node</translation>
-    </message>
-    <message>
-        <location filename="../model/src/scene_mesh.cpp" line="-11"/>
-        <source>the file does not exist</source>
-        <translation>文件不存在</translation>
     </message>
 </context>
 <context>
@@ -3429,7 +3408,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::VehicleRecording</name>
     <message>
-        <location filename="../model/src/vehicle_recording.cpp" line="+59"/>
+        <location filename="../model/src/vehicle_recording.cpp" line="+60"/>
         <source>%1: %2 lines of samples, more than the %3 a vehicle recording may hold</source>
         <translation>%1：有 %2 行采样，超过载具记录可容纳的 %3 行</translation>
     </message>

@@ -125,7 +125,8 @@ std::optional<SceneInfo> checkSceneLink(const SceneLink &link, const QString &pr
         return std::nullopt;
     };
     const QString path = resolveScenePath(link, projectPath);
-    if (!QFileInfo(path).isFile()) {
+    // A folder or a device is not missing: loadSceneInfo's opener says what it is.
+    if (!QFileInfo::exists(path)) {
         return failed(QStringLiteral("scene.file"),
                       QCoreApplication::translate(
                           "bs::Scene", "the scene file %1 does not exist (looked for %2)")

@@ -456,9 +456,7 @@ void ProjectTest::readErrorNamesPathAndReason()
         QSKIP("needs Linux's /proc");
     QString error;
     QVERIFY(!loadProject(path, &error));
-    QVERIFY2(error.startsWith(path + QStringLiteral(": cannot read the file: ")),
-             qPrintable(error));
-    QVERIFY(!error.contains(QLatin1Char('\n')));
+    QCOMPARE(error, path + QStringLiteral(": cannot be read (Input/output error)"));
 }
 
 void ProjectTest::badInput_data()
