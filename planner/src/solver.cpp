@@ -304,8 +304,7 @@ void Planner::fitTiming(std::vector<double> &real) const
     }
 }
 
-std::optional<Candidate> Planner::solveFull(PolicyKind kind, double total,
-                                            const std::vector<double> &x0)
+std::optional<Candidate> Planner::solveFull(PolicyKind kind, const std::vector<double> &x0)
 {
     std::optional<Candidate> best;
     auto consider = [&](const std::vector<double> &x, const std::string &algorithm) {
@@ -419,8 +418,7 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
         total = moving + holds;
     const auto x0 = initialVariables(kind, moving);
     const bool windowed = static_cast<int>(x0.size()) > std::max(m_in.solver.windowThreshold, 2);
-    std::optional<Candidate> best =
-        windowed ? solveWindowed(kind, total, x0) : solveFull(kind, total, x0);
+    std::optional<Candidate> best = windowed ? solveWindowed(kind, total, x0) : solveFull(kind, x0);
     if (m_cancelled)
         return best;
     // Windows that each keep their own share of time cannot always climb out of an
@@ -435,7 +433,7 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
         if (again && better(*again, best))
             best = std::move(again);
         if (!m_probing && !(best && best->verification.ok) && x0.size() <= 400) {
-            auto full = solveFull(kind, total, x0);
+            auto full = solveFull(kind, x0);
             if (m_cancelled)
                 return best;
             if (full && better(*full, best))

@@ -206,8 +206,7 @@ private:
     //! Real intervals moved into the interval bounds and scaled onto the stretches' budgets.
     void fitTiming(std::vector<double> &real) const;
     //! One SLSQP attempt (with its fallbacks) on the whole problem.
-    std::optional<Candidate> solveFull(PolicyKind kind, double total,
-                                       const std::vector<double> &x0);
+    std::optional<Candidate> solveFull(PolicyKind kind, const std::vector<double> &x0);
     //! Real intervals in proportion to max_j |dL_j| / VC_j, scaled to the start's total.
     std::vector<double> travelProportional(PolicyKind kind, const std::vector<double> &x0) const;
     std::vector<double> baseFromIntervals(const std::vector<double> &h) const;

@@ -4,6 +4,7 @@
 #include "planner/verify.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace bs::planner {
@@ -91,7 +92,10 @@ Verification verify(const JointSpline &spline, const std::vector<CylinderValues>
                 report(j, knots[i], Quantity::Continuity, h, 0.0, 1.0);
                 continue;
             }
-            const auto [a, b, c, d] = spline.coefficients(j, i);
+            // Named copies, not a structured binding: the lambdas below capture them, which
+            // C++20 allows only from Clang 16 on.
+            const std::array<double, 4> coef = spline.coefficients(j, i);
+            const double a = coef[0], b = coef[1], c = coef[2], d = coef[3];
             auto pos = [&](double s) { return ((a * s + b) * s + c) * s + d; };
             auto vel = [&](double s) { return (3.0 * a * s + 2.0 * b) * s + c; };
             auto acc = [&](double s) { return 6.0 * a * s + 2.0 * b; };
