@@ -44,8 +44,6 @@ using detail::string;
 //! Room for one sample value as samples write it: fixed with 6 decimals, any double.
 constexpr std::size_t kMaxSampleNumberChars = 320;
 constexpr int kSampleValues = 1 + 3 * planner::kCylinders;
-//! The values of a CSV line: time and the six lengths, the first values of a sample's line.
-constexpr int kCsvValues = 1 + planner::kCylinders;
 
 //! Writes `value` as samples have it at `out` (kMaxSampleNumberChars of room); returns the end.
 //! Exactly printf's "%.6f" (the binary value rounded to nearest, ties to even), without the

@@ -480,7 +480,9 @@ private:
             const double vc = m_limits.velocity[j], ac = m_limits.acceleration[j];
             const double vTol = kIdentityRelTol * vc, aTol = kIdentityRelTol * ac;
             for (std::size_t i = 0; i < n; ++i) {
-                const auto [a, b, c, d] = pieces[i];
+                // Named copies, not a structured binding: the lambdas below capture them, which
+                // C++20 allows only from Clang 16 on.
+                const double a = pieces[i][0], b = pieces[i][1], c = pieces[i][2], d = pieces[i][3];
                 const double h = m_knots[i + 1] - m_knots[i];
                 const double t0 = m_knots[i];
                 auto p = [&](double s) { return ((a * s + b) * s + c) * s + d; };
