@@ -13,6 +13,24 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(BS_BUILD_TESTS "Build the test suite" ON)
 option(BS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# libFuzzer targets of tests/fuzz (docs/fuzzing.md): the readers' libraries get libFuzzer's coverage
+# instrumentation. libFuzzer is Clang's: asked for with another compiler, the configuration stops
+# rather than build a tree without the targets that were asked for.
+option(BS_FUZZ "Build the libFuzzer targets (tests/fuzz; needs Clang)" OFF)
+if(BS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BS_FUZZ=ON needs Clang (libFuzzer is part of Clang), but the C++ compiler "
+                        "is ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}. Use the `fuzz` preset "
+                        "(cmake --preset fuzz) or set CXX=clang++-14 in a new build folder.")
+  endif()
+  if(NOT BS_BUILD_TESTS)
+    message(FATAL_ERROR "BS_FUZZ=ON needs BS_BUILD_TESTS=ON (the targets are in tests/fuzz)")
+  endif()
+  if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+    message(WARNING "BS_FUZZ=ON without AddressSanitizer in CMAKE_CXX_FLAGS: the fuzz targets "
+                    "find crashes only, no memory errors or leaks (the `fuzz` preset sets it)")
+  endif()
+endif()
 
 # Every dependency comes from Debian 12's packages; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -48,6 +66,11 @@ target_compile_options(bs_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -
 
 add_subdirectory(planner)
 add_subdirectory(model)
+if(BS_FUZZ)
+  # Coverage for libFuzzer in the libraries that read outside data (the targets link libFuzzer).
+  target_compile_options(planner PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(model PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 add_subdirectory(widgets)
 add_subdirectory(app)
 

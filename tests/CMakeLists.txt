@@ -49,3 +49,6 @@ add_subdirectory(widgets)
 add_subdirectory(packaging)
 add_subdirectory(translations)
 add_subdirectory(assets)
+# The readers as the fuzz targets feed them: their committed inputs replayed in every build, and
+# with BS_FUZZ=ON (Clang) the libFuzzer targets and their bounded CTest runs.
+add_subdirectory(fuzz)
