@@ -113,3 +113,8 @@ target_sources(model PRIVATE
   include/model/recording_import.h
   src/recording_import.cpp
 )
+# The one bounded way Assimp reads a file from outside: regular files within a size, validated.
+target_sources(model PRIVATE
+  src/scene_import.h
+  src/scene_import.cpp
+)

@@ -393,7 +393,7 @@
         <translation>%1：规划不可行，报告已标出：%2</translation>
     </message>
     <message numerus="yes">
-        <location line="+97"/>
+        <location line="+98"/>
         <source>Wrote the project %1 from the recording %2: %n via points, one every %3 s, pinned, over %4 s</source>
         <translation>
             <numerusform>已由记录 %2 写入项目 %1：%n 个途经点，每 %3 s 一个，均已固定，共 %4 s</numerusform>
@@ -419,7 +419,7 @@
         </translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+70"/>
         <source>%1: %2 s to %3 s, %4 samples at %5 Hz after preparation</source>
         <translation>%1：%2 s 至 %3 s，预处理后共 %4 个样本，采样率 %5 Hz</translation>
     </message>
@@ -454,7 +454,7 @@
         <translation>%1：校验通过：%2 文件，%3 个样本，采样率 %4 Hz，时长 %5 s</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="-270"/>
+        <location filename="../app/src/cli_actions.cpp" line="-259"/>
         <location filename="../app/src/cli_summary.cpp" line="+5"/>
         <source>, checksum %1</source>
         <translation>，校验和 %1</translation>
@@ -2506,8 +2506,8 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>有 %1 个样本，但文件头为 %2</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_gltf.cpp" line="+36"/>
-        <location line="+102"/>
+        <location filename="../model/src/motion_verify_gltf.cpp" line="+38"/>
+        <location line="+101"/>
         <source>cannot read the glTF: %1</source>
         <translation>无法读取 glTF：%1</translation>
     </message>
@@ -3325,7 +3325,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::Scene</name>
     <message>
-        <location filename="../model/src/scene_link.cpp" line="+40"/>
+        <location filename="../model/src/scene_link.cpp" line="+42"/>
         <source>%1: cannot open the file: %2</source>
         <translation>%1：无法打开文件：%2</translation>
     </message>
@@ -3340,8 +3340,8 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>%1：场景文件不存在</translation>
     </message>
     <message>
-        <location line="+28"/>
-        <location filename="../model/src/scene_mesh.cpp" line="+72"/>
+        <location line="+25"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+86"/>
         <source>%1: cannot read the scene: %2</source>
         <translation>%1：无法读取场景：%2</translation>
     </message>
@@ -3368,7 +3368,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+8"/>
         <location line="+8"/>
-        <location filename="../model/src/scene_mesh.cpp" line="+16"/>
+        <location filename="../model/src/scene_mesh.cpp" line="+17"/>
         <source>the scene has no node named %1</source>
         <translation>场景中没有名为 %1 的节点</translation>
     </message>
@@ -3378,9 +3378,29 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>scene.cues，第 %1 个提示，node</translation>
     </message>
     <message>
-        <location filename="../model/src/scene_mesh.cpp" line="-11"/>
+        <location filename="../model/src/scene_mesh.cpp" line="-12"/>
         <source>the file does not exist</source>
         <translation>文件不存在</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>the node %1 and its children have more than %2 vertices</source>
+        <translation>节点 %1 及其子节点的顶点超过 %2 个</translation>
+    </message>
+    <message>
+        <location filename="../model/src/scene_import.cpp" line="+50"/>
+        <source>%1 does not exist</source>
+        <translation>%1 不存在</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is not a regular file</source>
+        <translation>%1 不是普通文件</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is larger than %2 MB, the most a scene may read</source>
+        <translation>%1 大于 %2 MB，超过场景可读取的上限</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,6 @@
 // Verification of an exported glTF or GLB, read with Assimp.
 #include "motion_verify_samples.h"
+#include "scene_import.h"
 
 #include "model/gltf_export.h"
 
@@ -31,10 +32,10 @@ public:
         m_check.kind = QStringLiteral("gltf");
         try {
             Assimp::Importer importer;
-            const aiScene *scene = importer.ReadFile(QFile::encodeName(m_path).toStdString(), 0);
-            if (!scene || !scene->mRootNode)
-                return fail(MotionVerifyText::tr("cannot read the glTF: %1")
-                                .arg(QString::fromUtf8(importer.GetErrorString())));
+            QString reason;
+            const aiScene *scene = detail::importScene(importer, m_path, 0, &reason);
+            if (!scene)
+                return fail(MotionVerifyText::tr("cannot read the glTF: %1").arg(reason));
             // The platform's animation, found by its name among the scene's own.
             const aiAnimation *animation = nullptr;
             for (unsigned i = 0; i < scene->mNumAnimations; ++i) {

@@ -1,5 +1,7 @@
 #include "model/scene_link.h"
 
+#include "scene_import.h"
+
 #include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QDir>
@@ -88,10 +90,7 @@ std::optional<SceneInfo> loadSceneInfo(const QString &path, QString *error)
     try {
         Assimp::Importer importer;
         // No post-processing: only the node hierarchy is needed, and it must stay as written.
-        const aiScene *imported = importer.ReadFile(QFile::encodeName(scene.path).toStdString(), 0);
-        if (!imported || !imported->mRootNode)
-            reason = QString::fromUtf8(importer.GetErrorString());
-        else
+        if (const aiScene *imported = detail::importScene(importer, scene.path, 0, &reason))
             collectNodes(imported->mRootNode, scene.nodeNames);
     } catch (const std::exception &e) {
         reason = QString::fromUtf8(e.what());

@@ -1,5 +1,7 @@
 #include "model/scene_mesh.h"
 
+#include "scene_import.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -30,15 +32,23 @@ QVector3D baseColour(const aiMaterial *material)
     return QVector3D(colour.r, colour.g, colour.b);
 }
 
-void appendNode(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &transform,
+//! The most vertices the 3D view takes from a platform node and its children: a node may use a
+//! mesh many times, so a small file can ask for any number (36 bytes each, plus the indices).
+constexpr std::size_t kSceneMeshMaxVertices = 4'000'000;
+
+//! False when the meshes would pass kSceneMeshMaxVertices.
+bool appendNode(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &transform,
                 SceneMesh &mesh)
 {
     aiMatrix3x3 normalMatrix(transform);
     normalMatrix.Inverse().Transpose();
     for (unsigned int m = 0; m < node.mNumMeshes; ++m) {
-        const aiMesh *part = scene.mMeshes[node.mMeshes[m]];
+        const aiMesh *part =
+            node.mMeshes[m] < scene.mNumMeshes ? scene.mMeshes[node.mMeshes[m]] : nullptr;
         if (!part || !part->HasFaces() || !part->mVertices)
             continue;
+        if (mesh.positions.size() + part->mNumVertices > kSceneMeshMaxVertices)
+            return false;
         const auto first = static_cast<quint32>(mesh.positions.size());
         const QVector3D colour = baseColour(part->mMaterialIndex < scene.mNumMaterials
                                                 ? scene.mMaterials[part->mMaterialIndex]
@@ -58,8 +68,12 @@ void appendNode(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &tra
                 mesh.indices.push_back(first + face.mIndices[k]);
         }
     }
-    for (unsigned int c = 0; c < node.mNumChildren; ++c)
-        appendNode(scene, *node.mChildren[c], transform * node.mChildren[c]->mTransformation, mesh);
+    for (unsigned int c = 0; c < node.mNumChildren; ++c) {
+        if (!appendNode(scene, *node.mChildren[c], transform * node.mChildren[c]->mTransformation,
+                        mesh))
+            return false;
+    }
+    return true;
 }
 
 } // namespace
@@ -77,11 +91,12 @@ std::optional<SceneMesh> loadSceneMesh(const QString &path, const QString &platf
         return fail(QCoreApplication::translate("bs::Scene", "the file does not exist"));
     try {
         Assimp::Importer importer;
-        const aiScene *scene =
-            importer.ReadFile(QFile::encodeName(path).toStdString(),
-                              aiProcess_Triangulate | aiProcess_GenNormals | aiProcess_SortByPType);
-        if (!scene || !scene->mRootNode)
-            return fail(QString::fromUtf8(importer.GetErrorString()).simplified());
+        QString reason;
+        const aiScene *scene = detail::importScene(
+            importer, path, aiProcess_Triangulate | aiProcess_GenNormals | aiProcess_SortByPType,
+            &reason);
+        if (!scene)
+            return fail(reason);
         const QByteArray name = platformNode.toUtf8();
         const aiNode *node = scene->mRootNode->FindNode(name.constData());
         if (!node) {
@@ -92,7 +107,12 @@ std::optional<SceneMesh> loadSceneMesh(const QString &path, const QString &platf
         aiMatrix4x4 rest = node->mTransformation;
         rest.a4 = rest.b4 = rest.c4 = 0;
         SceneMesh mesh;
-        appendNode(*scene, *node, rest, mesh);
+        if (!appendNode(*scene, *node, rest, mesh)) {
+            return fail(QCoreApplication::translate(
+                            "bs::Scene", "the node %1 and its children have more than %2 vertices")
+                            .arg(QLatin1Char('"') + platformNode + QLatin1Char('"'))
+                            .arg(kSceneMeshMaxVertices));
+        }
         return mesh;
     } catch (const std::exception &e) {
         return fail(QString::fromUtf8(e.what()));
