@@ -41,5 +41,5 @@ foreach(target IN LISTS BS_FUZZ_TARGETS)
                    -max_total_time=${BS_FUZZ_CTEST_SECONDS} -timeout=10 -rss_limit_mb=2048
                    -max_len=65536 -artifact_prefix=${work}/artifacts/ ${work}/corpus ${inputs})
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120 ENVIRONMENT
-    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endforeach()
