@@ -5,7 +5,6 @@
 
 #include <QCoreApplication>
 #include <QFile>
-#include <QFileInfo>
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
