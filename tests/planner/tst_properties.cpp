@@ -1,5 +1,9 @@
 // Seeded property tests on random via-point sets. Size and seed come from the command line:
 //   tst_properties --cases 500 --seed 7 [Qt Test options]
+// The cases run in data rows of kBatch cases each, so that Qt Test's watchdog
+// (QTEST_FUNCTION_TIMEOUT, 300 s by default, per data row) bounds one batch, not the whole run,
+// and one batch can be re-run alone by its tag ("cases 200-249"). Case c draws from its own
+// generator, seeded with (seed, c), so it is the same case whichever batch runs it.
 #include "gradient_check.h"
 #include "planner/plan.h"
 #include "planner/verify.h"
@@ -7,6 +11,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -16,13 +21,34 @@ using namespace bs::planner;
 namespace {
 int g_cases = 40;
 unsigned g_seed = 1;
+constexpr int kBatch = 50;
+
+//! Rows "cases A-B" with columns first and last (inclusive) over `cases` cases.
+void addBatches(int cases)
+{
+    QTest::addColumn<int>("first");
+    QTest::addColumn<int>("last");
+    for (int first = 0; first < cases; first += kBatch) {
+        const int last = std::min(first + kBatch, cases) - 1;
+        QTest::addRow("cases %d-%d", first, last) << first << last;
+    }
+}
+
+//! The generator of case `c` of the run seeded `seed`: independent of the batch that runs it.
+std::mt19937 caseGenerator(unsigned seed, int c)
+{
+    std::seed_seq seq{seed, static_cast<unsigned>(c)};
+    return std::mt19937(seq);
+}
 } // namespace
 
 class TestProperties : public QObject
 {
     Q_OBJECT
 private slots:
+    void feasiblePlansKeepEveryLimitWhenSampledDensely_data() { addBatches(g_cases); }
     void feasiblePlansKeepEveryLimitWhenSampledDensely();
+    void gradientsMatchFiniteDifferences_data() { addBatches(std::max(g_cases / 5, 1)); }
     void gradientsMatchFiniteDifferences();
 };
 
@@ -53,11 +79,13 @@ static QString sampledViolation(const JointSpline &s, const Limits &lim)
 
 void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
 {
-    std::mt19937 rng(g_seed);
+    QFETCH(int, first);
+    QFETCH(int, last);
     std::uniform_int_distribution<int> count(2, 40);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int feasible = 0, comparedToBaseline = 0, windowedFeasible = 0;
-    for (int c = 0; c < g_cases; ++c) {
+    for (int c = first; c <= last; ++c) {
+        std::mt19937 rng = caseGenerator(g_seed, c);
         PlanInput in;
         const int m = count(rng);
         in.viaPoints =
@@ -120,18 +148,22 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
                            QString(": jerk %1 above baseline %2").arg(r.jerk).arg(r.baselineJerk)));
         }
     }
+    const int cases = last - first + 1;
     qInfo("%d cases, %d feasible (%d of them windowed), %d compared with a feasible baseline",
-          g_cases, feasible, windowedFeasible, comparedToBaseline);
-    QVERIFY(feasible > g_cases / 2);
+          cases, feasible, windowedFeasible, comparedToBaseline);
+    // The total times straddle the baseline's limit (0.6x to 1.6x), so most cases are feasible;
+    // a batch of 50 with half or fewer would mean the planner fails where it should not.
+    QVERIFY(feasible > cases / 2);
 }
 
 void TestProperties::gradientsMatchFiniteDifferences()
 {
-    std::mt19937 rng(g_seed + 1);
+    QFETCH(int, first);
+    QFETCH(int, last);
     std::uniform_int_distribution<int> count(2, 40);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const int cases = std::max(g_cases / 5, 1);
-    for (int c = 0; c < cases; ++c) {
+    for (int c = first; c <= last; ++c) {
+        std::mt19937 rng = caseGenerator(g_seed + 1, c);
         const int m = count(rng);
         testing_support::GradientCase gc;
         gc.optimizedKnots = unit(rng) < 0.5;
