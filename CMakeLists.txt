@@ -13,6 +13,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(BS_BUILD_TESTS "Build the test suite" ON)
 option(BS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# Precompiled Qt, Eigen and standard headers: about half the compile time of a clean build.
+option(BS_PCH "Precompile the common system headers" ON)
 
 # Every dependency comes from Debian 12's packages; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -45,6 +47,21 @@ qt_standard_project_setup()
 add_library(bs_warnings INTERFACE)
 target_compile_options(bs_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                              -Wno-sign-conversion)
+
+# The system headers most of a layer's files include, precompiled once per library (BS_PCH); the
+# tests reuse theirs per folder (tests/CMakeLists.txt).
+set(bs_pch_planner_headers <Eigen/Core> <algorithm> <array> <cmath> <functional> <limits> <memory>
+    <optional> <sstream> <string> <vector>)
+set(bs_pch_model_headers ${bs_pch_planner_headers} <QByteArray> <QCoreApplication> <QDir> <QFile>
+    <QFileInfo> <QJsonArray> <QJsonDocument> <QJsonObject> <QRegularExpression> <QString>
+    <QStringList>)
+set(bs_pch_widgets_headers ${bs_pch_model_headers} <QAction> <QApplication> <QChart> <QComboBox>
+    <QDoubleSpinBox> <QLabel> <QLineEdit> <QPushButton> <QTableView> <QUndoStack> <QWidget>)
+function(bs_precompile target layer)
+  if(BS_PCH)
+    target_precompile_headers(${target} PRIVATE ${bs_pch_${layer}_headers})
+  endif()
+endfunction()
 
 add_subdirectory(planner)
 add_subdirectory(model)

@@ -42,3 +42,4 @@ qt_add_translations(balance-studio
   SOURCES ${bs_translatable_sources}
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete -locations relative)
+bs_precompile(balance-studio widgets)

@@ -113,3 +113,4 @@ target_sources(model PRIVATE
   include/model/recording_import.h
   src/recording_import.cpp
 )
+bs_precompile(model model)

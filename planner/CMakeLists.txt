@@ -35,3 +35,4 @@ target_sources(planner PRIVATE src/body_cog.cpp)
 # ellipsoid from Boost.Math (header-only), the spectrum from Eigen's unsupported FFT.
 target_sources(planner PRIVATE src/sway.cpp)
 target_link_libraries(planner PRIVATE Boost::headers)
+bs_precompile(planner planner)

@@ -1,3 +1,40 @@
+# The tests that run the planning runner, the export worker or the playback clock on threads:
+# the ThreadSanitizer stage (the tsan preset) builds them alone (target thread_tests) and runs
+# them by their label. The 3D view's display tests are not among them (Mesa's software renderer
+# runs threads of its own that ThreadSanitizer cannot see into).
+set(bs_thread_tests tst_plan_state tst_export_window tst_playback tst_playback_window
+    tst_recording_window tst_session_window tst_timing_window tst_main_window tst_editing
+    tst_window_wording tst_worded_failures)
+
+# Precompiled headers shared by the tests (BS_PCH): two thirds of a test's compile time is parsing
+# Qt, Eigen and the standard library, and every test is one file, so a header of its own would be
+# parsed as often as now. Each test reuses the header of a host built in its folder (Qt Test
+# defines the folder, QT_TESTCASE_BUILDDIR) with its layer's libraries (the same Qt definitions,
+# which a precompiled header must match). A test whose options do not match still builds, only
+# without it, and -Winvalid-pch names it.
+set(bs_pch_test_headers <QSignalSpy> <QTemporaryDir> <QTest>)
+function(bs_test_pch name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  if("bs::widgets" IN_LIST ARG_LIBS)
+    set(layer widgets)
+  elseif("bs::model" IN_LIST ARG_LIBS)
+    set(layer model)
+  else()
+    set(layer planner)
+  endif()
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(host bs_pch_${folder}_${layer})
+  if(NOT TARGET ${host})
+    add_executable(${host} ${PROJECT_SOURCE_DIR}/tests/pch_host.cpp)
+    set_target_properties(${host} PROPERTIES EXCLUDE_FROM_ALL ON)
+    target_link_libraries(${host} PRIVATE Qt6::Test bs_warnings bs::${layer})
+    target_compile_definitions(${host} PRIVATE
+      BS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    target_precompile_headers(${host} PRIVATE ${bs_pch_${layer}_headers} ${bs_pch_test_headers})
+  endif()
+  target_precompile_headers(${name} REUSE_FROM ${host})
+endfunction()
+
 # The executable of a test, for bs_add_test and bs_add_display_test.
 function(bs_test_executable name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -6,6 +43,9 @@ function(bs_test_executable name)
   target_link_libraries(${name} PRIVATE Qt6::Test bs_warnings ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     BS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(BS_PCH)
+    bs_test_pch(${name} LIBS ${ARG_LIBS})
+  endif()
 endfunction()
 
 # One Qt Test executable per unit. bs_add_test(NAME SOURCES... LIBS ...) registers it with CTest
@@ -15,6 +55,9 @@ function(bs_add_test name)
   bs_test_executable(${name} SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS})
   add_test(NAME ${name} COMMAND ${name} ${ARG_ARGS})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  if(name IN_LIST bs_thread_tests)
+    set_tests_properties(${name} PROPERTIES LABELS threads)
+  endif()
 endfunction()
 
 # A test that needs a display with OpenGL (the 3D view): run through xvfb-run, Mesa's software
@@ -49,3 +92,5 @@ add_subdirectory(widgets)
 add_subdirectory(packaging)
 add_subdirectory(translations)
 add_subdirectory(assets)
+
+add_custom_target(thread_tests DEPENDS ${bs_thread_tests})

@@ -73,3 +73,4 @@ target_sources(widgets PRIVATE
   src/assessment_report.cpp
   src/recording_import_dialog.cpp
 )
+bs_precompile(widgets widgets)
