@@ -122,3 +122,4 @@ target_sources(model PRIVATE
   src/scene_import.h
   src/scene_import.cpp
 )
+bs_precompile(model model)
