@@ -7,3 +7,6 @@ target_link_libraries(planner_bench PRIVATE bs::planner benchmark::benchmark bs_
 add_executable(export_bench export_bench.cpp)
 target_include_directories(export_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
 target_link_libraries(export_bench PRIVATE bs::model benchmark::benchmark bs_warnings)
+add_executable(recovery_bench recovery_bench.cpp)
+target_include_directories(recovery_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
+target_link_libraries(recovery_bench PRIVATE bs::model benchmark::benchmark bs_warnings)

@@ -113,3 +113,8 @@ target_sources(model PRIVATE
   include/model/recording_import.h
   src/recording_import.cpp
 )
+# Crash recovery (issue 14): the window's recovery files, their locks and the leftovers of a crash.
+target_sources(model PRIVATE
+  include/model/recovery.h
+  src/recovery.cpp
+)

@@ -73,3 +73,13 @@ target_sources(widgets PRIVATE
   src/assessment_report.cpp
   src/recording_import_dialog.cpp
 )
+# Autosave and crash recovery (issue 14): the recovery file, the offer after a crash, the file
+# changed on disk by another program.
+target_sources(widgets PRIVATE
+  src/autosaver.h
+  src/autosaver.cpp
+  src/disk_watcher.h
+  src/disk_watcher.cpp
+  src/recovery_dialog.h
+  src/recovery_dialog.cpp
+)

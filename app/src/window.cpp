@@ -158,7 +158,11 @@ int runWindow(int &argc, char *argv[], const CommandLineRequest &request)
     }
     if (headless)
         return screenshot(window, request);
+    // Autosave and the offer of what a crash left: the interactive window only (never the
+    // screenshot nor the command line).
+    window.setAutosaveEnabled(true);
     window.show();
+    window.offerRecovery();
     return QApplication::exec();
 }
 

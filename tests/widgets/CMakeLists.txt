@@ -87,3 +87,9 @@ target_compile_definitions(tst_window_3d PRIVATE BS_TEST_TIME_SCALE=${bs_test_ti
 bs_add_test(tst_recording_window SOURCES tst_recording_window.cpp window_fixture.h LIBS bs::widgets)
 target_include_directories(tst_recording_window PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
 target_compile_definitions(tst_recording_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
+# Autosave and recovery (issue 14): the recovery file, a clean close and a save, the offer after a
+# crash (a real window process killed with SIGKILL), the file changed on disk, a save over it.
+bs_add_test(tst_autosave SOURCES tst_autosave.cpp LIBS bs::widgets)
+target_include_directories(tst_autosave PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
+target_compile_definitions(tst_autosave PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
+add_dependencies(tst_autosave balance-studio)

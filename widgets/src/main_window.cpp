@@ -1,6 +1,8 @@
 #include "widgets/main_window.h"
 
+#include "autosaver.h"
 #include "boundary_dialog.h"
+#include "disk_watcher.h"
 #include "export_dialog.h"
 #include "model/curves_csv.h"
 #include "model/document.h"
@@ -11,6 +13,7 @@
 #include "model/time_rounding.h"
 #include "model/via_point_model.h"
 #include "preferences_dialog.h"
+#include "recovery_dialog.h"
 #include "scene_dialog.h"
 #include "widgets/assess_dialog.h"
 #include "widgets/plan_charts.h"
@@ -90,6 +93,15 @@ MainWindow::MainWindow(QWidget *parent)
     m_replanTimer->setInterval(m_preferences->autoReplanDelayMs);
     connect(m_replanTimer, &QTimer::timeout, this, [this] { plan(); });
     m_clock = new PlaybackClock(this);
+    m_diskWatcher = new DiskWatcher(this);
+    m_autosaver = new Autosaver(m_document, m_diskWatcher, this);
+    m_autosaver->setDelayMs(m_preferences->autosaveDelayMs);
+    connect(m_autosaver, &Autosaver::written, this, [this](bool ok, const QString &message) {
+        if (!ok) // said once until a write succeeds again
+            statusBar()->showMessage(tr("Autosave failed: %1").arg(message));
+        emit autosaved(ok, message);
+    });
+    connect(m_diskWatcher, &DiskWatcher::changedOnDisk, this, &MainWindow::onChangedOnDisk);
 
     buildActions();
     buildLayout();
@@ -362,7 +374,37 @@ void MainWindow::buildLayout()
     m_splitter->addWidget(right);
     m_splitter->setStretchFactor(0, 0);
     m_splitter->setStretchFactor(1, 1);
-    setCentralWidget(m_splitter);
+
+    // The note about the document's file changed on disk by another program, above everything.
+    m_diskNotice = new QFrame;
+    m_diskNotice->setObjectName(QStringLiteral("diskNotice"));
+    m_diskNotice->setStyleSheet(QStringLiteral("QFrame#diskNotice { background: #fff4d6; }"));
+    auto *noticeLayout = new QHBoxLayout(m_diskNotice);
+    noticeLayout->setContentsMargins(8, 4, 8, 4);
+    m_diskText = new QLabel;
+    m_diskText->setWordWrap(true);
+    m_diskText->setTextFormat(Qt::PlainText);
+    noticeLayout->addWidget(m_diskText, 1);
+    // Alt+R and Alt+C: no menu's nor the window's letters.
+    m_reloadButton = new QPushButton(tr("&Reload"));
+    m_reloadButton->setObjectName(QStringLiteral("reloadButton"));
+    connect(m_reloadButton, &QPushButton::clicked, this, &MainWindow::reloadFromDisk);
+    noticeLayout->addWidget(m_reloadButton);
+    m_dismissDiskButton = new QPushButton;
+    m_dismissDiskButton->setObjectName(QStringLiteral("dismissDiskButton"));
+    connect(m_dismissDiskButton, &QPushButton::clicked, this, [this] {
+        m_diskWatcher->acknowledge();
+        m_diskNotice->hide();
+    });
+    noticeLayout->addWidget(m_dismissDiskButton);
+    m_diskNotice->hide();
+    auto *central = new QWidget;
+    auto *centralLayout = new QVBoxLayout(central);
+    centralLayout->setContentsMargins(0, 0, 0, 0);
+    centralLayout->setSpacing(0);
+    centralLayout->addWidget(m_diskNotice);
+    centralLayout->addWidget(m_splitter, 1);
+    setCentralWidget(central);
 
     // The platform in 3D at the clock's time, beside the charts; it can be closed, moved or
     // floated like any dock.
@@ -588,6 +630,8 @@ void MainWindow::closeEvent(QCloseEvent *event)
         event->ignore();
         return;
     }
+    // Saved, or the user chose not to: nothing is left to recover.
+    m_autosaver->discard();
     m_runner->cancel();
     writeSettings();
     event->accept();
@@ -624,7 +668,7 @@ void MainWindow::newFromPreset(const QString &preset)
     replaceDocument(std::move(*project));
 }
 
-void MainWindow::replaceDocument(Project project)
+void MainWindow::replaceDocument(Project project, const QString &filePath)
 {
     m_runner->cancel();
     m_shown.reset();
@@ -633,7 +677,9 @@ void MainWindow::replaceDocument(Project project)
     m_timeline->setPlans({}, {});
     m_summary->clear();
     hideIssue();
-    m_document->reset(std::move(project));
+    m_document->reset(std::move(project), filePath);
+    m_diskWatcher->track(filePath);
+    m_diskNotice->hide();
     updateTitle();
 }
 
@@ -684,20 +730,18 @@ void MainWindow::assess()
 
 bool MainWindow::openFile(const QString &path, QString *error)
 {
-    QString problem;
-    if (!m_document->load(path, &problem)) {
-        if (error)
-            *error = problem;
+    if (!loadFile(path, error))
         return false;
-    }
-    m_shown.reset();
-    m_charts->clear();
-    showMotion();
-    m_timeline->setPlans({}, {});
-    m_summary->clear();
-    hideIssue();
     addRecentFile(QFileInfo(path).absoluteFilePath());
-    updateTitle();
+    return true;
+}
+
+bool MainWindow::loadFile(const QString &path, QString *error)
+{
+    auto project = loadProject(path, error);
+    if (!project)
+        return false;
+    replaceDocument(std::move(*project), path);
     return true;
 }
 
@@ -720,11 +764,15 @@ bool MainWindow::save()
 {
     if (m_document->filePath().isEmpty())
         return saveAs();
+    if (!confirmSaveOverNewer())
+        return false;
     QString error;
     if (!m_document->save(m_document->filePath(), &error)) {
         QMessageBox::warning(this, tr("Save project"), error);
         return false;
     }
+    m_diskWatcher->track(m_document->filePath()); // our own save: not a change by another program
+    m_diskNotice->hide();
     statusBar()->showMessage(tr("Saved %1").arg(m_document->displayName()), 4000);
     return true;
 }
@@ -742,6 +790,8 @@ bool MainWindow::saveAs()
         QMessageBox::warning(this, tr("Save project"), error);
         return false;
     }
+    m_diskWatcher->track(path);
+    m_diskNotice->hide();
     addRecentFile(QFileInfo(path).absoluteFilePath());
     updateTitle();
     updateSceneSummary(); // the link is checked from the new folder
@@ -816,6 +866,7 @@ void MainWindow::editPreferences()
     m_preferences->save();
     m_replanTimer->setInterval(m_preferences->autoReplanDelayMs);
     m_autoReplanAction->setChecked(m_preferences->autoReplan);
+    m_autosaver->setDelayMs(m_preferences->autosaveDelayMs);
 }
 
 void MainWindow::setAutoReplan(bool on)
@@ -1475,6 +1526,152 @@ bool MainWindow::exportMotionTo(const QString &path, MotionFormat format, double
     updateExportAction();
     statusBar()->showMessage(tr("Exporting to %1\u2026").arg(path));
     return true;
+}
+
+void MainWindow::setAutosaveEnabled(bool on)
+{
+    m_autosaver->setEnabled(on);
+}
+
+QString MainWindow::recoveryFilePath() const
+{
+    return m_autosaver->filePath();
+}
+
+bool MainWindow::offerRecovery()
+{
+    std::vector<RecoverySlot::Leftover> leftovers = RecoverySlot::leftovers(recoveryFolder());
+    if (leftovers.empty())
+        return false;
+    auto *dialog = new RecoveryDialog(std::move(leftovers), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::finished, this, [this, dialog] {
+        std::vector<RecoverySlot::Leftover> chosen = dialog->takeRecovered();
+        int opened = 0;
+        for (RecoverySlot::Leftover &leftover : chosen) {
+            // The first in this window while it holds nothing of the user's; the others beside.
+            const bool untouched = m_document->filePath().isEmpty() && m_document->isClean() &&
+                                   m_document->undoStack()->count() == 0;
+            MainWindow *target = this;
+            if (!untouched || opened > 0) {
+                target = new MainWindow;
+                target->setAttribute(Qt::WA_DeleteOnClose);
+                target->setAutosaveEnabled(m_autosaver->isEnabled());
+                target->setAutoReplan(m_autoReplanAction->isChecked());
+                target->move(pos() + QPoint(32, 32) * (opened + 1));
+            }
+            QString error;
+            if (!target->recover(leftover, &error)) {
+                if (target != this)
+                    target->deleteLater();
+                QMessageBox::warning(this, tr("Recover unsaved work"), error);
+                continue;
+            }
+            ++opened;
+            target->show();
+        }
+    });
+    dialog->open();
+    return true;
+}
+
+bool MainWindow::recover(RecoverySlot::Leftover &leftover, QString *error)
+{
+    auto project = readRecoveryProject(leftover.slot->filePath(), error);
+    if (!project)
+        return false;
+    const RecoveryInfo &info = leftover.info;
+    replaceDocument(std::move(*project), info.originalPath);
+    // The original file as it was when the document last read or wrote it: a change since then
+    // is offered for reload, and a save over it asks first.
+    m_diskWatcher->track(info.originalPath, info.original);
+    m_document->undoStack()->resetClean(); // modified: nothing of it is in the user's file
+    m_autosaver->adopt(std::move(leftover.slot), info.changedAt);
+    updateTitle();
+    statusBar()->showMessage(
+        tr("Recovered \u201c%1\u201d as it was at %2. It is not saved yet.")
+            .arg(m_document->displayName(),
+                 QLocale().toString(info.changedAt.toLocalTime(), QLocale::ShortFormat)),
+        8000);
+    if (m_autoReplanAction->isChecked() && m_policy->canPlan())
+        m_replanTimer->start();
+    return true;
+}
+
+QString MainWindow::diskNoticeText() const
+{
+    return m_diskNotice->isHidden() ? QString() : m_diskText->text();
+}
+
+void MainWindow::onChangedOnDisk()
+{
+    const QString name = m_document->displayName();
+    if (!QFileInfo::exists(m_document->filePath())) {
+        showDiskNotice(tr("\u201c%1\u201d was deleted or renamed by another program. Save writes "
+                          "it again.")
+                           .arg(name),
+                       false, tr("&Dismiss"));
+        return;
+    }
+    if (m_document->isClean()) {
+        // Nothing here to lose: the window follows the file, as an editor does with a file it
+        // has no changes to.
+        QString error;
+        if (loadFile(m_document->filePath(), &error)) {
+            statusBar()->showMessage(
+                tr("\u201c%1\u201d was changed by another program and has been reloaded.")
+                    .arg(name),
+                8000);
+            return;
+        }
+        showDiskNotice(tr("\u201c%1\u201d was changed by another program and cannot be read now: "
+                          "%2")
+                           .arg(name, error),
+                       true, tr("&Dismiss"));
+        return;
+    }
+    showDiskNotice(tr("\u201c%1\u201d was changed by another program. Reload it to see that "
+                      "version (the changes made here are lost), or keep your changes (saving "
+                      "then asks before writing over the other version).")
+                       .arg(name),
+                   true, tr("Keep my &changes"));
+}
+
+void MainWindow::showDiskNotice(const QString &text, bool canReload, const QString &dismissText)
+{
+    m_diskText->setText(text);
+    m_reloadButton->setVisible(canReload);
+    m_dismissDiskButton->setText(dismissText);
+    m_diskNotice->show();
+}
+
+void MainWindow::reloadFromDisk()
+{
+    QString error;
+    if (!loadFile(m_document->filePath(), &error)) {
+        showDiskNotice(
+            tr("\u201c%1\u201d cannot be reloaded: %2").arg(m_document->displayName(), error), true,
+            tr("&Dismiss"));
+        return;
+    }
+    statusBar()->showMessage(tr("Reloaded %1.").arg(m_document->displayName()), 8000);
+}
+
+bool MainWindow::confirmSaveOverNewer()
+{
+    const QString path = m_document->filePath();
+    if (m_diskWatcher->path() != QFileInfo(path).absoluteFilePath() ||
+        !m_diskWatcher->isChangedOnDisk() || !QFileInfo::exists(path))
+        return true; // as the document last saw it, or gone (then it is written again)
+    QMessageBox box(QMessageBox::Warning, tr("Save project"),
+                    tr("\u201c%1\u201d was changed by another program after it was opened here.")
+                        .arg(m_document->displayName()),
+                    QMessageBox::Cancel, this);
+    box.setInformativeText(tr("Save over it? The other program's changes are lost."));
+    QPushButton *over = box.addButton(tr("&Save over it"), QMessageBox::AcceptRole);
+    box.setDefaultButton(QMessageBox::Cancel);
+    box.exec();
+    return box.clickedButton() == over;
 }
 
 } // namespace bs::widgets

@@ -24,10 +24,15 @@ Preferences Preferences::load()
     p.csvStep = settings.value(QStringLiteral("export/csvStepS"), p.csvStep).toDouble();
     p.language =
         settings.value(kLanguageKey, settings.value(kLegacyLanguageKey, p.language)).toString();
+    p.autosaveDelayMs =
+        settings.value(QStringLiteral("recovery/autosaveDelayMs"), p.autosaveDelayMs).toInt();
     if (p.autoReplanDelayMs < 0 || p.autoReplanDelayMs > 10000)
         p.autoReplanDelayMs = 400;
     if (!(p.csvStep >= 0.001 && p.csvStep <= 10.0))
         p.csvStep = 0.01;
+    if (p.autosaveDelayMs < Preferences::kMinAutosaveDelayMs ||
+        p.autosaveDelayMs > Preferences::kMaxAutosaveDelayMs)
+        p.autosaveDelayMs = Preferences().autosaveDelayMs;
     return p;
 }
 
@@ -39,6 +44,7 @@ void Preferences::save() const
     settings.setValue(QStringLiteral("export/csvStepS"), csvStep);
     settings.setValue(kLanguageKey, language);
     settings.remove(kLegacyLanguageKey);
+    settings.setValue(QStringLiteral("recovery/autosaveDelayMs"), autosaveDelayMs);
 }
 
 QLocale Preferences::windowLocale(const QLocale &system) const

@@ -33,6 +33,13 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, QWidget *pa
     m_csvStep->setSuffix(tr(" s"));
     m_csvStep->setValue(preferences.csvStep);
     form->addRow(tr("CSV export &sample step:"), m_csvStep);
+    m_autosave = new QSpinBox;
+    m_autosave->setRange(1, Preferences::kMaxAutosaveDelayMs / 1000);
+    m_autosave->setSuffix(tr(" s"));
+    m_autosave->setValue(std::max(1, (preferences.autosaveDelayMs + 500) / 1000));
+    m_autosave->setToolTip(tr("How long after a change a copy of the document goes to its "
+                              "recovery file; your own file is written only when you save"));
+    form->addRow(tr("&Autosave after a change:"), m_autosave);
     m_language = new QComboBox;
     m_language->addItem(tr("Same as the system"), QString());
     // Each language is named in itself, so that it can be found whatever is shown now.
@@ -55,7 +62,7 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, QWidget *pa
 Preferences PreferencesDialog::preferences() const
 {
     return {m_autoReplan->isChecked(), m_delay->value(), m_csvStep->value(),
-            m_language->currentData().toString()};
+            m_language->currentData().toString(), m_autosave->value() * 1000};
 }
 
 } // namespace bs::widgets

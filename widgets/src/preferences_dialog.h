@@ -1,5 +1,5 @@
 // The Preferences dialog: automatic replanning and its delay, the CSV export's sample step, the
-// window's language.
+// window's language, the autosave delay.
 #pragma once
 
 #include "widgets/preferences.h"
@@ -26,6 +26,7 @@ private:
     QSpinBox *m_delay = nullptr;
     QDoubleSpinBox *m_csvStep = nullptr;
     QComboBox *m_language = nullptr;
+    QSpinBox *m_autosave = nullptr; //!< [s]
 };
 
 } // namespace bs::widgets

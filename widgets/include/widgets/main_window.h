@@ -2,6 +2,7 @@
 // four charts on the right; planning on a worker thread, replanning shortly after each edit.
 #pragma once
 
+#include "model/recovery.h"
 #include "model/session.h"
 #include "planner/forward_kinematics.h"
 #include "widgets/motion_exporter.h"
@@ -33,6 +34,8 @@ class ViaPointModel;
 namespace bs::widgets {
 
 class AssessDialog;
+class Autosaver;
+class DiskWatcher;
 class PlanCharts;
 class PlatformView;
 class PlaybackClock;
@@ -54,6 +57,28 @@ public:
 
     //! Opens a project file; on failure the document is unchanged and `error` says why.
     bool openFile(const QString &path, QString *error = nullptr);
+
+    //! Autosave (issue 14): while the document has unsaved changes, a copy goes to this window's
+    //! recovery file (model/recovery.h) the Preferences' delay after a change; a save, undoing
+    //! to what was saved, or a clean close removes it. Off by default (the headless screenshot);
+    //! the program turns it on for its windows.
+    void setAutosaveEnabled(bool on);
+    //! The recovery file of this window ("" before its first autosave).
+    QString recoveryFilePath() const;
+    //! Offers the leftovers of a crash in the recovery folder (RecoveryDialog, window-modal).
+    //! Each one the user recovers opens in a window, marked modified: the first in this one when
+    //! it holds an untouched new document, the others in new windows (deleted on close). Returns
+    //! false, showing nothing, when there are none.
+    bool offerRecovery();
+    //! Shows the document of a crash's leftover: modified, with its original file for Save (which
+    //! is not touched), and the leftover as this window's recovery file. On failure the document
+    //! is unchanged, the leftover kept, and `error` says why.
+    bool recover(RecoverySlot::Leftover &leftover, QString *error = nullptr);
+    //! The note above the window about the document's file changed on disk by another program
+    //! (hidden when there is none), its Reload button and its text.
+    QWidget *diskNotice() const { return m_diskNotice; }
+    QPushButton *reloadButton() const { return m_reloadButton; }
+    QString diskNoticeText() const;
     //! Starts planning the document as it is now. Returns false, and says why in place, when the
     //! input cannot be planned (T < T_min, a via point out of reach, ...).
     bool plan();
@@ -129,6 +154,8 @@ signals:
     void poseTrackShown();
     //! An export started by exportMotionTo() or the dialog ended.
     void motionExported(bool ok, const QString &message);
+    //! An autosave to the recovery file ended: `ok`, or `message` says why not.
+    void autosaved(bool ok, const QString &message);
 
 protected:
     void showEvent(QShowEvent *event) override;
@@ -142,6 +169,15 @@ private:
     void writeSettings();
 
     void newFromPreset(const QString &preset);
+    //! openFile() without the recent-files list (a reload).
+    bool loadFile(const QString &path, QString *error);
+    //! The document's file changed on disk: reloaded quietly when the document has no changes,
+    //! else offered for reload in the note above the window.
+    void onChangedOnDisk();
+    void showDiskNotice(const QString &text, bool canReload, const QString &dismissText);
+    void reloadFromDisk();
+    //! The document's file is newer on disk than the document's: asks before a save over it.
+    bool confirmSaveOverNewer();
     void open();
     bool save();
     bool saveAs();
@@ -149,9 +185,9 @@ private:
     void importCsv();
     void importRecording();
     void assess();
-    //! Shows `project` as a new document (no file) after New from preset or an import: the old
-    //! plan, charts, timeline and summary go.
-    void replaceDocument(Project project);
+    //! Shows `project` as the document, of `filePath` (none after New from preset or an
+    //! import): the old plan, charts, timeline and summary go.
+    void replaceDocument(Project project, const QString &filePath = {});
     void exportPng();
     void exportCsv();
     void exportMotion();
@@ -205,6 +241,11 @@ private:
     QLabel *m_reachSummary = nullptr;
     QLabel *m_sceneSummary = nullptr;
     QWidget *m_issue = nullptr;
+    QWidget *m_diskNotice = nullptr;
+    QLabel *m_diskText = nullptr;
+    QPushButton *m_reloadButton = nullptr, *m_dismissDiskButton = nullptr;
+    DiskWatcher *m_diskWatcher = nullptr;
+    Autosaver *m_autosaver = nullptr;
     QLabel *m_issueText = nullptr;
     QPushButton *m_issueButton = nullptr;
     QSplitter *m_splitter = nullptr;

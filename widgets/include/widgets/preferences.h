@@ -1,5 +1,5 @@
 // The user's preferences, kept in QSettings: automatic replanning and its delay, the CSV export's
-// sample step, the window's language. Edited in PreferencesDialog.
+// sample step, the window's language, the autosave delay. Edited in PreferencesDialog.
 #pragma once
 
 #include <QLocale>
@@ -15,6 +15,11 @@ struct Preferences
     //! Language of the window: "" follows the system, else a locale name ("en", "zh_CN").
     //! Read once at start-up (app/src/translations.cpp), so a change applies at the next start.
     QString language;
+    //! How long after a change the document is copied to its recovery file [ms] (issue 14).
+    int autosaveDelayMs = 30000;
+    //! The delays a setting may hold: 0.1 s (tests) to an hour; the dialog offers whole seconds.
+    static constexpr int kMinAutosaveDelayMs = 100;
+    static constexpr int kMaxAutosaveDelayMs = 3600 * 1000;
 
     static Preferences load();
     void save() const;
