@@ -393,7 +393,7 @@
         <translation>%1：规划不可行，报告已标出：%2</translation>
     </message>
     <message numerus="yes">
-        <location line="+97"/>
+        <location line="+98"/>
         <source>Wrote the project %1 from the recording %2: %n via points, one every %3 s, pinned, over %4 s</source>
         <translation>
             <numerusform>已由记录 %2 写入项目 %1：%n 个途经点，每 %3 s 一个，均已固定，共 %4 s</numerusform>
@@ -419,7 +419,7 @@
         </translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+70"/>
         <source>%1: %2 s to %3 s, %4 samples at %5 Hz after preparation</source>
         <translation>%1：%2 s 至 %3 s，预处理后共 %4 个样本，采样率 %5 Hz</translation>
     </message>
@@ -454,7 +454,7 @@
         <translation>%1：校验通过：%2 文件，%3 个样本，采样率 %4 Hz，时长 %5 s</translation>
     </message>
     <message>
-        <location filename="../app/src/cli_actions.cpp" line="-270"/>
+        <location filename="../app/src/cli_actions.cpp" line="-259"/>
         <location filename="../app/src/cli_summary.cpp" line="+5"/>
         <source>, checksum %1</source>
         <translation>，校验和 %1</translation>
@@ -3323,6 +3323,44 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
 </context>
 <context>
+    <name>bs::Recovery</name>
+    <message>
+        <location filename="../model/src/recovery.cpp" line="+73"/>
+        <source>%1: not a recovery file</source>
+        <translation>%1：不是恢复文件</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: cannot open the file: %2</source>
+        <translation>%1：无法打开文件：%2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: the file is too large (%2 bytes; at most %3 bytes)</source>
+        <translation>%1：文件过大（%2 字节；最多 %3 字节）</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>%1: not a recovery file of this version</source>
+        <translation>%1：不是此版本的恢复文件</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>%1: cannot read the file: %2</source>
+        <translation>%1：无法读取文件：%2</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>%1: cannot make the folder</source>
+        <translation>%1：无法创建文件夹</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1: cannot write a recovery file in the folder</source>
+        <translation>%1：无法在该文件夹中写入恢复文件</translation>
+    </message>
+</context>
+<context>
     <name>bs::Scene</name>
     <message>
         <location filename="../model/src/scene_link.cpp" line="+40"/>
@@ -3960,7 +3998,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
 <context>
     <name>bs::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/src/main_window.cpp" line="+129"/>
+        <location filename="../widgets/src/main_window.cpp" line="+141"/>
         <source>Planning…</source>
         <translation>正在规划…</translation>
     </message>
@@ -4000,7 +4038,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>导出运动(&amp;E)…</translation>
     </message>
     <message>
-        <location line="+1201"/>
+        <location line="+1240"/>
         <source>Nothing to export yet: plan the motion first (F5).</source>
         <translation>尚无可导出的内容：请先规划运动（F5）。</translation>
     </message>
@@ -4030,12 +4068,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>为平台控制器或 VR 场景写出规划好的运动</translation>
     </message>
     <message>
-        <location line="-1213"/>
+        <location line="-1252"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location line="-100"/>
+        <location line="-117"/>
+        <source>Autosave failed: %1</source>
+        <translation>自动保存失败：%1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Removed the scene cues of the deleted via points: %1</source>
         <translation>已删除被删途经点上的场景提示：%1</translation>
     </message>
@@ -4101,12 +4144,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+2"/>
-        <location line="+247"/>
+        <location line="+277"/>
         <source>&amp;Plan</source>
         <translation>规划(&amp;P)</translation>
     </message>
     <message>
-        <location line="-246"/>
+        <location line="-276"/>
         <source>Plan the motion (F5)</source>
         <translation>规划运动（F5）</translation>
     </message>
@@ -4176,7 +4219,12 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>时间策略</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+50"/>
+        <source>&amp;Reload</source>
+        <translation>重新载入(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>3D view</source>
         <translation>三维视图</translation>
     </message>
@@ -4252,17 +4300,17 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+79"/>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>Balance Studio</source>
         <translation>Balance Studio</translation>
     </message>
     <message>
-        <location line="-27"/>
+        <location line="-29"/>
         <source>A motion export is still running. Stop it and close the window?</source>
         <translation>运动导出仍在进行。要停止导出并关闭窗口吗？</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>The project “%1” has changes that are not saved.</source>
         <translation>项目“%1”有未保存的更改。</translation>
     </message>
@@ -4279,24 +4327,25 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     <message>
         <location line="+89"/>
         <location line="+6"/>
-        <location line="+155"/>
+        <location line="+162"/>
         <source>Open project</source>
         <translation>打开项目</translation>
     </message>
     <message>
-        <location line="-160"/>
+        <location line="-167"/>
         <source>Balance Studio projects (*.json);;All files (*)</source>
         <translation>Balance Studio 项目 (*.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="+14"/>
-        <location line="+9"/>
+        <location line="+16"/>
+        <location line="+11"/>
         <location line="+8"/>
+        <location line="+876"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-14"/>
+        <location line="-890"/>
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
@@ -4306,7 +4355,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>Balance Studio 项目 (*.json)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <location line="+6"/>
         <source>Import via points</source>
         <translation>导入途经点</translation>
@@ -4344,7 +4393,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>CSV 文件 (*.csv)</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+56"/>
         <source>About Balance Studio</source>
         <translation>关于 Balance Studio</translation>
     </message>
@@ -4449,12 +4498,79 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>导出失败：%1</translation>
     </message>
     <message>
-        <location line="-200"/>
+        <location line="+59"/>
+        <source>Recover unsaved work</source>
+        <translation>恢复未保存的工作</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Recovered “%1” as it was at %2. It is not saved yet.</source>
+        <translation>已恢复“%1”在 %2 时的状态。它尚未保存。</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>“%1” was deleted or renamed by another program. Save writes it again.</source>
+        <translation>“%1”已被其他程序删除或重命名。保存时会重新写入该文件。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+17"/>
+        <location line="+24"/>
+        <source>&amp;Dismiss</source>
+        <translation>关闭提示(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="-32"/>
+        <source>“%1” was changed by another program and has been reloaded.</source>
+        <translation>“%1”已被其他程序修改，已重新载入。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>“%1” was changed by another program and cannot be read now: %2</source>
+        <translation>“%1”已被其他程序修改，目前无法读取：%2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>“%1” was changed by another program. Reload it to see that version (the changes made here are lost), or keep your changes (saving then asks before writing over the other version).</source>
+        <translation>“%1”已被其他程序修改。可以重新载入以查看该版本（此处所做的更改将丢失），也可以保留您的更改（之后保存时会先询问是否覆盖另一版本）。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Keep my &amp;changes</source>
+        <translation>保留我的更改(&amp;C)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>“%1” cannot be reloaded: %2</source>
+        <translation>无法重新载入“%1”：%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Reloaded %1.</source>
+        <translation>已重新载入 %1。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>“%1” was changed by another program after it was opened here.</source>
+        <translation>“%1”在此处打开后已被其他程序修改。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save over it? The other program&apos;s changes are lost.</source>
+        <translation>要覆盖它吗？其他程序所做的更改将丢失。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Save over it</source>
+        <translation>覆盖保存(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="-363"/>
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="-1040"/>
+        <location line="-1079"/>
         <source>&amp;VR scene…</source>
         <translation>VR 场景(&amp;V)…</translation>
     </message>
@@ -4464,7 +4580,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>编辑(&amp;I)…</translation>
     </message>
     <message>
-        <location line="+174"/>
+        <location line="+204"/>
         <source>Toolbar</source>
         <translation>工具栏</translation>
     </message>
@@ -4474,7 +4590,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>工具栏(&amp;T)</translation>
     </message>
     <message>
-        <location line="+435"/>
+        <location line="+444"/>
         <source>⚠ Via point %1 is out of reach (%2). Hover over its row for details.</source>
         <translation>⚠ 途经点 %1 无法到达（%2）。将鼠标悬停在该行上可查看详情。</translation>
     </message>
@@ -5048,13 +5164,24 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+4"/>
+        <location line="+5"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-3"/>
         <source>CSV export &amp;sample step:</source>
         <translation>CSV 导出采样步长(&amp;S)：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>How long after a change a copy of the document goes to its recovery file; your own file is written only when you save</source>
+        <translation>更改后多久将文档副本写入其恢复文件；您自己的文件只在保存时写入</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Autosave after a change:</source>
+        <translation>更改后自动保存(&amp;A)：</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -5179,6 +5306,69 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>
             <numerusform>%n 个途经点被拉回以保持在行程之内。</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>bs::widgets::RecoveryDialog</name>
+    <message>
+        <location filename="../widgets/src/recovery_dialog.cpp" line="+18"/>
+        <source>Recover unsaved work</source>
+        <translation>恢复未保存的工作</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Balance Studio was not closed properly. These documents have changes that were not saved:</source>
+        <translation>Balance Studio 上次未正常关闭。以下文档有尚未保存的更改：</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Document</source>
+        <translation>文档</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Last changed</source>
+        <translation>最后更改</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>File</source>
+        <translation>文件</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>not saved yet</source>
+        <translation>尚未保存</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>cannot be read</source>
+        <translation>无法读取</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Recovered documents open marked as modified; their files are not changed until you save them. The unchecked ones are discarded.</source>
+        <translation>恢复的文档打开后标记为已修改；在您保存之前，其文件不会被更改。未勾选的文档将被丢弃。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Recover</source>
+        <translation>恢复(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Discard all</source>
+        <translation>全部丢弃(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Decide &amp;later</source>
+        <translation>稍后决定(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Keep the recovered documents until the next start</source>
+        <translation>保留这些可恢复的文档，直到下次启动</translation>
     </message>
 </context>
 <context>

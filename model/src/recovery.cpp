@@ -25,11 +25,6 @@ constexpr qint64 kMaxInfoBytes = 64 * 1024;
 //! A project file's bound (64 MiB, docs/project-format.md) and the info line.
 constexpr qint64 kMaxRecoveryBytes = qint64(64) * 1024 * 1024 + kMaxInfoBytes;
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("bs::Recovery", text);
-}
-
 //! The lock files this process holds (a leftover of an earlier process with the same PID, as in
 //! a container or a Flatpak sandbox, looks to QLockFile as if its owner still ran).
 QSet<QString> &heldLocks()
@@ -75,11 +70,14 @@ bool openRecovery(QFile &file, QString *error)
     };
     const QFileInfo info(file.fileName());
     if (!info.isFile())
-        return fail(tr("%1: not a recovery file").arg(file.fileName()));
+        return fail(QCoreApplication::translate("bs::Recovery", "%1: not a recovery file")
+                        .arg(file.fileName()));
     if (!file.open(QIODevice::ReadOnly))
-        return fail(tr("%1: cannot open the file: %2").arg(file.fileName(), file.errorString()));
+        return fail(QCoreApplication::translate("bs::Recovery", "%1: cannot open the file: %2")
+                        .arg(file.fileName(), file.errorString()));
     if (file.size() > kMaxRecoveryBytes)
-        return fail(tr("%1: the file is too large (%2 bytes; at most %3 bytes)")
+        return fail(QCoreApplication::translate(
+                        "bs::Recovery", "%1: the file is too large (%2 bytes; at most %3 bytes)")
                         .arg(file.fileName())
                         .arg(file.size())
                         .arg(kMaxRecoveryBytes));
@@ -134,7 +132,9 @@ std::optional<RecoveryInfo> readRecoveryInfo(const QString &path, QString *error
         line.value(QStringLiteral("format")).toString() != kFormat ||
         line.value(QStringLiteral("version")).toInt() != kVersion || !changed.isValid()) {
         if (error)
-            *error = tr("%1: not a recovery file of this version").arg(path);
+            *error = QCoreApplication::translate("bs::Recovery",
+                                                 "%1: not a recovery file of this version")
+                         .arg(path);
         return std::nullopt;
     }
     RecoveryInfo info;
@@ -159,7 +159,8 @@ std::optional<Project> readRecoveryProject(const QString &path, QString *error)
     const QByteArray project = file.read(kMaxRecoveryBytes);
     if (file.error() != QFileDevice::NoError) {
         if (error)
-            *error = tr("%1: cannot read the file: %2").arg(path, file.errorString());
+            *error = QCoreApplication::translate("bs::Recovery", "%1: cannot read the file: %2")
+                         .arg(path, file.errorString());
         return std::nullopt;
     }
     return parseProject(project, path, error);
@@ -181,7 +182,8 @@ std::unique_ptr<RecoverySlot> RecoverySlot::create(const QString &folder, QStrin
 {
     if (!QDir().mkpath(folder)) {
         if (error)
-            *error = tr("%1: cannot make the folder").arg(folder);
+            *error = QCoreApplication::translate("bs::Recovery", "%1: cannot make the folder")
+                         .arg(folder);
         return nullptr;
     }
     // "<pid>-<n>": unique among this process's documents; a name already on disk (a leftover of
@@ -202,7 +204,9 @@ std::unique_ptr<RecoverySlot> RecoverySlot::create(const QString &folder, QStrin
             break; // PermissionError, UnknownError: the folder cannot be written
     }
     if (error)
-        *error = tr("%1: cannot write a recovery file in the folder").arg(folder);
+        *error = QCoreApplication::translate("bs::Recovery",
+                                             "%1: cannot write a recovery file in the folder")
+                     .arg(folder);
     return nullptr;
 }
 
