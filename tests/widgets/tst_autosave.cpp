@@ -169,6 +169,7 @@ private slots:
     void cleanup();
 
     void autosaveWritesACopyAfterAChange();
+    void aRelativePathIsRecordedWhole();
     void aCleanCloseLeavesNoRecoveryFile_data();
     void aCleanCloseLeavesNoRecoveryFile();
     void aSaveRemovesTheRecoveryFile();
@@ -252,6 +253,27 @@ void TestAutosave::autosaveWritesACopyAfterAChange()
     QVERIFY(autosaved.wait(kWaitMs));
     QCOMPARE(readRecoveryProject(recovery, &error)->viaPoints[0][0], 5.0);
     QCOMPARE(contents(path), original);
+    window->document()->undoStack()->setClean();
+}
+
+void TestAutosave::aRelativePathIsRecordedWhole()
+{
+    // `balance-studio walk.json`: the next start may run in another folder.
+    const QString path = writeProject(*m_files, u"walk.json"_s);
+    const QString folder = QDir::currentPath();
+    QVERIFY(QDir::setCurrent(m_files->path()));
+    auto window = autosavingWindow();
+    const bool opened = window->openFile(u"walk.json"_s);
+    QVERIFY(QDir::setCurrent(folder));
+    QVERIFY(opened);
+    QSignalSpy autosaved(window.get(), &MainWindow::autosaved);
+    edit(window->document());
+    QVERIFY(autosaved.wait(kWaitMs));
+    const auto info = readRecoveryInfo(window->recoveryFilePath(), nullptr);
+    QVERIFY(info);
+    QCOMPARE(info->originalPath, path);
+    QCOMPARE(info->original, DiskStamp::of(path));
+    QVERIFY(info->original.exists());
     window->document()->undoStack()->setClean();
 }
 

@@ -5,6 +5,7 @@
 #include "model/document.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QFutureWatcher>
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
@@ -105,9 +106,11 @@ void Autosaver::write()
             return;
         }
     }
-    RecoveryInfo info{m_document->filePath(), m_document->displayName(), m_changedAt,
-                      m_original->path() == m_document->filePath() ? m_original->known()
-                                                                   : DiskStamp{}};
+    const QString original = m_document->filePath().isEmpty()
+                                 ? QString()
+                                 : QFileInfo(m_document->filePath()).absoluteFilePath();
+    RecoveryInfo info{original, m_document->displayName(), m_changedAt,
+                      m_original->path() == original ? m_original->known() : DiskStamp{}};
     m_writing = true;
     auto *watcher = new QFutureWatcher<Written>(this);
     connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {

@@ -741,7 +741,8 @@ bool MainWindow::loadFile(const QString &path, QString *error)
     auto project = loadProject(path, error);
     if (!project)
         return false;
-    replaceDocument(std::move(*project), path);
+    // Whole, as the recent files and the recovery file keep it (a command line gives it relative).
+    replaceDocument(std::move(*project), QFileInfo(path).absoluteFilePath());
     return true;
 }
 
