@@ -74,9 +74,8 @@ public:
     //! is not touched), and the leftover as this window's recovery file. On failure the document
     //! is unchanged, the leftover kept, and `error` says why.
     bool recover(RecoverySlot::Leftover &leftover, QString *error = nullptr);
-    //! The note above the window about the document's file changed on disk by another program
-    //! (hidden when there is none), its Reload button and its text.
-    QWidget *diskNotice() const { return m_diskNotice; }
+    //! The note above the window about the document's file changed on disk by another program:
+    //! its Reload button and its text ("" while it is hidden).
     QPushButton *reloadButton() const { return m_reloadButton; }
     QString diskNoticeText() const;
     //! Starts planning the document as it is now. Returns false, and says why in place, when the
