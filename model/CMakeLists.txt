@@ -123,3 +123,8 @@ target_sources(model PRIVATE
   src/scene_import.cpp
 )
 bs_precompile(model model)
+# Crash recovery (issue 14): the window's recovery files, their locks and the leftovers of a crash.
+target_sources(model PRIVATE
+  include/model/recovery.h
+  src/recovery.cpp
+)
