@@ -1,5 +1,7 @@
 #include "model/recovery.h"
 
+#include "input_file.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -60,28 +62,10 @@ bool lockLeftover(QLockFile &lock)
     return lock.removeStaleLockFile() && lock.tryLock(0);
 }
 
-//! Opens a recovery file for reading: a regular file within kMaxRecoveryBytes.
-bool openRecovery(QFile &file, QString *error)
+//! Opens a recovery file for reading: the one opener's checks, within kMaxRecoveryBytes.
+bool openRecovery(detail::InputFile &file, const QString &path, QString *error)
 {
-    auto fail = [&](const QString &message) {
-        if (error)
-            *error = message;
-        return false;
-    };
-    const QFileInfo info(file.fileName());
-    if (!info.isFile())
-        return fail(QCoreApplication::translate("bs::Recovery", "%1: not a recovery file")
-                        .arg(file.fileName()));
-    if (!file.open(QIODevice::ReadOnly))
-        return fail(QCoreApplication::translate("bs::Recovery", "%1: cannot open the file: %2")
-                        .arg(file.fileName(), file.errorString()));
-    if (file.size() > kMaxRecoveryBytes)
-        return fail(QCoreApplication::translate(
-                        "bs::Recovery", "%1: the file is too large (%2 bytes; at most %3 bytes)")
-                        .arg(file.fileName())
-                        .arg(file.size())
-                        .arg(kMaxRecoveryBytes));
-    return true;
+    return detail::openInputFile(file, path, kMaxRecoveryBytes, error);
 }
 
 QString timeText(const QDateTime &time)
@@ -120,8 +104,8 @@ QByteArray recoveryFileContents(const RecoveryInfo &info, const QByteArray &proj
 
 std::optional<RecoveryInfo> readRecoveryInfo(const QString &path, QString *error)
 {
-    QFile file(path);
-    if (!openRecovery(file, error))
+    detail::InputFile file;
+    if (!openRecovery(file, path, error))
         return std::nullopt;
     const QByteArray text = file.readLine(kMaxInfoBytes);
     QJsonParseError parseError;
@@ -152,11 +136,16 @@ std::optional<RecoveryInfo> readRecoveryInfo(const QString &path, QString *error
 
 std::optional<Project> readRecoveryProject(const QString &path, QString *error)
 {
-    QFile file(path);
-    if (!openRecovery(file, error))
+    detail::InputFile file;
+    if (!openRecovery(file, path, error))
         return std::nullopt;
     file.readLine(kMaxInfoBytes);
     const QByteArray project = file.read(kMaxRecoveryBytes);
+    if (file.pastBound()) {
+        if (error)
+            *error = detail::tooLargeMessage(path, kMaxRecoveryBytes);
+        return std::nullopt;
+    }
     if (file.error() != QFileDevice::NoError) {
         if (error)
             *error = QCoreApplication::translate("bs::Recovery", "%1: cannot read the file: %2")
