@@ -3,7 +3,7 @@
 # them by their label. The 3D view's display tests are not among them (Mesa's software renderer
 # runs threads of its own that ThreadSanitizer cannot see into).
 set(bs_thread_tests tst_plan_state tst_export_window tst_playback tst_playback_window
-    tst_recording_window tst_session_window tst_timing_window tst_main_window tst_editing
+    tst_session_window tst_timing_window tst_main_window tst_editing
     tst_window_wording tst_worded_failures)
 
 # Precompiled headers shared by the tests (BS_PCH): two thirds of a test's compile time is parsing

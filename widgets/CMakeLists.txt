@@ -84,3 +84,5 @@ target_sources(widgets PRIVATE
   src/recovery_dialog.h
   src/recovery_dialog.cpp
 )
+# The one hand-over of a worker's result to the GUI thread, visible to ThreadSanitizer (issue 14).
+target_sources(widgets PRIVATE src/gui_handover.h src/gui_handover.cpp)

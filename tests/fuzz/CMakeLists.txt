@@ -43,3 +43,5 @@ foreach(target IN LISTS BS_FUZZ_TARGETS)
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120 ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endforeach()
+# The targets alone, and the replay test, for .ci/run's fuzz stage (build preset fuzz).
+add_custom_target(fuzz_targets DEPENDS ${BS_FUZZ_TARGETS} tst_fuzz_regressions)

@@ -1,5 +1,7 @@
 #include "widgets/main_window.h"
 
+#include "gui_handover.h"
+
 #include "autosaver.h"
 #include "boundary_dialog.h"
 #include "disk_watcher.h"
@@ -34,7 +36,6 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QJsonObject>
@@ -42,6 +43,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
@@ -51,13 +53,13 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
+#include <QThread>
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QUndoView>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
 
@@ -1148,40 +1150,45 @@ void MainWindow::showMotion()
     auto cancel = std::make_shared<std::atomic<bool>>(false);
     m_trackCancel = cancel;
     m_trackPending = true;
-    struct Tracked
-    {
-        std::optional<planner::PoseTrack> track;
-        double failedAt = 0.0;
-    };
-    auto *watcher = new QFutureWatcher<Tracked>(this);
-    connect(watcher, &QFutureWatcherBase::finished, this,
-            [this, watcher, run = m_trackRun, spline, geometry] {
-                watcher->deleteLater();
-                if (run != m_trackRun)
-                    return; // a later plan replaced it
-                m_trackPending = false;
-                m_trackCancel.reset();
-                Tracked tracked = watcher->result();
-                if (tracked.track) {
-                    m_track = std::make_shared<const planner::PoseTrack>(std::move(*tracked.track));
-                    m_charts->setPoseTrack(m_track, geometry);
-                    m_view3d->setMotion(spline, m_track);
-                    m_view3d->setTime(m_clock->time());
-                } else {
-                    statusBar()->showMessage(
-                        tr("No platform pose was found for the planned lengths at t = %1 s: the "
-                           "pose charts and the 3D view show none.")
-                            .arg(QLocale().toString(tracked.failedAt, 'f', 2)),
-                        8000);
-                }
-                emit poseTrackShown();
+    // A thread of its own, not the global pool: its hand-over (detail::postToGui) is one that
+    // ThreadSanitizer sees; it deletes itself when done, and a window closed meanwhile only
+    // drops the result.
+    QPointer<MainWindow> self(this);
+    QThread *thread =
+        QThread::create([self, run = m_trackRun, geometry, spline, start, maxStep, cancel] {
+            auto tracked = std::make_shared<Tracked>();
+            tracked->track = planner::trackPoses(geometry, *spline, start, maxStep,
+                                                 &tracked->failedAt, cancel.get());
+            detail::postToGui([self, run, spline, geometry, tracked] {
+                if (self)
+                    self->showPoseTrack(run, spline, geometry, std::move(*tracked));
             });
-    watcher->setFuture(QtConcurrent::run([geometry, spline, start, maxStep, cancel] {
-        Tracked tracked;
-        tracked.track =
-            planner::trackPoses(geometry, *spline, start, maxStep, &tracked.failedAt, cancel.get());
-        return tracked;
-    }));
+        });
+    connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+    thread->start();
+}
+
+void MainWindow::showPoseTrack(quint64 run,
+                               const std::shared_ptr<const planner::JointSpline> &spline,
+                               const planner::Geometry &geometry, Tracked tracked)
+{
+    if (run != m_trackRun)
+        return; // a later plan replaced it
+    m_trackPending = false;
+    m_trackCancel.reset();
+    if (tracked.track) {
+        m_track = std::make_shared<const planner::PoseTrack>(std::move(*tracked.track));
+        m_charts->setPoseTrack(m_track, geometry);
+        m_view3d->setMotion(spline, m_track);
+        m_view3d->setTime(m_clock->time());
+    } else {
+        statusBar()->showMessage(
+            tr("No platform pose was found for the planned lengths at t = %1 s: the "
+               "pose charts and the 3D view show none.")
+                .arg(QLocale().toString(tracked.failedAt, 'f', 2)),
+            8000);
+    }
+    emit poseTrackShown();
 }
 
 void MainWindow::updatePlatformView()

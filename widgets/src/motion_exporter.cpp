@@ -1,5 +1,7 @@
 #include "widgets/motion_exporter.h"
 
+#include "gui_handover.h"
+
 #include <QCoreApplication>
 #include <QPointer>
 #include <QThread>
@@ -46,17 +48,14 @@ void MotionExporter::start(ExportRequest request)
                                        static_cast<int>(result.samples))
                             .arg(QString::number(result.rateHz), request.target.outputPath)
                       : result.message;
-        QMetaObject::invokeMethod(
-            self,
-            [self, ok = result.ok, cancelled = result.cancelled, message] {
-                if (!self)
-                    return;
-                self->m_thread->wait();
-                self->m_thread->deleteLater();
-                self->m_thread = nullptr;
-                emit self->finished(ok, cancelled, message);
-            },
-            Qt::QueuedConnection);
+        detail::postToGui([self, ok = result.ok, cancelled = result.cancelled, message] {
+            if (!self)
+                return;
+            self->m_thread->wait();
+            self->m_thread->deleteLater();
+            self->m_thread = nullptr;
+            emit self->finished(ok, cancelled, message);
+        });
     });
     m_thread->start();
 }

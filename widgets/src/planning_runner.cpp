@@ -1,5 +1,7 @@
 #include "widgets/planning_runner.h"
 
+#include "gui_handover.h"
+
 #include "model/session_input.h"
 
 #include <QCoreApplication>
@@ -201,23 +203,17 @@ void PlanningRunner::launch(quint64 generation, bool search,
             // during the callback, and send only the copy.
             if (p.iterate)
                 report.iterate = std::make_shared<const planner::JointSpline>(p.iterate());
-            QMetaObject::invokeMethod(
-                self,
-                [self, run, report] {
-                    if (self && self->m_current == run)
-                        emit self->progress(report);
-                },
-                Qt::QueuedConnection);
+            detail::postToGui([self, run, report] {
+                if (self && self->m_current == run)
+                    emit self->progress(report);
+            });
         };
         // work() turns what the planner throws into an error result.
         const std::function<void()> deliver = work(onProgress, &run->cancel);
-        QMetaObject::invokeMethod(
-            self,
-            [self, run, deliver] {
-                if (self)
-                    self->onRunFinished(run, deliver);
-            },
-            Qt::QueuedConnection);
+        detail::postToGui([self, run, deliver] {
+            if (self)
+                self->onRunFinished(run, deliver);
+        });
     });
     m_threads << thread;
     connect(thread, &QThread::finished, this, [this, thread] {

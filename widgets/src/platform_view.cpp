@@ -1,5 +1,7 @@
 #include "widgets/platform_view.h"
 
+#include "gui_handover.h"
+
 #include "model/scene_mesh.h"
 #include "planner/kinematics.h"
 #include "platform_scene.h"
@@ -497,13 +499,10 @@ void PlatformView::setScene(const QString &path, const QString &platformNode)
     QThread *thread = QThread::create([self, generation, path, platformNode] {
         QString error;
         const std::optional<SceneMesh> mesh = loadSceneMesh(path, platformNode, &error);
-        QMetaObject::invokeMethod(
-            self,
-            [self, generation, mesh, path, error] {
-                if (self)
-                    self->d->applyMesh(generation, mesh, path, error);
-            },
-            Qt::QueuedConnection);
+        detail::postToGui([self, generation, mesh, path, error] {
+            if (self)
+                self->d->applyMesh(generation, mesh, path, error);
+        });
     });
     d->threads << thread;
     connect(thread, &QThread::finished, this, [this, thread] {

@@ -1,5 +1,7 @@
 #include "widgets/segment_form.h"
 
+#include "gui_handover.h"
+
 #include "model/document.h"
 #include "model/project.h"
 #include "model/session_input.h"
@@ -204,13 +206,10 @@ void SegmentPreview::start()
         QThread::create([self, generation, segment = m_segment, path = m_projectPath] {
             QString error;
             const std::optional<planner::PoseSignal> signal = segmentSignal(*segment, path, &error);
-            QMetaObject::invokeMethod(
-                self,
-                [self, generation, signal, error] {
-                    if (self)
-                        self->show(generation, signal, error);
-                },
-                Qt::QueuedConnection);
+            detail::postToGui([self, generation, signal, error] {
+                if (self)
+                    self->show(generation, signal, error);
+            });
         });
     m_threads << thread;
     connect(thread, &QThread::finished, this, [this, thread] {

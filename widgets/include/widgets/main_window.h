@@ -218,6 +218,15 @@ private:
     //! The plan on display (m_shown) to the clock and the 3D view, and its pose track, computed
     //! on a worker thread, to the pose charts and the 3D view.
     void showMotion();
+    //! The pose track of a plan, computed off the GUI thread (none when a pose was not found).
+    struct Tracked
+    {
+        std::optional<planner::PoseTrack> track;
+        double failedAt = 0.0; //!< [s] where no pose was found
+    };
+    //! Shows the pose track of run `run` unless a later plan replaced it.
+    void showPoseTrack(quint64 run, const std::shared_ptr<const planner::JointSpline> &spline,
+                       const planner::Geometry &geometry, Tracked tracked);
     //! The platform, its limits and the linked scene to the 3D view.
     void updatePlatformView();
     void showIssue(const QString &text, bool error, const QString &fixText = {});
