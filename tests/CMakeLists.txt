@@ -17,10 +17,14 @@ function(bs_test_pch name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   if("bs::widgets" IN_LIST ARG_LIBS)
     set(layer widgets)
-  elseif("bs::model" IN_LIST ARG_LIBS)
+  elseif("bs::model" IN_LIST ARG_LIBS OR "bs_fuzz_support" IN_LIST ARG_LIBS)
     set(layer model)
   else()
+    # The planner's, or none of our libraries (a test that runs the program): the planner's
+    # header, with Eigen's headers at hand in case this test's definitions do not match it and
+    # it is read as text instead.
     set(layer planner)
+    target_link_libraries(${name} PRIVATE Eigen3::Eigen)
   endif()
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set(host bs_pch_${folder}_${layer})
