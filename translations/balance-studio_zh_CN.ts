@@ -2222,7 +2222,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+4"/>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+33"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="+36"/>
         <source>must start at</source>
         <translation>必须起始于</translation>
     </message>
@@ -2310,7 +2310,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>超出运动范围，运动结束于</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_samples.cpp" line="-35"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="-38"/>
         <source>the samples do not match their checksum (the file says %1, the samples give %2): the file is damaged or was edited</source>
         <translation>样本与其校验和不符（文件中为 %1，样本计算得 %2）：文件已损坏或被编辑过</translation>
     </message>
@@ -2379,7 +2379,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>pieces，途经点 %1</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_samples.cpp" line="+22"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="+25"/>
         <source>differs from what %1 Hz over %2 s needs</source>
         <translation>不同于 %1 Hz、%2 s 所需的值</translation>
     </message>
@@ -2410,7 +2410,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>与所属分段不符，分段给出</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_samples.cpp" line="-124"/>
+        <location filename="../model/src/motion_verify_samples.cpp" line="-127"/>
         <source>%1 %3 is outside the (0, %2] %3 a project file allows</source>
         <translation>%1 %3 超出项目文件允许的 (0, %2] %3 范围</translation>
     </message>
@@ -2420,7 +2420,7 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>必须是大于 0 且不大于 100 的数字，实际为 %1</translation>
     </message>
     <message>
-        <location line="+128"/>
+        <location line="+131"/>
         <location line="+16"/>
         <source>samples %1-%2</source>
         <translation>样本 %1-%2</translation>
@@ -2505,13 +2505,13 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
         <translation>有 %1 个样本，但文件头为 %2</translation>
     </message>
     <message>
-        <location filename="../model/src/motion_verify_gltf.cpp" line="+38"/>
-        <location line="+101"/>
+        <location filename="../model/src/motion_verify_gltf.cpp" line="+39"/>
+        <location line="+117"/>
         <source>cannot read the glTF: %1</source>
         <translation>无法读取 glTF：%1</translation>
     </message>
     <message>
-        <location line="-93"/>
+        <location line="-109"/>
         <source>the glTF has two animations named &quot;%1&quot;</source>
         <translation>glTF 中有两个名为“%1”的动画</translation>
     </message>
@@ -2546,16 +2546,32 @@ Exit status: 0 a feasible plan (a written export, a motion file that passes --ve
     </message>
     <message>
         <location line="+11"/>
+        <location line="+10"/>
         <source>animation, key 2</source>
         <translation>动画，第 2 个关键帧</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-8"/>
         <source>is not after the first key:</source>
         <translation>不在第一个关键帧之后：</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+10"/>
+        <source>gives a sample rate outside %1-%2 Hz:</source>
+        <translation>给出的采样率超出 %1-%2 Hz：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>animation, last key</source>
+        <translation>动画，最后一个关键帧</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is outside the (0, %1] s a motion may last:</source>
+        <translation>超出运动允许的 (0, %1] s：</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <location line="+11"/>
         <source>animation, key %1</source>
         <translation>动画，第 %1 个关键帧</translation>

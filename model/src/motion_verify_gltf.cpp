@@ -1,4 +1,5 @@
 // Verification of an exported glTF or GLB, read with Assimp.
+#include "model/cell_value.h"
 #include "motion_verify_samples.h"
 #include "scene_import.h"
 
@@ -94,6 +95,22 @@ public:
                                 QStringLiteral("s"));
             m_total = channel->mPositionKeys[count - 1].mTime / ticks;
             m_rate = 1.0 / period;
+            // The rate and the length every motion file keeps (key times are 32-bit floats: a
+            // 10 Hz period reads as 0.100000001 s, hence the 1e-6 allowance).
+            if (!(m_rate >= kMinSampleRateHz * (1.0 - 1e-6) &&
+                  m_rate <= kMaxSampleRateHz * (1.0 + 1e-6)))
+                return violated(MotionVerifyText::tr("animation, key 2"), period, 0,
+                                QStringLiteral("rate"),
+                                MotionVerifyText::tr("gives a sample rate outside %1-%2 Hz:")
+                                    .arg(kMinSampleRateHz)
+                                    .arg(kMaxSampleRateHz),
+                                m_rate, kMaxSampleRateHz, QStringLiteral("Hz"));
+            if (!(m_total > 0.0 && m_total <= kMaxTotalTimeS))
+                return violated(MotionVerifyText::tr("animation, last key"), m_total, 0,
+                                QStringLiteral("time"),
+                                MotionVerifyText::tr("is outside the (0, %1] s a motion may last:")
+                                    .arg(kMaxTotalTimeS),
+                                m_total, kMaxTotalTimeS, QStringLiteral("s"));
             m_check.samples = count;
             m_check.rateHz = m_rate;
             m_check.totalTime = m_total;

@@ -111,7 +111,10 @@ void SampleVerifier::beginSamples(std::size_t count, const SampleChecks &checks)
     m_finiteDifferenceViolation.reset();
     // The rule of docs/motion-format.md: K = max(1, ceil(T rate - 1/2)) samples on the grid,
     // then T. Recomputed here; a sample more or less is named.
-    const auto grid = static_cast<qint64>(std::max(1.0, std::ceil(m_total * m_rate - 0.5)));
+    // Every reader bounds the rate (10-1000 Hz) and the total time (kMaxTotalTimeS) first; the
+    // bound here keeps the conversion defined whatever a future reader forgets.
+    const double gridCount = std::max(1.0, std::ceil(m_total * m_rate - 0.5));
+    const auto grid = gridCount < 1e15 ? static_cast<qint64>(gridCount) : qint64(-2);
     const qint64 expected = grid + 1;
     if (qint64(count) != expected)
         m_timeViolation =
