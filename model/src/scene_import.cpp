@@ -18,8 +18,8 @@ namespace bs::detail {
 namespace {
 
 //! Assimp's file access, refusing what a scene must not make it open: anything but a regular
-//! file (a FIFO would block, /dev/zero never ends), a file beyond kMaxSceneBytes (checkInputFile), any mode
-//! but reading. The first refusal is kept for the message.
+//! file (a FIFO would block, /dev/zero never ends), a file beyond kMaxSceneBytes (checkInputFile),
+//! any mode but reading. The first refusal is kept for the message.
 class BoundedIOSystem : public Assimp::DefaultIOSystem
 {
 public:

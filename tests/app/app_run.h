@@ -1,12 +1,28 @@
 // balance-studio run as a separate process, the way a script runs it, for the tests/app tests.
 #pragma once
 
+#include <QFile>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QString>
 #include <QStringList>
 
 namespace app_test {
+
+//! The whole of `path`, or nothing when it cannot be read (a file the program wrote, or not).
+inline QByteArray readAll(const QString &path)
+{
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+//! Writes `data` to `path` for a test, or stops the test.
+inline void writeAll(const QString &path, const QByteArray &data)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(data) != data.size())
+        qFatal("cannot write %s", qPrintable(path));
+}
 
 inline constexpr int kTimeoutMs = 120000; // only against hangs
 

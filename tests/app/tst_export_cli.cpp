@@ -13,25 +13,10 @@
 
 using namespace Qt::StringLiterals;
 using app_test::example;
+using app_test::readAll;
 using app_test::Run;
 using app_test::runApp;
-
-namespace {
-
-QByteArray readAll(const QString &path)
-{
-    QFile file(path);
-    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
-void writeAll(const QString &path, const QByteArray &data)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(data) != data.size())
-        qFatal("cannot write %s", qPrintable(path));
-}
-
-} // namespace
+using app_test::writeAll;
 
 class TestExportCli : public QObject
 {
