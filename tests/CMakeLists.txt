@@ -30,13 +30,19 @@ function(bs_test_pch name)
   set(host bs_pch_${folder}_${layer})
   if(NOT TARGET ${host})
     add_executable(${host} ${PROJECT_SOURCE_DIR}/tests/pch_host.cpp)
-    set_target_properties(${host} PROPERTIES EXCLUDE_FROM_ALL ON)
+    # No QObject in the host: no moc run, and no empty mocs_compilation.cpp to compile.
+    set_target_properties(${host} PROPERTIES EXCLUDE_FROM_ALL ON AUTOMOC OFF)
     target_link_libraries(${host} PRIVATE Qt6::Test bs_warnings bs::${layer})
     target_compile_definitions(${host} PRIVATE
       BS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BS_BINARY_DIR="${CMAKE_BINARY_DIR}")
     target_precompile_headers(${host} PRIVATE ${bs_pch_${layer}_headers} ${bs_pch_test_headers})
   endif()
   target_precompile_headers(${name} REUSE_FROM ${host})
+  # A test's moc output is included by its own source (tst_x.moc), so AUTOMOC's
+  # mocs_compilation.cpp is empty: loading the header for it cost 4 s a test, 6 minutes of a
+  # clean build's 56 (ninja log of a clean-clone CI run).
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
+                              PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endfunction()
 
 # The executable of a test, for bs_add_test and bs_add_display_test.
