@@ -20,15 +20,15 @@ option(BS_FUZZ "Build the libFuzzer targets (tests/fuzz; needs Clang)" OFF)
 if(BS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "BS_FUZZ=ON needs Clang (libFuzzer is part of Clang), but the C++ compiler "
-                        "is ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}. Use the `fuzz` preset "
-                        "(cmake --preset fuzz) or set CXX=clang++-14 in a new build folder.")
+                        "is ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}. Use the `asan` preset "
+                        "(cmake --preset asan) or set CXX=clang++-14 in a new build folder.")
   endif()
   if(NOT BS_BUILD_TESTS)
     message(FATAL_ERROR "BS_FUZZ=ON needs BS_BUILD_TESTS=ON (the targets are in tests/fuzz)")
   endif()
   if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize=address")
     message(WARNING "BS_FUZZ=ON without AddressSanitizer in CMAKE_CXX_FLAGS: the fuzz targets "
-                    "find crashes only, no memory errors or leaks (the `fuzz` preset sets it)")
+                    "find crashes only, no memory errors or leaks (the `asan` preset sets it)")
   endif()
 endif()
 # Precompiled Qt, Eigen and standard headers: about half the compile time of a clean build.

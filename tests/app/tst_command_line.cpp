@@ -491,9 +491,11 @@ void TestCommandLine::badInput_data()
         toBytes(with(workspaceProject(), s("via_points"),
                      QJsonArray{QJsonArray{0, 0, 0, 0, 0, 0}, QJsonArray{1e300, 0, 0, 0, 0, 0}})),
         {s("via")});
-    row("one via point", s("one-via.json"),
-        toBytes(with(paper, s("joint_via_points_mm"),
-                     QJsonArray{QJsonArray{657, 657, 657, 657, 657, 657}})),
+    // Not QJsonArray{QJsonArray{...}}: with one element of its own type, GCC reads that as a list
+    // of one and Clang as a copy (found by the Clang build).
+    QJsonArray oneRow;
+    oneRow.append(QJsonArray{657, 657, 657, 657, 657, 657});
+    row("one via point", s("one-via.json"), toBytes(with(paper, s("joint_via_points_mm"), oneRow)),
         {s("joint_via_points_mm")});
     row("short row", s("short-row.json"),
         toBytes(with(workspaceProject(), s("via_points"),

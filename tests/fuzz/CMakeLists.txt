@@ -11,7 +11,7 @@ endif()
 
 # libFuzzer targets, one per reader (BS_FUZZ=ON with Clang; docs/fuzzing.md). Each links the
 # instrumented model library and libFuzzer's main (-fsanitize=fuzzer); the sanitizers come from
-# CMAKE_CXX_FLAGS (the `fuzz` preset: AddressSanitizer and UndefinedBehaviorSanitizer). The
+# CMAKE_CXX_FLAGS (the `asan` preset: AddressSanitizer and UndefinedBehaviorSanitizer). The
 # executables go to <build>/fuzz.
 set(BS_FUZZ_TARGETS fuzz_project fuzz_motion_file fuzz_recording fuzz_vehicle_recording
                     fuzz_ground_motion fuzz_via_points fuzz_scene)
@@ -43,5 +43,5 @@ foreach(target IN LISTS BS_FUZZ_TARGETS)
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120 ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endforeach()
-# The targets alone, and the replay test, for .ci/run's fuzz stage (build preset fuzz).
+# The targets alone, and the replay test: cmake --build build-asan --target fuzz_targets.
 add_custom_target(fuzz_targets DEPENDS ${BS_FUZZ_TARGETS} tst_fuzz_regressions)
