@@ -51,7 +51,7 @@ find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Test)
 # The window (widgets/, app/): Qt Widgets and Qt Charts.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Concurrent)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts)
 # The 3D view (widgets/): Qt Quick 3D embedded with QQuickWidget.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Quick QuickWidgets Quick3D)
 find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)

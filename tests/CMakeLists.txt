@@ -1,10 +1,12 @@
-# The tests that run the planning runner, the export worker or the playback clock on threads:
-# the ThreadSanitizer stage (the tsan preset) builds them alone (target thread_tests) and runs
-# them by their label. The 3D view's display tests are not among them (Mesa's software renderer
-# runs threads of its own that ThreadSanitizer cannot see into).
+# The tests that run the planning runner, the export worker, the playback clock or the dialogs'
+# and the autosave's workers on threads: the ThreadSanitizer stage (the tsan preset) builds them
+# alone (target thread_tests) and runs them by their label. The 3D view's display tests are not
+# among them (Mesa's software renderer runs threads of its own that ThreadSanitizer cannot see
+# into); its offscreen test, which reads scenes on a worker, is.
 set(bs_thread_tests tst_plan_state tst_export_window tst_playback tst_playback_window
     tst_session_window tst_timing_window tst_main_window tst_editing
-    tst_window_wording tst_worded_failures)
+    tst_window_wording tst_worded_failures tst_recording_window tst_autosave
+    tst_platform_view_offscreen tst_workers)
 
 # Precompiled headers shared by the tests (BS_PCH): two thirds of a test's compile time is parsing
 # Qt, Eigen and the standard library, and every test is one file, so a header of its own would be

@@ -42,7 +42,7 @@ add_library(widgets STATIC
 )
 add_library(bs::widgets ALIAS widgets)
 target_include_directories(widgets PUBLIC include PRIVATE src)
-target_link_libraries(widgets PUBLIC bs::model Qt6::Widgets Qt6::Charts PRIVATE Qt6::Concurrent bs_warnings)
+target_link_libraries(widgets PUBLIC bs::model Qt6::Widgets Qt6::Charts PRIVATE bs_warnings)
 target_compile_definitions(widgets PRIVATE QT_NO_CAST_FROM_ASCII)
 
 # The 3D view (issue 11): Qt Quick 3D in a QQuickWidget, its QML scene in a resource. For a static

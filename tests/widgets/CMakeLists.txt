@@ -64,6 +64,9 @@ target_compile_definitions(tst_playback_window PRIVATE BS_TEST_TIME_SCALE=${bs_t
 # The one clock and the transport bar (issue 11): 60 s at 1x ends at 60 s +- a frame with the event
 # loop free, 0.25x and 2x, late frames, pause, steps, the scrubber, the read-out, keys, language.
 bs_add_test(tst_playback SOURCES tst_playback.cpp LIBS bs::widgets)
+# The workers of the dialogs and previews hand results to the GUI thread and are waited for.
+bs_add_test(tst_workers SOURCES tst_workers.cpp LIBS bs::widgets)
+target_include_directories(tst_workers PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 # The pose page and the playhead (issue 11): curves through the via points, the exact read-out,
 # zoom shared by both pages, the playhead drawn, dragged and set by a click.
 bs_add_test(tst_pose_charts SOURCES tst_pose_charts.cpp LIBS bs::widgets)

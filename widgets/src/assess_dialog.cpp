@@ -3,13 +3,14 @@
 
 #include "widgets/assessment_report.h"
 
+#include "gui_handover.h"
+
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
-#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -19,7 +20,6 @@
 #include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace bs::widgets {
 
@@ -77,6 +77,7 @@ std::optional<Assessment> assessFile(const QString &path, const AssessmentSettin
 
 AssessDialog::AssessDialog(QWidget *parent)
     : QDialog(parent)
+    , m_workers(std::make_unique<detail::Workers>())
 {
     setWindowTitle(tr("Assess balance"));
     auto *layout = new QVBoxLayout(this);
@@ -177,6 +178,11 @@ AssessDialog::~AssessDialog()
         edit->disconnect(this);
 }
 
+bool AssessDialog::isBusy() const
+{
+    return m_workers->count() > 0;
+}
+
 void AssessDialog::browse(QLineEdit *edit, const QString &title)
 {
     const QString path =
@@ -225,7 +231,7 @@ void AssessDialog::reassess()
     }
     // editingFinished also comes when a field merely loses the focus: nothing new to assess.
     const Request request{first, second, m_rangeFrom, m_rangeTo};
-    if (m_requested && *m_requested == request && (m_assessment || m_pending > 0))
+    if (m_requested && *m_requested == request && (m_assessment || isBusy()))
         return; // a failed one may be tried again (the file fixed meanwhile)
     m_requested = request;
     const int generation = ++m_generation;
@@ -241,32 +247,28 @@ void AssessDialog::reassess()
     settings.from = m_rangeFrom;
     settings.to = m_rangeTo;
     m_status->setText(tr("Reading %1…").arg(QFileInfo(first).fileName()));
-    ++m_pending;
-    auto *watcher = new QFutureWatcher<Result>(this);
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, generation] {
-        watcher->deleteLater();
-        --m_pending;
-        if (generation != m_generation)
-            return; // a newer request is on its way
-        const Result result = watcher->result();
-        m_assessment = result.first;
-        m_compared = result.second;
-        m_status->setText(result.error);
-        showResult();
-        emit assessed();
-    });
-    watcher->setFuture(QtConcurrent::run([first, second, settings] {
-        Result r;
-        r.first = assessFile(first, settings, &r.error);
-        if (r.first && !second.isEmpty()) {
-            // The second recording over the same stretch of its own time when a range is set,
-            // else its whole length.
-            r.second = assessFile(second, settings, &r.error);
-            if (!r.second)
-                r.first.reset();
-        }
-        return r;
-    }));
+    m_workers->run(
+        [first, second, settings] {
+            Result r;
+            r.first = assessFile(first, settings, &r.error);
+            if (r.first && !second.isEmpty()) {
+                // The second recording over the same stretch of its own time when a range is set,
+                // else its whole length.
+                r.second = assessFile(second, settings, &r.error);
+                if (!r.second)
+                    r.first.reset();
+            }
+            return r;
+        },
+        [this, generation](const Result &result) {
+            if (generation != m_generation)
+                return; // a newer request is on its way
+            m_assessment = result.first;
+            m_compared = result.second;
+            m_status->setText(result.error);
+            showResult();
+            emit assessed();
+        });
 }
 
 void AssessDialog::showResult()
@@ -415,28 +417,25 @@ void AssessDialog::saveReport(const QString &path)
         return;
     }
     m_saveButton->setEnabled(false);
-    ++m_pending;
-    auto *watcher = new QFutureWatcher<QString>(this);
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, path] {
-        watcher->deleteLater();
-        --m_pending;
-        m_saveButton->setEnabled(m_assessment.has_value());
-        const QString error = watcher->result();
-        if (error.isEmpty()) {
-            m_status->setText(tr("Saved the report to %1.").arg(path));
-            emit reportSaved(true, path);
-        } else {
-            m_status->setText(error);
-            emit reportSaved(false, error);
-        }
-    });
     // Copies: the dialog may show a newer result while the report is drawn.
-    watcher->setFuture(QtConcurrent::run([a = *m_assessment, b = m_compared, path] {
-        QString error;
-        if (!renderAssessmentReport(a, b ? &*b : nullptr, path, &error))
-            return error.isEmpty() ? tr("%1: the report could not be written").arg(path) : error;
-        return QString();
-    }));
+    m_workers->run(
+        [a = *m_assessment, b = m_compared, path] {
+            QString error;
+            if (!renderAssessmentReport(a, b ? &*b : nullptr, path, &error))
+                return error.isEmpty() ? tr("%1: the report could not be written").arg(path)
+                                       : error;
+            return QString();
+        },
+        [this, path](const QString &error) {
+            m_saveButton->setEnabled(m_assessment.has_value());
+            if (error.isEmpty()) {
+                m_status->setText(tr("Saved the report to %1.").arg(path));
+                emit reportSaved(true, path);
+            } else {
+                m_status->setText(error);
+                emit reportSaved(false, error);
+            }
+        });
 }
 
 } // namespace bs::widgets

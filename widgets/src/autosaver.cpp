@@ -6,9 +6,7 @@
 
 #include <QFile>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QTimer>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace bs::widgets {
 
@@ -28,7 +26,6 @@ Autosaver::Autosaver(Document *document, const DiskWatcher *original, QObject *p
     , m_original(original)
     , m_timer(new QTimer(this))
 {
-    m_thread.setMaxThreadCount(1);
     m_timer->setObjectName(QStringLiteral("autosaveTimer"));
     m_timer->setSingleShot(true);
     connect(m_timer, &QTimer::timeout, this, &Autosaver::write);
@@ -41,7 +38,9 @@ Autosaver::Autosaver(Document *document, const DiskWatcher *original, QObject *p
 
 Autosaver::~Autosaver()
 {
-    m_thread.waitForDone();
+    m_workers.waitForDone();
+    if (!m_removeAfterWrite.isEmpty())
+        QFile::remove(m_removeAfterWrite);
 }
 
 void Autosaver::setEnabled(bool on)
@@ -71,8 +70,12 @@ void Autosaver::discard()
     m_again = false;
     if (!m_slot)
         return;
-    const QString path = m_slot->filePath();
-    m_thread.start([path] { QFile::remove(path); });
+    // Removing a file is quick; only a write in flight must end first, or it would bring the
+    // file back.
+    if (m_writing)
+        m_removeAfterWrite = m_slot->filePath();
+    else
+        QFile::remove(m_slot->filePath());
 }
 
 QString Autosaver::filePath() const
@@ -112,28 +115,29 @@ void Autosaver::write()
     RecoveryInfo info{original, m_document->displayName(), m_changedAt,
                       m_original->path() == original ? m_original->known() : DiskStamp{}};
     m_writing = true;
-    auto *watcher = new QFutureWatcher<Written>(this);
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
-        watcher->deleteLater();
-        m_writing = false;
-        const Written result = watcher->result();
-        const bool sayIt = result.ok || !m_failed;
-        m_failed = !result.ok;
-        if (sayIt)
-            emit written(result.ok, result.error);
-        if (m_again) {
-            m_again = false;
-            write();
-        }
-    });
     // A copy: the document goes on changing on the GUI thread meanwhile.
-    watcher->setFuture(QtConcurrent::run(&m_thread, [path = m_slot->filePath(), info,
-                                                     project = m_document->project()] {
-        Written result;
-        result.ok = writeFileAtomically(path, recoveryFileContents(info, serializeProject(project)),
-                                        &result.error);
-        return result;
-    }));
+    m_workers.run(
+        [path = m_slot->filePath(), info, project = m_document->project()] {
+            Written result;
+            result.ok = writeFileAtomically(
+                path, recoveryFileContents(info, serializeProject(project)), &result.error);
+            return result;
+        },
+        [this](const Written &result) {
+            m_writing = false;
+            if (!m_removeAfterWrite.isEmpty()) {
+                QFile::remove(m_removeAfterWrite);
+                m_removeAfterWrite.clear();
+            }
+            const bool sayIt = result.ok || !m_failed;
+            m_failed = !result.ok;
+            if (sayIt)
+                emit written(result.ok, result.error);
+            if (m_again) {
+                m_again = false;
+                write();
+            }
+        });
 }
 
 } // namespace bs::widgets

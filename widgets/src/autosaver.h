@@ -6,11 +6,11 @@
 // still in flight.
 #pragma once
 
+#include "gui_handover.h"
 #include "model/recovery.h"
 
 #include <QDateTime>
 #include <QObject>
-#include <QThreadPool>
 
 #include <memory>
 
@@ -58,13 +58,14 @@ private:
     Document *m_document = nullptr;
     const DiskWatcher *m_original = nullptr;
     QTimer *m_timer = nullptr;
-    QThreadPool m_thread; //!< one thread: writes and removals in the order asked
+    detail::Workers m_workers; //!< the write in flight (one at a time)
     std::unique_ptr<RecoverySlot> m_slot;
     QDateTime m_changedAt;
     bool m_enabled = false;
-    bool m_writing = false; //!< a write is in flight
-    bool m_again = false;   //!< the delay ended meanwhile: write again when it is done
-    bool m_failed = false;  //!< the last write failed (said once, not at every retry)
+    bool m_writing = false;     //!< a write is in flight
+    QString m_removeAfterWrite; //!< a recovery file discarded while it was being written
+    bool m_again = false;       //!< the delay ended meanwhile: write again when it is done
+    bool m_failed = false;      //!< the last write failed (said once, not at every retry)
 };
 
 } // namespace bs::widgets

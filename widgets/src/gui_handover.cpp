@@ -4,6 +4,7 @@
 #include <QMetaObject>
 #include <QObject>
 
+#include <algorithm>
 #include <deque>
 #include <mutex>
 
@@ -66,6 +67,33 @@ void postToGui(std::function<void()> task)
 {
     Q_ASSERT(g_handOver); // created with the application
     g_handOver->push(std::move(task));
+}
+
+Workers::Workers()
+    : m_alive(std::make_shared<Alive>(Alive{this}))
+{}
+
+void Workers::waitForDone()
+{
+    // A task already posted for one of these threads finds no owner and leaves it alone.
+    m_alive->owner = nullptr;
+    m_alive = std::make_shared<Alive>(Alive{this});
+    for (QThread *thread : m_threads) {
+        thread->wait();
+        delete thread;
+    }
+    m_threads.clear();
+}
+
+bool Workers::finish(QThread *thread)
+{
+    const auto it = std::find(m_threads.begin(), m_threads.end(), thread);
+    if (it == m_threads.end())
+        return false;
+    m_threads.erase(it);
+    thread->wait(); // it has posted its result and is about to end
+    delete thread;
+    return true;
 }
 
 } // namespace bs::widgets::detail

@@ -96,7 +96,7 @@ struct PlatformView::Private
 
     quint64 sceneGeneration = 0;
     quint64 shownSceneGeneration = 0;
-    QList<QThread *> threads;
+    detail::Workers workers; //!< scene reads
 
     double defaultDistance() const;
     QVector3D target() const;
@@ -417,10 +417,7 @@ PlatformView::~PlatformView()
 {
     // The scene's geometries outlive the QML that shows them; a scene read is short.
     delete d->quick;
-    for (QThread *thread : std::as_const(d->threads)) {
-        thread->wait();
-        delete thread;
-    }
+    d->workers.waitForDone();
 }
 
 bool PlatformView::canRender3D()
@@ -495,21 +492,20 @@ void PlatformView::setScene(const QString &path, const QString &platformNode)
         emit d->scene.changed();
         return;
     }
-    QPointer<PlatformView> self(this);
-    QThread *thread = QThread::create([self, generation, path, platformNode] {
+    struct Read
+    {
+        std::optional<SceneMesh> mesh;
         QString error;
-        const std::optional<SceneMesh> mesh = loadSceneMesh(path, platformNode, &error);
-        detail::postToGui([self, generation, mesh, path, error] {
-            if (self)
-                self->d->applyMesh(generation, mesh, path, error);
+    };
+    d->workers.run(
+        [path, platformNode] {
+            Read read;
+            read.mesh = loadSceneMesh(path, platformNode, &read.error);
+            return read;
+        },
+        [this, generation, path](const Read &read) {
+            d->applyMesh(generation, read.mesh, path, read.error);
         });
-    });
-    d->threads << thread;
-    connect(thread, &QThread::finished, this, [this, thread] {
-        d->threads.removeOne(thread);
-        thread->deleteLater();
-    });
-    thread->start();
 }
 
 bool PlatformView::isLoadingScene() const

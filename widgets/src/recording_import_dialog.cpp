@@ -1,20 +1,20 @@
 // File > Import recording (widgets/recording_import_dialog.h).
 #include "widgets/recording_import_dialog.h"
 
+#include "gui_handover.h"
+
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
-#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace bs::widgets {
 
@@ -30,6 +30,7 @@ struct Outcome
 
 RecordingImportDialog::RecordingImportDialog(QWidget *parent)
     : QDialog(parent)
+    , m_workers(std::make_unique<detail::Workers>())
 {
     setWindowTitle(tr("Import recording"));
     auto *layout = new QVBoxLayout(this);
@@ -102,6 +103,11 @@ RecordingImportDialog::~RecordingImportDialog()
     m_file->disconnect(this);
 }
 
+bool RecordingImportDialog::isBusy() const
+{
+    return m_workers->count() > 0;
+}
+
 void RecordingImportDialog::browse()
 {
     const QString path = QFileDialog::getOpenFileName(
@@ -158,7 +164,7 @@ void RecordingImportDialog::reimport()
     // editingFinished also comes when the field merely loses the focus (the dialog closing on
     // Import): the same request again would throw away the import being accepted.
     const Request request{path, settings(), m_preset->currentText()};
-    if (m_requested && *m_requested == request && (m_result || m_pending > 0))
+    if (m_requested && *m_requested == request && (m_result || isBusy()))
         return; // a failed one may be tried again (the file fixed meanwhile)
     m_requested = request;
     const int generation = ++m_generation;
@@ -172,48 +178,44 @@ void RecordingImportDialog::reimport()
     m_summary->setPlainText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
     const RecordingImportSettings s = settings();
     const QString preset = m_preset->currentText();
-    ++m_pending;
-    auto *watcher = new QFutureWatcher<Outcome>(this);
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, generation] {
-        watcher->deleteLater();
-        --m_pending;
-        if (generation != m_generation)
-            return;
-        Outcome outcome = watcher->result();
-        m_result = std::move(outcome.result);
-        if (!m_result) {
-            m_summary->setPlainText(outcome.error);
-        } else {
-            const Project &p = m_result->project;
-            const double duration = p.timing.empty() || std::isnan(p.timing.back().arrival)
-                                        ? p.policy.totalTime
-                                        : p.timing.back().arrival;
-            QString text = tr("%n via points over %1 s.", nullptr, int(p.viaPoints.size()))
-                               .arg(QLocale().toString(duration, 'f', 1));
-            if (m_result->clamped.empty())
-                text += QLatin1Char(' ') + tr("Every pose is within the platform's reach.");
-            else
-                text +=
-                    QLatin1Char(' ') + tr("%n via points are pulled in to stay within the stroke.",
-                                          nullptr, int(m_result->clamped.size()));
-            for (const QString &note : m_result->notes)
-                text += QStringLiteral("\n• ") + note;
-            m_summary->setPlainText(text);
-        }
-        m_buttons->button(QDialogButtonBox::Ok)->setEnabled(m_result.has_value());
-        emit imported();
-    });
-    watcher->setFuture(QtConcurrent::run([path, s, preset] {
-        Outcome o;
-        const auto recording = loadRecording(path, &o.error);
-        if (!recording)
+    m_workers->run(
+        [path, s, preset] {
+            Outcome o;
+            const auto recording = loadRecording(path, &o.error);
+            if (!recording)
+                return o;
+            const auto platform = loadPreset(preset, &o.error);
+            if (!platform)
+                return o;
+            o.result = importRecording(*recording, *platform, s, &o.error);
             return o;
-        const auto platform = loadPreset(preset, &o.error);
-        if (!platform)
-            return o;
-        o.result = importRecording(*recording, *platform, s, &o.error);
-        return o;
-    }));
+        },
+        [this, generation](Outcome outcome) {
+            if (generation != m_generation)
+                return;
+            m_result = std::move(outcome.result);
+            if (!m_result) {
+                m_summary->setPlainText(outcome.error);
+            } else {
+                const Project &p = m_result->project;
+                const double duration = p.timing.empty() || std::isnan(p.timing.back().arrival)
+                                            ? p.policy.totalTime
+                                            : p.timing.back().arrival;
+                QString text = tr("%n via points over %1 s.", nullptr, int(p.viaPoints.size()))
+                                   .arg(QLocale().toString(duration, 'f', 1));
+                if (m_result->clamped.empty())
+                    text += QLatin1Char(' ') + tr("Every pose is within the platform's reach.");
+                else
+                    text += QLatin1Char(' ') +
+                            tr("%n via points are pulled in to stay within the stroke.", nullptr,
+                               int(m_result->clamped.size()));
+                for (const QString &note : m_result->notes)
+                    text += QStringLiteral("\n• ") + note;
+                m_summary->setPlainText(text);
+            }
+            m_buttons->button(QDialogButtonBox::Ok)->setEnabled(m_result.has_value());
+            emit imported();
+        });
 }
 
 } // namespace bs::widgets

@@ -23,9 +23,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
-#include <QPointer>
 #include <QPushButton>
-#include <QThread>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -148,6 +146,7 @@ bool isGenerator(const Segment &s, GeneratorKind kind)
 
 SegmentPreview::SegmentPreview(QWidget *parent)
     : QWidget(parent)
+    , m_workers(std::make_unique<detail::Workers>())
 {
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -173,14 +172,8 @@ SegmentPreview::SegmentPreview(QWidget *parent)
     connect(m_delay, &QTimer::timeout, this, &SegmentPreview::start);
 }
 
-SegmentPreview::~SegmentPreview()
-{
-    // A preview is short (a signal sampled, a file read): wait for the one still running.
-    for (QThread *thread : std::as_const(m_threads)) {
-        thread->wait();
-        delete thread;
-    }
-}
+// A preview is short (a signal sampled, a file read): m_workers waits for the one still running.
+SegmentPreview::~SegmentPreview() = default;
 
 void SegmentPreview::request(const Segment &segment, const QString &projectPath)
 {
@@ -199,24 +192,20 @@ void SegmentPreview::start()
 {
     if (!m_segment)
         return;
-    QPointer<SegmentPreview> self(this);
     const quint64 generation = m_generation;
+    struct Made
+    {
+        std::optional<planner::PoseSignal> signal;
+        QString error;
+    };
     // The same conversion planning makes (a record or a recording read from its file).
-    QThread *thread =
-        QThread::create([self, generation, segment = m_segment, path = m_projectPath] {
-            QString error;
-            const std::optional<planner::PoseSignal> signal = segmentSignal(*segment, path, &error);
-            detail::postToGui([self, generation, signal, error] {
-                if (self)
-                    self->show(generation, signal, error);
-            });
-        });
-    m_threads << thread;
-    connect(thread, &QThread::finished, this, [this, thread] {
-        m_threads.removeOne(thread);
-        thread->deleteLater();
-    });
-    thread->start();
+    m_workers->run(
+        [segment = m_segment, path = m_projectPath] {
+            Made made;
+            made.signal = segmentSignal(*segment, path, &made.error);
+            return made;
+        },
+        [this, generation](const Made &made) { show(generation, made.signal, made.error); });
 }
 
 void SegmentPreview::show(quint64 generation, const std::optional<planner::PoseSignal> &signal,

@@ -22,6 +22,9 @@ class QTableWidget;
 namespace bs::widgets {
 
 class SwayPlot;
+namespace detail {
+class Workers;
+}
 
 class AssessDialog : public QDialog
 {
@@ -45,7 +48,7 @@ public:
     //! The error shown in the dialog ("" when none).
     QString errorText() const;
     //! True while a worker is reading or assessing.
-    bool isBusy() const { return m_pending > 0; }
+    bool isBusy() const;
 
     //! Writes the report to `path` on a worker; reportSaved() says how it went.
     void saveReport(const QString &path);
@@ -84,7 +87,7 @@ private:
     };
     std::optional<Request> m_requested;
     int m_generation = 0; //!< of the newest request; older results are dropped
-    int m_pending = 0;
+    std::unique_ptr<detail::Workers> m_workers; //!< reading, assessing, writing the report
 };
 
 } // namespace bs::widgets

@@ -8,6 +8,7 @@
 
 #include <QDialog>
 
+#include <memory>
 #include <optional>
 
 class QComboBox;
@@ -18,6 +19,10 @@ class QLineEdit;
 class QPlainTextEdit;
 
 namespace bs::widgets {
+
+namespace detail {
+class Workers;
+}
 
 class RecordingImportDialog : public QDialog
 {
@@ -35,7 +40,7 @@ public:
     //! The newest import of the chosen file with the settings shown; empty when it failed or
     //! while it is being made (OK is enabled only with one).
     const std::optional<RecordingImport> &result() const { return m_result; }
-    bool isBusy() const { return m_pending > 0; }
+    bool isBusy() const;
     //! What the dialog says about the import (its summary or its error).
     QString summaryText() const;
 
@@ -65,8 +70,8 @@ private:
         bool operator==(const Request &) const = default;
     };
     std::optional<Request> m_requested;
-    int m_generation = 0;
-    int m_pending = 0;
+    int m_generation = 0; //!< of the newest request; older results are dropped
+    std::unique_ptr<detail::Workers> m_workers;
 };
 
 } // namespace bs::widgets

@@ -11,6 +11,7 @@
 #include <QWidget>
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -21,10 +22,12 @@ class QFormLayout;
 class QGroupBox;
 class QLabel;
 class QLineSeries;
-class QThread;
 class QTimer;
 
 namespace bs {
+namespace widgets::detail {
+class Workers;
+}
 class Document;
 enum class EditKey;
 struct Project;
@@ -71,7 +74,7 @@ private:
     QString m_projectPath;
     quint64 m_generation = 0;
     quint64 m_shownGeneration = 0;
-    QList<QThread *> m_threads;
+    std::unique_ptr<widgets::detail::Workers> m_workers;
     planner::PoseVector m_peaks{};
 };
 
