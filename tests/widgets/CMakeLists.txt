@@ -19,8 +19,10 @@ bs_add_test(tst_plan_state SOURCES tst_plan_state.cpp LIBS bs::widgets)
 target_include_directories(tst_plan_state PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
 target_compile_definitions(tst_plan_state PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
 # The window's polish: summary verdicts, keys, the tab chain, focus, menus, dialogs, zoom and pan.
-bs_add_test(tst_window_polish SOURCES tst_window_polish.cpp LIBS bs::widgets)
-target_include_directories(tst_window_polish PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
+bs_add_test(tst_window_polish SOURCES tst_window_polish.cpp window_fixture.h LIBS bs::widgets)
+target_include_directories(tst_window_polish PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src
+                                                     ${PROJECT_SOURCE_DIR}/tests/planner)
+target_compile_definitions(tst_window_polish PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
 # Preferences > Language: the choice survives a restart (a second process reads it back).
 bs_add_test(tst_language SOURCES tst_language.cpp LIBS bs::widgets)
 target_include_directories(tst_language PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
@@ -92,7 +94,9 @@ target_include_directories(tst_recording_window PRIVATE ${PROJECT_SOURCE_DIR}/te
 target_compile_definitions(tst_recording_window PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
 # Autosave and recovery (issue 14): the recovery file, a clean close and a save, the offer after a
 # crash (a real window process killed with SIGKILL), the file changed on disk, a save over it.
-bs_add_test(tst_autosave SOURCES tst_autosave.cpp LIBS bs::widgets)
-target_include_directories(tst_autosave PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
+bs_add_test(tst_autosave SOURCES tst_autosave.cpp window_fixture.h LIBS bs::widgets)
+target_include_directories(tst_autosave PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src
+                                                ${PROJECT_SOURCE_DIR}/tests/planner)
+target_compile_definitions(tst_autosave PRIVATE BS_TEST_TIME_SCALE=${bs_test_time_scale})
 target_compile_definitions(tst_autosave PRIVATE BS_APP_BINARY="$<TARGET_FILE:balance-studio>")
 add_dependencies(tst_autosave balance-studio)

@@ -15,6 +15,7 @@
 #include "recovery_dialog.h"
 #include "widgets/main_window.h"
 #include "widgets/preferences.h"
+#include "window_fixture.h"
 
 #include <QApplication>
 #include <QDialogButtonBox>
@@ -43,6 +44,7 @@
 using namespace bs;
 using namespace bs::widgets;
 using namespace Qt::StringLiterals;
+using testing_support::whenModal;
 
 namespace {
 
@@ -108,21 +110,6 @@ std::unique_ptr<MainWindow> autosavingWindow()
     window->setAutoReplan(false);
     window->setAutosaveEnabled(true);
     return window;
-}
-
-//! Runs `handle` on the next modal dialog (QMessageBox::exec and the like).
-void whenModal(std::function<void(QWidget *)> handle)
-{
-    auto *timer = new QTimer;
-    timer->setInterval(10);
-    QObject::connect(timer, &QTimer::timeout, timer, [timer, handle] {
-        if (QWidget *dialog = QApplication::activeModalWidget()) {
-            timer->stop();
-            timer->deleteLater();
-            handle(dialog);
-        }
-    });
-    timer->start();
 }
 
 QAction *saveAction(MainWindow &window)

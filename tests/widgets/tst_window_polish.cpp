@@ -12,6 +12,7 @@
 #include "widgets/platform_dialog.h"
 #include "widgets/summary_strip.h"
 #include "widgets/via_point_editor.h"
+#include "window_fixture.h"
 
 #include <QAbstractButton>
 #include <QAction>
@@ -44,26 +45,11 @@
 
 using namespace bs;
 using namespace bs::widgets;
+using testing_support::kPaper;
+using testing_support::kPlanTimeoutMs;
+using testing_support::whenModal;
 
 namespace {
-
-const QString kPaper = QStringLiteral(BS_SOURCE_DIR "/assets/examples/paper-table3.json");
-constexpr int kPlanTimeoutMs = 30000; // only against hangs
-
-//! Runs `handle` on the next modal dialog (exec() blocks the test until it closes).
-void whenModal(std::function<void(QWidget *)> handle)
-{
-    auto *timer = new QTimer;
-    timer->setInterval(10);
-    QObject::connect(timer, &QTimer::timeout, timer, [timer, handle] {
-        if (QWidget *dialog = QApplication::activeModalWidget()) {
-            timer->stop();
-            timer->deleteLater();
-            handle(dialog);
-        }
-    });
-    timer->start();
-}
 
 void press(QWidget *dialog, QDialogButtonBox::StandardButton which)
 {

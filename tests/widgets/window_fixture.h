@@ -1,17 +1,20 @@
 // What the window tests share: the paper example opened in a window that does not replan by
-// itself, closed without the "save changes?" question, the long random project and the time a
-// plan may take (scaled for sanitizer builds, see CMakeLists.txt).
+// itself, closed without the "save changes?" question, the long random project, the time a plan
+// may take (scaled for sanitizer builds, see CMakeLists.txt) and the answer to a modal dialog.
 #pragma once
 
 #include "model/document.h"
 #include "random_script.h"
 #include "widgets/main_window.h"
 
+#include <QApplication>
 #include <QStandardPaths>
 #include <QString>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
+#include <functional>
 #include <memory>
 
 namespace testing_support {
@@ -54,6 +57,22 @@ inline bs::Project longProject(int viaPoints)
     project.policy.kind = bs::planner::PolicyKind::Fixed;
     project.policy.totalTime = 0.6 * (viaPoints - 1);
     return project;
+}
+
+//! Runs `handle` on the next modal dialog, from the event loop that its exec() runs (exec()
+//! blocks the test until the dialog closes).
+inline void whenModal(std::function<void(QWidget *)> handle)
+{
+    auto *timer = new QTimer;
+    timer->setInterval(10);
+    QObject::connect(timer, &QTimer::timeout, timer, [timer, handle] {
+        if (QWidget *dialog = QApplication::activeModalWidget()) {
+            timer->stop();
+            timer->deleteLater();
+            handle(dialog);
+        }
+    });
+    timer->start();
 }
 
 } // namespace testing_support
