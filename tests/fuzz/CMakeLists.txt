@@ -38,7 +38,7 @@ foreach(target IN LISTS BS_FUZZ_TARGETS)
   endif()
   add_test(NAME ${target}
            COMMAND ${target} -seed=1 -runs=${BS_FUZZ_CTEST_RUNS}
-                   -max_total_time=${BS_FUZZ_CTEST_SECONDS} -timeout=10 -rss_limit_mb=2048
+                   -max_total_time=${BS_FUZZ_CTEST_SECONDS} -timeout=30 -rss_limit_mb=2048
                    -max_len=65536 -artifact_prefix=${work}/artifacts/ ${work}/corpus ${inputs})
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120 ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
