@@ -273,21 +273,57 @@ bool evaluate(SplineSystem &system, const Subproblem &p,
         return false;
     if (withGradient)
         system.sensitivities(p.first, p.last, p.columns, sens);
-    const std::size_t a = p.first;
-    auto dh = [&](std::size_t v, std::size_t piece) {
-        double s = 0.0;
-        for (const auto &[q, c] : p.columns[v])
-            if (q == piece)
-                s += c;
-        return s;
-    };
-    // Chain rule for a piece-local function with partials d over (q0, q1, m0, m1, h).
-    auto along = [&](std::size_t v, int j, std::size_t piece, const double d[5]) {
-        const auto &dq = sens.dq[v][j];
-        const auto &dm = sens.dm[v][j];
-        const std::size_t k = piece - a;
-        return d[0] * dq[k] + d[1] * dq[k + 1] + d[2] * dm[k] + d[3] * dm[k + 1] +
-               d[4] * dh(v, piece);
+    // Which variables reach each piece (through the accelerations: their knots [from, to] meet
+    // the piece's two knots), and which set its interval directly (their column's entries).
+    const std::size_t pieces = p.last - p.first;
+    auto &reachStart = out.reachStart, &reach = out.reach, &termStart = out.termStart;
+    auto &fill = out.fill;
+    auto &terms = out.terms;
+    if (withGradient) {
+        reachStart.assign(pieces + 1, 0);
+        termStart.assign(pieces + 1, 0);
+        auto span = [&](std::size_t v, std::size_t &lo, std::size_t &hi) {
+            lo = std::max(p.first, sens.from[v] > 0 ? sens.from[v] - 1 : 0);
+            hi = std::min(p.last, sens.to[v] + 1);
+            return sens.to[v] > sens.from[v] && lo < hi;
+        };
+        std::size_t lo = 0, hi = 0;
+        for (std::size_t v = 0; v < nv; ++v)
+            if (span(v, lo, hi))
+                for (std::size_t i = lo; i < hi; ++i)
+                    ++reachStart[i - p.first + 1];
+        for (std::size_t i = 0; i < pieces; ++i)
+            reachStart[i + 1] += reachStart[i];
+        reach.resize(reachStart.back());
+        fill.assign(reachStart.begin(), reachStart.end() - 1);
+        for (std::size_t v = 0; v < nv; ++v)
+            if (span(v, lo, hi))
+                for (std::size_t i = lo; i < hi; ++i)
+                    reach[fill[i - p.first]++] = v;
+        for (std::size_t v = 0; v < nv; ++v)
+            for (const auto &[piece, c] : p.columns[v])
+                if (piece >= p.first && piece < p.last)
+                    ++termStart[piece - p.first + 1];
+        for (std::size_t i = 0; i < pieces; ++i)
+            termStart[i + 1] += termStart[i];
+        terms.resize(termStart.back());
+        fill.assign(termStart.begin(), termStart.end() - 1);
+        for (std::size_t v = 0; v < nv; ++v)
+            for (const auto &[piece, c] : p.columns[v])
+                if (piece >= p.first && piece < p.last)
+                    terms[fill[piece - p.first]++] = {v, c};
+    }
+    // Chain rule for a piece-local function with partials d over (q0, q1, m0, m1, h): adds
+    // weight * d(function)/dx_v to out[v] for every variable v.
+    auto chain = [&](int j, std::size_t piece, const double d[5], double weight, double *outRow) {
+        const std::size_t i = piece - p.first;
+        for (std::size_t r = reachStart[i]; r < reachStart[i + 1]; ++r) {
+            const std::size_t v = reach[r];
+            outRow[v] += weight * (d[0] * sens.q(v, j, piece) + d[1] * sens.q(v, j, piece + 1) +
+                                   d[2] * sens.m(v, j, piece) + d[3] * sens.m(v, j, piece + 1));
+        }
+        for (std::size_t t = termStart[i]; t < termStart[i + 1]; ++t)
+            outRow[terms[t].first] += weight * d[4] * terms[t].second;
     };
     // Objective: timeWeight * sum h + jerkWeight * J (eq. (15), (20)).
     double f = 0.0, d[5];
@@ -296,8 +332,7 @@ bool evaluate(SplineSystem &system, const Subproblem &p,
         for (int j = 0; j < kCylinders; ++j) {
             f += p.jerkWeight * jerkTerm(system.piece(j, i), d);
             if (withGradient)
-                for (std::size_t v = 0; v < nv; ++v)
-                    out.gradient[v] += p.jerkWeight * along(v, j, i, d);
+                chain(j, i, d, p.jerkWeight, out.gradient.data());
         }
     }
     if (withGradient && p.timeWeight != 0.0)
@@ -311,10 +346,15 @@ bool evaluate(SplineSystem &system, const Subproblem &p,
         out.values[c] = limitValue(system, lc, p.limits, kLimitMargin, d);
         if (!withGradient)
             continue;
-        for (std::size_t v = 0; v < nv; ++v)
-            out.jacobian[c * nv + v] = lc.kind == LimitConstraint::Acceleration
-                                           ? d[2] * sens.dm[v][lc.cylinder][lc.index - a]
-                                           : along(v, lc.cylinder, lc.index, d);
+        double *row = &out.jacobian[c * nv];
+        if (lc.kind == LimitConstraint::Acceleration) {
+            // M at knot k: every variable that reaches piece k reaches the knot.
+            const std::size_t i = std::min(lc.index, p.last - 1) - p.first;
+            for (std::size_t r = reachStart[i]; r < reachStart[i + 1]; ++r)
+                row[reach[r]] = d[2] * sens.m(reach[r], lc.cylinder, lc.index);
+        } else {
+            chain(lc.cylinder, lc.index, d, 1.0, row);
+        }
     }
     return true;
 }

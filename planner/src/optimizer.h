@@ -94,6 +94,10 @@ struct Evaluation
     std::vector<double> gradient; //!< d objective / d x
     std::vector<double> values;   //!< g per constraint (normalised, <= 0 within the limit)
     std::vector<double> jacobian; //!< d g / d x, row-major: constraint-major
+    //! Which variables reach each piece, and which set its interval (evaluate()'s chain rule);
+    //! kept here between calls for their memory.
+    std::vector<std::size_t> reachStart, reach, termStart, fill;
+    std::vector<std::pair<std::size_t, double>> terms;
 };
 bool evaluate(SplineSystem &system, const Subproblem &problem,
               const std::vector<LimitConstraint> &constraints, const double *x, bool withGradient,

@@ -59,14 +59,14 @@ double SplineSystem::virtualRuleDerivative(int j, std::size_t k) const
     return -b.endVelocity[j] + 2.0 * h / 3.0 * b.endAcceleration[j] + h / 3.0 * m_m[j][k];
 }
 
-bool SplineSystem::factorize(std::size_t a, std::size_t b)
+bool SplineSystem::factorize(std::size_t a, std::size_t b, Factors &f) const
 {
     const std::size_t r = b - a - 1;
-    m_dl.assign(r > 1 ? r - 1 : 1, 0.0);
-    m_du.assign(r > 1 ? r - 1 : 1, 0.0);
-    m_du2.assign(r > 2 ? r - 2 : 1, 0.0);
-    m_d.assign(r, 0.0);
-    m_ipiv.assign(r, 0);
+    f.dl.assign(r > 1 ? r - 1 : 1, 0.0);
+    f.du.assign(r > 1 ? r - 1 : 1, 0.0);
+    f.du2.assign(r > 2 ? r - 2 : 1, 0.0);
+    f.d.assign(r, 0.0);
+    f.ipiv.assign(r, 0);
     auto affine = [&](std::size_t k) { return isVirtual(k) && a < k && k < b; };
     auto beta = [&](std::size_t k) {
         if (!affine(k))
@@ -77,23 +77,27 @@ bool SplineSystem::factorize(std::size_t a, std::size_t b)
     for (std::size_t i = a + 1; i < b; ++i) {
         const std::size_t row = i - a - 1;
         if (isFixed(i)) {
-            m_d[row] = 1.0; // M_i = its given value, coupled to nothing
+            f.d[row] = 1.0; // M_i = its given value, coupled to nothing
             continue;
         }
         const double hp = m_h[i - 1], hi = m_h[i];
         // eq. (13) multiplied by (h_{i-1} + h_i), with q_k = alpha + beta M_k substituted.
         const double cPrev = -6.0 / hp, cSelf = 6.0 / hi + 6.0 / hp, cNext = -6.0 / hi;
-        m_d[row] = 2.0 * (hp + hi) + cSelf * beta(i);
+        f.d[row] = 2.0 * (hp + hi) + cSelf * beta(i);
         if (i - 1 > a && !isFixed(i - 1))
-            m_dl[row - 1] = hp + cPrev * beta(i - 1);
+            f.dl[row - 1] = hp + cPrev * beta(i - 1);
         if (i + 1 < b && !isFixed(i + 1))
-            m_du[row] = hi + cNext * beta(i + 1);
+            f.du[row] = hi + cNext * beta(i + 1);
     }
-    const auto info = LAPACKE_dgttrf(static_cast<lapack_int>(r), m_dl.data(), m_d.data(),
-                                     m_du.data(), m_du2.data(), m_ipiv.data());
+    return LAPACKE_dgttrf(static_cast<lapack_int>(r), f.dl.data(), f.d.data(), f.du.data(),
+                          f.du2.data(), f.ipiv.data()) == 0;
+}
+
+bool SplineSystem::factorize(std::size_t a, std::size_t b)
+{
     m_factorA = a;
     m_factorB = b;
-    return info == 0;
+    return factorize(a, b, m_factors);
 }
 
 bool SplineSystem::solve(std::size_t a, std::size_t b)
@@ -135,8 +139,9 @@ bool SplineSystem::solve(std::size_t a, std::size_t b)
         }
     }
     const auto info = LAPACKE_dgttrs(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(r), kCylinders,
-                                     m_dl.data(), m_d.data(), m_du.data(), m_du2.data(),
-                                     m_ipiv.data(), rhs.data(), static_cast<lapack_int>(r));
+                                     m_factors.dl.data(), m_factors.d.data(), m_factors.du.data(),
+                                     m_factors.du2.data(), m_factors.ipiv.data(), rhs.data(),
+                                     static_cast<lapack_int>(r));
     if (info != 0)
         return false;
     for (int j = 0; j < kCylinders; ++j) {
@@ -162,11 +167,59 @@ bool SplineSystem::solve(std::size_t a, std::size_t b)
 void SplineSystem::sensitivities(std::size_t a, std::size_t b,
                                  const std::vector<Direction> &directions, Sensitivity &out)
 {
-    const std::size_t span = b - a + 1;
     const std::size_t nd = directions.size();
+    out.from.assign(nd, a);
+    out.to.assign(nd, a);
     out.dq.resize(nd);
     out.dm.resize(nd);
+    // Each direction's own knots: its pieces inside the region and kReach knots on each side,
+    // widened past a virtual knot (whose position hangs on its neighbour's interval) so that
+    // the knots held at their ends are ordinary ones.
+    std::vector<std::size_t> whole;
     for (std::size_t d = 0; d < nd; ++d) {
+        std::size_t lo = b, hi = a;
+        for (const auto &[p, coef] : directions[d])
+            if (p >= a && p < b) {
+                lo = std::min(lo, p);
+                hi = std::max(hi, p + 1);
+            }
+        if (lo >= hi || b < a + 2) {
+            for (int j = 0; j < kCylinders; ++j) {
+                out.dq[d][j].assign(1, 0.0);
+                out.dm[d][j].assign(1, 0.0);
+            }
+            continue; // nothing of the region moves
+        }
+        std::size_t from = lo > a + kReach ? lo - kReach : a;
+        std::size_t to = std::min(b, hi + kReach);
+        while (from > a && isVirtual(from))
+            --from;
+        while (to < b && isVirtual(to))
+            ++to;
+        out.from[d] = from;
+        out.to[d] = to;
+        if (from == a && to == b) {
+            whole.push_back(d);
+            continue;
+        }
+        if (factorize(from, to, m_localFactors))
+            solveSensitivities(from, to, m_localFactors, directions, {d}, out);
+    }
+    if (!whole.empty()) {
+        // The factors are those of the last solve() on this region.
+        if (m_factorA != a || m_factorB != b)
+            factorize(a, b);
+        solveSensitivities(a, b, m_factors, directions, whole, out);
+    }
+}
+
+void SplineSystem::solveSensitivities(std::size_t a, std::size_t b, const Factors &f,
+                                      const std::vector<Direction> &directions,
+                                      const std::vector<std::size_t> &which, Sensitivity &out)
+{
+    const std::size_t span = b - a + 1;
+    const std::size_t nd = which.size();
+    for (std::size_t d : which) {
         for (int j = 0; j < kCylinders; ++j) {
             out.dq[d][j].assign(span, 0.0);
             out.dm[d][j].assign(span, 0.0);
@@ -178,13 +231,14 @@ void SplineSystem::sensitivities(std::size_t a, std::size_t b,
     auto affine = [&](std::size_t k) { return isVirtual(k) && a < k && k < b; };
     // Right-hand sides: -(dr/dh . direction) at fixed M, per direction and cylinder. The rows of
     // fixed knots (M_k = value) do not depend on h.
-    std::vector<double> rhs(r * kCylinders * nd, 0.0);
+    auto &rhs = m_rhs;
+    rhs.assign(r * kCylinders * nd, 0.0);
     auto addRow = [&](std::size_t d, int j, std::size_t i, double value) {
         if (i > a && i < b && !isFixed(i))
             rhs[(d * kCylinders + static_cast<std::size_t>(j)) * r + (i - a - 1)] -= value;
     };
     for (std::size_t d = 0; d < nd; ++d) {
-        for (const auto &[p, coef] : directions[d]) {
+        for (const auto &[p, coef] : directions[which[d]]) {
             if (p < a || p >= b)
                 continue; // outside the region: held fixed
             const double hp = m_h[p];
@@ -198,9 +252,8 @@ void SplineSystem::sensitivities(std::size_t a, std::size_t b,
                 addRow(d, j, p + 1,
                        coef * (m[p] + 2.0 * m[p + 1] - 6.0 * (q[p + 1] - q[p]) / (hp * hp)));
                 // Through the virtual positions of eq. (9), which hang on their owner pieces.
-                for (const auto &v : m_layout.virtuals()) {
-                    const std::size_t k = v.knot;
-                    if (v.owner != p || !affine(k))
+                for (const std::size_t k : {p, p + 1}) {
+                    if (!affine(k) || virtualAt(k).owner != p)
                         continue;
                     const double dqk = coef * virtualRuleDerivative(j, k);
                     // q_k enters rows k-1 (as q_{i+1}), k (as q_i) and k+1 (as q_{i-1}).
@@ -211,28 +264,25 @@ void SplineSystem::sensitivities(std::size_t a, std::size_t b,
             }
         }
     }
-    // The factors are those of the last solve() on this region.
-    if (m_factorA != a || m_factorB != b)
-        factorize(a, b);
     LAPACKE_dgttrs(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(r),
-                   static_cast<lapack_int>(kCylinders * nd), m_dl.data(), m_d.data(), m_du.data(),
-                   m_du2.data(), m_ipiv.data(), rhs.data(), static_cast<lapack_int>(r));
+                   static_cast<lapack_int>(kCylinders * nd), f.dl.data(), f.d.data(), f.du.data(),
+                   f.du2.data(), f.ipiv.data(), rhs.data(), static_cast<lapack_int>(r));
     for (std::size_t d = 0; d < nd; ++d) {
+        const std::size_t dir = which[d];
         for (int j = 0; j < kCylinders; ++j) {
             const double *col = &rhs[(d * kCylinders + static_cast<std::size_t>(j)) * r];
             for (std::size_t i = a + 1; i < b; ++i)
-                out.dm[d][j][i - a] = col[i - a - 1];
-            for (const auto &v : m_layout.virtuals()) {
-                const std::size_t k = v.knot;
-                if (!affine(k))
+                out.dm[dir][j][i - a] = col[i - a - 1];
+            for (std::size_t i = a + 1; i < b; ++i) {
+                if (!affine(i))
                     continue;
                 double along = 0.0;
-                for (const auto &[p, coef] : directions[d])
-                    if (p == v.owner)
+                for (const auto &[p, coef] : directions[dir])
+                    if (p == virtualAt(i).owner)
                         along += coef;
-                const double hk = m_h[v.owner];
-                out.dq[d][j][k - a] =
-                    along * virtualRuleDerivative(j, k) + hk * hk / 6.0 * out.dm[d][j][k - a];
+                const double hk = m_h[virtualAt(i).owner];
+                out.dq[dir][j][i - a] =
+                    along * virtualRuleDerivative(j, i) + hk * hk / 6.0 * out.dm[dir][j][i - a];
             }
         }
     }

@@ -5,6 +5,7 @@
 #include "planner/layout.h"
 #include "planner/types.h"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <utility>
@@ -54,18 +55,46 @@ public:
         return {m_q[j][i], m_q[j][i + 1], m_m[j][i], m_m[j][i + 1], m_h[i]};
     }
 
+    //! Puts back the positions and accelerations of cylinder j at knots first, first + 1, ...
+    //! (a state saved before a step that was not kept).
+    void restoreKnots(int j, std::size_t first, const std::vector<double> &q,
+                      const std::vector<double> &m)
+    {
+        std::copy(q.begin(), q.end(), m_q[j].begin() + static_cast<long>(first));
+        std::copy(m.begin(), m.end(), m_m[j].begin() + static_cast<long>(first));
+    }
+
     //! Solves eq. (13) with the virtual positions of eq. (9) on knots [a, b] for the current h.
     //! False when the system is singular or h is not positive and finite.
     bool solve(std::size_t a, std::size_t b);
     bool solveAll() { return solve(0, m_n); }
 
-    //! Derivatives of q and M along each direction, after solve(a, b) with the same region:
-    //! dM[d][j][k - a] and dq[d][j][k - a] for knots k in [a, b] (zero at a and b, and dq is
-    //! non-zero only at the virtual knots). One extra banded solve with 6 * directions
-    //! right-hand sides.
+    //! How far a change of intervals reaches. In a row h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i +
+    //! h_i M_{i+1} of eq. (13) the neighbours weigh at most half the diagonal whatever the
+    //! intervals, so the effect of a change on M falls by at least a half per knot (by
+    //! 2 - sqrt(3) = 0.27 for equal intervals): 64 knots leave at most 0.5^64 = 5e-20 of it, below
+    //! the rounding of M itself (tst_gradient, localSolveMatchesWholeSolve).
+    static constexpr std::size_t kReach = 64;
+
+    //! Derivatives of q and M along each direction, after solve(a, b) with the same region.
+    //! Each direction's are solved on its own knots [from, to]: its pieces and kReach knots on
+    //! each side, within [a, b]; outside them they are zero.
+    //! dM[d][j][k - from[d]] and dq[d][j][k - from[d]] for knots k in [from[d], to[d]] (dq is
+    //! non-zero only at the virtual knots). The directions that reach the whole region share one
+    //! banded solve with 6 right-hand sides each; the others have one of their own.
     struct Sensitivity
     {
+        std::vector<std::size_t> from, to;
         std::vector<std::array<std::vector<double>, kCylinders>> dq, dm;
+        //! The derivative of M of cylinder j at knot k along direction d, 0 outside its knots.
+        double m(std::size_t d, int j, std::size_t k) const
+        {
+            return k < from[d] || k > to[d] ? 0.0 : dm[d][j][k - from[d]];
+        }
+        double q(std::size_t d, int j, std::size_t k) const
+        {
+            return k < from[d] || k > to[d] ? 0.0 : dq[d][j][k - from[d]];
+        }
     };
     void sensitivities(std::size_t a, std::size_t b, const std::vector<Direction> &directions,
                        Sensitivity &out);
@@ -82,7 +111,19 @@ private:
     void virtualRule(int j, std::size_t k, double &alpha, double &beta) const;
     //! d(alpha + beta M_k)/d h_p at fixed M, for the virtual knot k and the piece p it hangs on.
     double virtualRuleDerivative(int j, std::size_t k) const;
+    //! LU factors of the tridiagonal matrix of eq. (13) on a region of knots (LAPACK dgttrf).
+    struct Factors
+    {
+        std::vector<double> dl, d, du, du2;
+        std::vector<int> ipiv;
+    };
+    bool factorize(std::size_t a, std::size_t b, Factors &f) const;
     bool factorize(std::size_t a, std::size_t b);
+    //! Derivatives along the directions `which` on the knots [a, b] with the factors f of that
+    //! region, into out (whose from and to are set).
+    void solveSensitivities(std::size_t a, std::size_t b, const Factors &f,
+                            const std::vector<Direction> &directions,
+                            const std::vector<std::size_t> &which, Sensitivity &out);
 
     KnotLayout m_layout;
     std::size_t m_n = 0;
@@ -90,9 +131,9 @@ private:
     std::vector<Boundary> m_moveBoundary; // per move: velocity and acceleration at its ends
     std::vector<double> m_h;
     std::array<std::vector<double>, kCylinders> m_q, m_m;
-    // LU factors of the last region's tridiagonal matrix (LAPACK dgttrf).
-    std::vector<double> m_dl, m_d, m_du, m_du2;
-    std::vector<int> m_ipiv;
+    Factors m_factors; // of the last solve()'s region
+    Factors m_localFactors;
+    std::vector<double> m_rhs; // right-hand sides of the sensitivities, kept for their memory
     std::size_t m_factorA = 0, m_factorB = 0;
 };
 

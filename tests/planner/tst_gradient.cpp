@@ -4,6 +4,9 @@
 
 #include <QTest>
 
+#include <cmath>
+#include <random>
+
 using testing_support::GradientCase;
 
 class TestGradient : public QObject
@@ -12,6 +15,8 @@ class TestGradient : public QObject
 private slots:
     void matchesFiniteDifferences_data();
     void matchesFiniteDifferences();
+    void localSolveMatchesWholeSolve_data();
+    void localSolveMatchesWholeSolve();
 };
 
 void TestGradient::matchesFiniteDifferences_data()
@@ -22,6 +27,13 @@ void TestGradient::matchesFiniteDifferences_data()
     QTest::addColumn<bool>("region");
     QTest::addColumn<double>("timeWeight");
     for (int m : {2, 3, 6, 30}) {
+        QTest::addRow("%d via midpoint", m) << m << false << false << false << 0.0;
+        QTest::addRow("%d via optimized, moving ends", m) << m << true << true << false << 0.0;
+        QTest::addRow("%d via weighted", m) << m << false << true << false << 2.0;
+    }
+    // Longer than 2 x 64 knots: each variable's derivatives are solved on its own knots
+    // (SplineSystem::kReach), not on the whole spline.
+    for (int m : {200}) {
         QTest::addRow("%d via midpoint", m) << m << false << false << false << 0.0;
         QTest::addRow("%d via optimized, moving ends", m) << m << true << true << false << 0.0;
         QTest::addRow("%d via weighted", m) << m << false << true << false << 2.0;
@@ -48,6 +60,58 @@ void TestGradient::matchesFiniteDifferences()
     const QString error = testing_support::checkGradients(via, gc, &checked);
     QVERIFY2(error.isEmpty(), qPrintable(error));
     QVERIFY(checked > 0);
+}
+
+void TestGradient::localSolveMatchesWholeSolve_data()
+{
+    QTest::addColumn<double>("spread");
+    // Equal intervals (the influence falls by 0.27 per knot), and intervals spread over three
+    // decades in random order, the rows least diagonally dominant the matrix can have.
+    QTest::addRow("equal") << 0.0;
+    QTest::addRow("three decades") << 3.0;
+}
+
+// The windowed solve judges a step by re-solving only kSettle = SplineSystem::kReach knots beyond
+// the intervals it changed, with the accelerations further out held (windowed.cpp). Here an
+// independent whole solve of the changed spline is the reference: the held accelerations must
+// be those of the whole solve to rounding, everywhere.
+void TestGradient::localSolveMatchesWholeSolve()
+{
+    using namespace bs::planner;
+    using namespace bs::planner::detail;
+    QFETCH(double, spread);
+    const auto via = testing_support::randomScript(400, 7);
+    Boundary bc;
+    for (int j = 0; j < kCylinders; ++j)
+        bc.startVelocity[j] = 4.0 * (j - 2);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> decades(-spread, 0.0);
+    std::vector<double> real(via.size() - 1);
+    for (double &r : real)
+        r = std::pow(10.0, decades(rng));
+    SplineSystem local(via, bc), whole(via, bc);
+    local.h() = midpointKnotIntervals(real);
+    QVERIFY(local.solveAll());
+    const std::size_t n = local.pieceCount(), p0 = 190, p1 = 205;
+    for (std::size_t p = p0; p < p1; ++p)
+        local.h()[p] *= 1.0 + 0.5 * std::sin(static_cast<double>(p));
+    whole.h() = local.h();
+    QVERIFY(whole.solveAll());
+    const std::size_t reach = SplineSystem::kReach;
+    QVERIFY(local.solve(p0 - reach, p1 + reach));
+    for (int j = 0; j < kCylinders; ++j) {
+        double scale = 0.0, worst = 0.0, change = 0.0;
+        for (std::size_t k = 0; k <= n; ++k)
+            scale = std::max(scale, std::abs(whole.m(j, k)));
+        for (std::size_t k = 0; k <= n; ++k) {
+            worst = std::max(worst, std::abs(local.m(j, k) - whole.m(j, k)));
+            change = std::max(change, std::abs(local.q(j, k) - whole.q(j, k)));
+        }
+        // Rounding of a banded solve of about 400 rows: a few 1e-16 relative.
+        QVERIFY2(worst <= 1e-13 * scale,
+                 qPrintable(QString("cylinder %1: %2 of %3").arg(j).arg(worst).arg(scale)));
+        QCOMPARE(change, 0.0); // positions of real knots are given, virtual ones far away
+    }
 }
 
 QTEST_APPLESS_MAIN(TestGradient)
