@@ -36,31 +36,124 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
     const std::size_t margin = static_cast<std::size_t>(std::max(opt.windowMargin, 1));
     const double hMin = minimumInterval(total);
 
-    m_sys.h() = m_base.intervals(x, m_n);
-    if (!m_sys.solveAll())
-        return std::nullopt;
-    double currentF = globalObjective(kind);
-    double currentWorst = globalWorst();
+    // Which variable sets each piece (the columns partition the moving pieces; hold pieces have
+    // none), so that a piece's interval follows from the variables alone.
+    std::vector<long> pieceVar(m_n, -1);
+    std::vector<double> pieceCoef(m_n, 0.0);
+    for (std::size_t v = 0; v < nv; ++v)
+        for (const auto &[p, c] : m_base.columns[v]) {
+            pieceVar[p] = static_cast<long>(v);
+            pieceCoef[p] = c;
+        }
+    auto intervalOf = [&](const std::vector<double> &vars, std::size_t p) {
+        return m_base.holdLengths[p] +
+               (pieceVar[p] >= 0 ? pieceCoef[p] * vars[static_cast<std::size_t>(pieceVar[p])]
+                                 : 0.0);
+    };
 
-    auto tryAccept = [&](const std::vector<double> &candidateX) {
-        const auto saved = m_sys.h();
-        m_sys.h() = m_base.intervals(candidateX, m_n);
-        if (m_sys.solveAll()) {
-            const double f = globalObjective(kind);
-            const double worst = globalWorst();
+    // The plan's objective and its worst limit, piece by piece: piece i carries its time and
+    // jerk terms, its velocity and stroke limits and the acceleration limit of knot i (knots
+    // 1..n-1), which together are globalObjective() and globalWorst().
+    std::vector<double> pieceF(m_n), pieceG(m_n);
+    auto measure = [&](std::size_t i, double &f, double &g) {
+        double d[5];
+        f = weightOfTime(kind) * m_sys.h()[i];
+        g = -1.0;
+        for (int j = 0; j < kCylinders; ++j) {
+            f += weightOfJerk(kind) * detail::jerkTerm(m_sys.piece(j, i), d);
+            for (auto k : {LimitConstraint::Velocity, LimitConstraint::Position})
+                g = std::max(g, detail::limitValue(m_sys, {k, j, i}, m_in.limits, 0.0, d));
+            if (i >= 1)
+                g = std::max(g, detail::limitValue(m_sys, {LimitConstraint::Acceleration, j, i},
+                                                   m_in.limits, 0.0, d));
+        }
+    };
+    double currentF = 0.0, currentWorst = -1.0;
+    // The whole spline solved afresh and measured: at the start and after every sweep.
+    auto resync = [&] {
+        m_sys.h() = m_base.intervals(x, m_n);
+        if (!m_sys.solveAll())
+            return false;
+        currentF = 0.0;
+        currentWorst = -1.0;
+        for (std::size_t i = 0; i < m_n; ++i) {
+            measure(i, pieceF[i], pieceG[i]);
+            currentF += pieceF[i];
+            currentWorst = std::max(currentWorst, pieceG[i]);
+        }
+        return true;
+    };
+    if (!resync())
+        return std::nullopt;
+
+    // A step changes the variables of some pieces [p0, p1); what it can change of the plan is
+    // the region of knots [a, b] SplineSystem::kReach beyond (further out it moves the
+    // accelerations by less than their rounding, and each sweep ends with a whole solve). The
+    // region is saved before the step runs (the optimiser overwrites the intervals and
+    // accelerations of its own region) and put back if the step is not kept.
+    struct Region
+    {
+        std::size_t a = 0, b = 0;
+        std::vector<double> h, f, g;
+        std::array<std::vector<double>, kCylinders> q, m;
+    };
+    auto save = [&](std::size_t p0, std::size_t p1) {
+        Region r;
+        r.a = p0 > SplineSystem::kReach ? p0 - SplineSystem::kReach : 0;
+        r.b = std::min(m_n, p1 + SplineSystem::kReach);
+        const auto from = static_cast<long>(r.a), to = static_cast<long>(r.b);
+        r.h.assign(m_sys.h().begin() + from, m_sys.h().begin() + to);
+        r.f.assign(pieceF.begin() + from, pieceF.begin() + to);
+        r.g.assign(pieceG.begin() + from, pieceG.begin() + to);
+        for (int j = 0; j < kCylinders; ++j) {
+            r.q[j].assign(m_sys.positions()[j].begin() + from,
+                          m_sys.positions()[j].begin() + to + 1);
+            r.m[j].assign(m_sys.accelerations()[j].begin() + from,
+                          m_sys.accelerations()[j].begin() + to + 1);
+        }
+        return r;
+    };
+    auto restore = [&](const Region &r) {
+        std::copy(r.h.begin(), r.h.end(), m_sys.h().begin() + static_cast<long>(r.a));
+        for (int j = 0; j < kCylinders; ++j)
+            m_sys.restoreKnots(j, r.a, r.q[j], r.m[j]);
+    };
+    // Judges the variables `candidateX` (equal to x outside the region): the region re-solved
+    // and re-measured, kept when the whole plan got better without breaking a limit (or, from an
+    // infeasible plan, broke its limits less), else the region put back as it was.
+    auto tryAccept = [&](const std::vector<double> &candidateX, const Region &r) {
+        for (std::size_t p = r.a; p < r.b; ++p)
+            m_sys.h()[p] = intervalOf(candidateX, p);
+        if (m_sys.solve(r.a, r.b)) {
+            double delta = 0.0, worst = -1.0;
+            std::vector<double> f(r.b - r.a), g(r.b - r.a);
+            for (std::size_t i = r.a; i < r.b; ++i) {
+                measure(i, f[i - r.a], g[i - r.a]);
+                delta += f[i - r.a] - r.f[i - r.a];
+                worst = std::max(worst, g[i - r.a]);
+            }
+            for (std::size_t i = 0; i < m_n; ++i)
+                if (i < r.a || i >= r.b)
+                    worst = std::max(worst, pieceG[i]);
             const bool feasible = worst <= 0.0, wasFeasible = currentWorst <= 0.0;
-            if ((feasible && (!wasFeasible || f < currentF)) ||
+            if ((feasible && (!wasFeasible || delta < 0.0)) ||
                 (!wasFeasible && worst < currentWorst)) {
                 x = candidateX;
-                currentF = f;
+                currentF += delta;
                 currentWorst = worst;
+                std::copy(f.begin(), f.end(), pieceF.begin() + static_cast<long>(r.a));
+                std::copy(g.begin(), g.end(), pieceG.begin() + static_cast<long>(r.a));
                 return true;
             }
         }
-        m_sys.h() = saved;
-        m_sys.solveAll();
+        restore(r);
         return false;
     };
+
+    // A probe of the shortest-time search asks only whether its time is feasible: it stops at
+    // the first step that makes the plan feasible. A plan of that time takes the same steps up
+    // to there, and no step it keeps breaks a limit again, so it is feasible too.
+    auto feasibleProbe = [&] { return m_probing && currentWorst <= 0.0; };
 
     // The first sweep is the first solve: its share done is its steps done (the coarse step and
     // the windows) over their number.
@@ -77,7 +170,7 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
             return std::nullopt;
         if (sweep > 0)
             startRefining();
-        const double sweepStartF = currentF;
+        const double sweepStartF = currentF, sweepStartWorst = currentWorst;
         // (1) Coarse: one scale factor per block of w variables. Each stretch with a given
         // moving time (a fixed T, the pins) keeps it: one equality per stretch over the blocks'
         // shares of it. Interval bounds become bounds on the factors when every variable is a
@@ -142,6 +235,7 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
                 if (!eq.terms.empty())
                     sp.equalities.push_back(eq);
             }
+            Region whole = save(0, m_n);
             const auto out = detail::optimize(m_sys, sp, hooks(), nlopt::LD_SLSQP,
                                               opt.maxEvaluations, opt.tolerance);
             if (out.cancelled || isCancelled()) {
@@ -154,9 +248,12 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
                 std::vector<double> scaled = x;
                 for (std::size_t v = 0; v < nv; ++v)
                     scaled[v] *= (*s)[blockOf[v]];
-                tryAccept(scaled);
+                if (tryAccept(scaled, whole))
+                    whole = save(0, m_n); // what the next candidate is judged against
             }
             stepDone();
+            if (feasibleProbe())
+                break;
         }
         // (2) Fine: overlapping windows, half a window apart.
         for (std::size_t begin = 0; begin < nv; begin += stride) {
@@ -185,9 +282,9 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
             addIntervalBounds(sp, begin, end, local);
             if (kind == PolicyKind::MinSpeed)
                 addCaps(sp, begin, end, local);
-            // The region's outer accelerations are those of the current whole spline.
-            m_sys.h() = m_base.intervals(x, m_n);
-            m_sys.solveAll();
+            // The region's outer accelerations are those of the current whole spline, which
+            // every judged step leaves solved.
+            const Region region = save(pFirst, pLast + 1);
             const auto out = detail::optimize(m_sys, sp, hooks(), nlopt::LD_SLSQP,
                                               opt.maxEvaluations, opt.tolerance);
             if (out.cancelled || isCancelled()) {
@@ -199,14 +296,25 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
                     continue;
                 std::vector<double> merged = x;
                 std::copy(s->begin(), s->end(), merged.begin() + static_cast<long>(begin));
-                if (tryAccept(merged))
+                if (tryAccept(merged, region))
                     break;
             }
             stepDone();
-            if (end == nv)
+            if (end == nv || feasibleProbe())
                 break;
         }
-        if (sweepStartF - currentF <= 1e-6 * std::abs(sweepStartF))
+        if (!resync())
+            return std::nullopt;
+        if (feasibleProbe())
+            break;
+        // Sweeps go on while they pay: a feasible plan until a sweep gains less than 1e-8 of
+        // its objective (the gain shrinks by a steady factor from sweep to sweep, so what is
+        // left is of the order of the last gain), an infeasible one while a sweep still cuts
+        // its worst violation by a hundredth. A probe that is still infeasible after a whole
+        // sweep stops there (the search then tries a longer time).
+        if (currentWorst <= 0.0
+                ? sweepStartWorst <= 0.0 && sweepStartF - currentF <= 1e-8 * std::abs(sweepStartF)
+                : m_probing || sweepStartWorst - currentWorst <= 0.01 * sweepStartWorst)
             break;
     }
     return candidate(m_base.intervals(x, m_n), kind, "SLSQP (windowed)");

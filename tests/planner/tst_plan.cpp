@@ -27,8 +27,8 @@ private slots:
     void cancelStopsPromptly();
     void progressIsReported();
     void deterministic();
-    void windowedWithinOnePercentOfFull_data();
-    void windowedWithinOnePercentOfFull();
+    void windowedMatchesTheFullOptimum_data();
+    void windowedMatchesTheFullOptimum();
     void thousandViaPoints();
     void keepsTheStrokeBetweenViaPoints();
 };
@@ -269,24 +269,33 @@ void TestPlan::deterministic()
     QCOMPARE(a.evaluations, b.evaluations);
 }
 
-void TestPlan::windowedWithinOnePercentOfFull_data()
+void TestPlan::windowedMatchesTheFullOptimum_data()
 {
+    QTest::addColumn<int>("viaPoints");
     QTest::addColumn<int>("policy");
     QTest::addColumn<int>("knots");
-    QTest::addRow("fixed midpoint") << int(PolicyKind::Fixed) << int(VirtualKnots::Midpoint);
-    QTest::addRow("fixed optimized") << int(PolicyKind::Fixed) << int(VirtualKnots::Optimized);
-    QTest::addRow("weighted midpoint") << int(PolicyKind::Weighted) << int(VirtualKnots::Midpoint);
-    QTest::addRow("min_speed midpoint") << int(PolicyKind::MinSpeed) << int(VirtualKnots::Midpoint);
+    const int fixed = int(PolicyKind::Fixed), midpoint = int(VirtualKnots::Midpoint);
+    QTest::addRow("100 fixed midpoint") << 100 << fixed << midpoint;
+    QTest::addRow("100 fixed optimized") << 100 << fixed << int(VirtualKnots::Optimized);
+    QTest::addRow("100 weighted midpoint") << 100 << int(PolicyKind::Weighted) << midpoint;
+    QTest::addRow("100 min_speed midpoint") << 100 << int(PolicyKind::MinSpeed) << midpoint;
+    QTest::addRow("200 fixed midpoint") << 200 << fixed << midpoint;
+    QTest::addRow("200 weighted midpoint") << 200 << int(PolicyKind::Weighted) << midpoint;
 }
 
-void TestPlan::windowedWithinOnePercentOfFull()
+// The windowed solve against a second method, SLSQP on the whole problem at once (which takes
+// about a second at 200 via points and grows as n^3): the windows reach the same optimum to
+// 1e-6 of the objective. (Full SLSQP stops at its own tolerance, so the windows are often a
+// little below it.)
+void TestPlan::windowedMatchesTheFullOptimum()
 {
+    QFETCH(int, viaPoints);
     QFETCH(int, policy);
     QFETCH(int, knots);
     PlanInput in;
-    in.viaPoints = testing_support::randomScript(100, 2026);
+    in.viaPoints = testing_support::randomScript(viaPoints, 2026);
     in.policy.kind = static_cast<PolicyKind>(policy);
-    in.policy.totalTime = 0.6 * 99;
+    in.policy.totalTime = 0.6 * (viaPoints - 1);
     in.virtualKnots = static_cast<VirtualKnots>(knots);
     in.solver.windowThreshold = 1000; // the full problem
     const PlanResult full = plan(in);
@@ -304,10 +313,10 @@ void TestPlan::windowedWithinOnePercentOfFull()
         policy == int(PolicyKind::Weighted)
             ? in.policy.timeWeight * windowed.totalTime + in.policy.jerkWeight * windowed.jerk
             : windowed.jerk;
-    qInfo("full %.6g (%d evaluations), windowed %.6g (%d evaluations): %+.3f %%", fullObjective,
-          full.evaluations, windowedObjective, windowed.evaluations,
-          100.0 * (windowedObjective / fullObjective - 1.0));
-    QCOMPARE_LE(windowedObjective, 1.01 * fullObjective);
+    const double gap = windowedObjective / fullObjective - 1.0;
+    qInfo("full %.10g (%d evaluations), windowed %.10g (%d evaluations): %+.2e", fullObjective,
+          full.evaluations, windowedObjective, windowed.evaluations, gap);
+    QCOMPARE_LE(gap, 1e-6);
 }
 
 void TestPlan::thousandViaPoints()

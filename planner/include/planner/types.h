@@ -80,9 +80,9 @@ struct SolverOptions
     double tolerance = 1e-9;   //!< relative tolerance on the (scaled) objective and variables
     //! Above this many decision variables the planner optimises in overlapping windows.
     int windowThreshold = 60;
-    int windowSize = 24;  //!< real intervals optimised together in one window
-    int windowMargin = 8; //!< knots beyond a window whose accelerations are re-solved with it
-    int windowSweeps = 3; //!< passes of (coarse, windowed) refinement
+    int windowSize = 24;   //!< real intervals optimised together in one window
+    int windowMargin = 8;  //!< knots beyond a window whose accelerations are re-solved with it
+    int windowSweeps = 12; //!< at most this many passes of (coarse, windowed) refinement
     bool searchMinFeasibleTime = true; //!< on an infeasible fixed-T plan, look for the smallest T
     //! On an infeasible plan with pins, look for the earliest arrival each unmet pin allows (one
     //! probe series per pin: a session's pinned samples skip it).
