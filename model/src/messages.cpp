@@ -23,6 +23,18 @@ QString number(double value)
     return QString::number(value, 'g', 4);
 }
 
+//! A value and the limit it is compared with, with as many significant digits as it takes to
+//! tell them apart (4 at least): "pinned at 28.05 s, before 28.05 s" would read as a
+//! contradiction where the limit is 28.0502 s.
+std::pair<QString, QString> apart(double value, double limit)
+{
+    int precision = 4;
+    while (precision < 15 &&
+           QString::number(value, 'g', precision) == QString::number(limit, 'g', precision))
+        ++precision;
+    return {QString::number(value, 'g', precision), QString::number(limit, 'g', precision)};
+}
+
 QString fixed(double value, int decimals)
 {
     return QString::number(value, 'f', decimals);
@@ -48,6 +60,7 @@ QString lengthOutside(double length, double strokeMin, double strokeMax)
 QString describeInputError(const planner::InputError &e)
 {
     const auto n = number;
+    const auto [value, limit] = apart(e.value, e.limit);
     using C = planner::InputError;
     switch (e.code) {
     case C::None:
@@ -56,7 +69,7 @@ QString describeInputError(const planner::InputError &e)
         return Messages::tr("at least two via points are needed, got %1").arg(n(e.value));
     case C::StrokeOrder:
         return Messages::tr("stroke: the minimum must be below the maximum, got %1-%2 mm")
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::VelocityLimit:
         return Messages::tr("velocity limit of cylinder %1 must be positive, got %2 mm/s")
             .arg(e.cylinder)
@@ -72,21 +85,21 @@ QString describeInputError(const planner::InputError &e)
     case C::StartVelocity:
         return Messages::tr("start velocity of cylinder %1 is %2 mm/s, beyond the limit %3 mm/s")
             .arg(e.cylinder)
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::EndVelocity:
         return Messages::tr("end velocity of cylinder %1 is %2 mm/s, beyond the limit %3 mm/s")
             .arg(e.cylinder)
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::StartAcceleration:
         return Messages::tr(
                    "start acceleration of cylinder %1 is %2 mm/s^2, beyond the limit %3 mm/s^2")
             .arg(e.cylinder)
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::EndAcceleration:
         return Messages::tr(
                    "end acceleration of cylinder %1 is %2 mm/s^2, beyond the limit %3 mm/s^2")
             .arg(e.cylinder)
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::ViaPointNotFinite:
         return Messages::tr("via point %1 has a length that is not a number").arg(e.viaPoint);
     case C::ViaPointOutsideStroke:
@@ -102,12 +115,12 @@ QString describeInputError(const planner::InputError &e)
     case C::TotalTimeBelowMinimum:
         return Messages::tr("total time %1 s is below T_min = %2 s, the least time in which "
                             "cylinder %3 can travel its path at its velocity limit (eq. (23))")
-            .arg(n(e.value), n(e.limit))
+            .arg(value, limit)
             .arg(e.cylinder);
     case C::NegativeWeights:
         return Messages::tr(
                    "weights must be non-negative numbers, got time weight %1 and jerk weight %2")
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::BothWeightsZero:
         return Messages::tr("time weight and jerk weight are both zero: nothing to optimise");
     case C::TimeWeightZero:
@@ -124,7 +137,7 @@ QString describeInputError(const planner::InputError &e)
     case C::TimingCount:
         return Messages::tr("the timing has %1 entries for %2 via points: give one per via point "
                             "or none")
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::ArrivalNotValid:
         return Messages::tr("via point %1: an arrival time must be a finite, non-negative number "
                             "of seconds (0 on the first via point), got %2 s")
@@ -141,18 +154,18 @@ QString describeInputError(const planner::InputError &e)
         return Messages::tr("via point %1 is pinned at %2 s, before %3 s, the earliest arrival "
                             "cylinder %4 allows at its velocity limit (eq. (23))")
             .arg(e.viaPoint)
-            .arg(n(e.value), n(e.limit))
+            .arg(value, limit)
             .arg(e.cylinder);
     case C::PinAfterTotalTime:
         return Messages::tr("via point %1 is pinned at %2 s, after the total time %3 s")
             .arg(e.viaPoint)
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::LastPinNotTotalTime:
         return Messages::tr("via point %1 is the last one and is pinned at %2 s, but a fixed total "
                             "time reaches it at %3 s (the total time less its hold); clear the "
                             "pin or change the total time")
             .arg(e.viaPoint)
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::PinOnEqual:
         return Messages::tr("via point %1: the equal policy does not optimise times, so it takes "
                             "no pinned arrival and no interval bounds; use the fixed policy")
@@ -171,7 +184,7 @@ QString describeInputError(const planner::InputError &e)
     case C::HoldsExceedTotalTime:
         return Messages::tr("the holds add up to %1 s, which leaves no time to move within the "
                             "total time %2 s")
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::IntervalBoundNotValid:
         return Messages::tr("via point %1: an interval bound must be a finite, non-negative number "
                             "of seconds on a via point that has a next one, got %2 s")
@@ -181,24 +194,24 @@ QString describeInputError(const planner::InputError &e)
         return Messages::tr("via point %1: the minimum interval %2 s is above the maximum "
                             "interval %3 s")
             .arg(e.viaPoint)
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::MinIntervalAboveSpeedCap:
         return Messages::tr("via point %1: the minimum interval %2 s is above %3 s, the longest "
                             "interval the minimum speed allows (eq. (21))")
             .arg(e.viaPoint)
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     case C::PinsAndIntervalBounds:
         if (e.value < e.limit)
             return Messages::tr("via points %1 and %2 are pinned %3 s apart, but the minimum "
                                 "intervals between them add up to %4 s")
                 .arg(e.otherViaPoint)
                 .arg(e.viaPoint)
-                .arg(n(e.value), n(e.limit));
+                .arg(value, limit);
         return Messages::tr("via points %1 and %2 are pinned %3 s apart, but the maximum "
                             "intervals between them add up to only %4 s")
             .arg(e.otherViaPoint)
             .arg(e.viaPoint)
-            .arg(n(e.value), n(e.limit));
+            .arg(value, limit);
     }
     return QString::fromStdString(e.message);
 }

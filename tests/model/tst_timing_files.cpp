@@ -537,6 +537,11 @@ void TestTimingFiles::timingErrorsAreWorded_data()
         << int(C::PinBeforeVelocityBound) << 3 << 0 << 2 << 0.5 << 1.25
         << "via point 3 is pinned at 0.5 s, before 1.25 s, the earliest arrival cylinder 2 "
            "allows at its velocity limit (eq. (23))";
+    // An import at 0.05 s: the pin and the bound agree to four digits (issue 14's note).
+    QTest::newRow("velocity bound, close")
+        << int(C::PinBeforeVelocityBound) << 562 << 0 << 3 << 28.05 << 28.0502
+        << "via point 562 is pinned at 28.05 s, before 28.0502 s, the earliest arrival "
+           "cylinder 3 allows at its velocity limit (eq. (23))";
     QTest::newRow("after T") << int(C::PinAfterTotalTime) << 5 << 0 << 0 << 9.0 << 8.0
                              << "via point 5 is pinned at 9 s, after the total time 8 s";
     QTest::newRow("equal") << int(C::PinOnEqual) << 2 << 0 << 0 << 0.0 << 0.0
