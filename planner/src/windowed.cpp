@@ -310,11 +310,12 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
         // Sweeps go on while they pay: a feasible plan until a sweep gains less than 1e-8 of
         // its objective (the gain shrinks by a steady factor from sweep to sweep, so what is
         // left is of the order of the last gain), an infeasible one while a sweep still cuts
-        // its worst violation by a hundredth. A probe that is still infeasible after a whole
-        // sweep stops there (the search then tries a longer time).
+        // its worst violation by a hundredth (a probe of the search, by half: one that is still
+        // far from feasible after a sweep gives way to a longer time; stopping probes after one
+        // infeasible sweep found 507.15 s where 503.66 s plans, at 1000 via points).
         if (currentWorst <= 0.0
                 ? sweepStartWorst <= 0.0 && sweepStartF - currentF <= 1e-8 * std::abs(sweepStartF)
-                : m_probing || sweepStartWorst - currentWorst <= 0.01 * sweepStartWorst)
+                : sweepStartWorst - currentWorst <= (m_probing ? 0.5 : 0.01) * sweepStartWorst)
             break;
     }
     return candidate(m_base.intervals(x, m_n), kind, "SLSQP (windowed)");
