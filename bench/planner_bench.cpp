@@ -1,4 +1,4 @@
-// planner_bench: solve time, evaluations and jerk for 6, 100 and 1000 via points under the
+// planner_bench: solve time, evaluations and jerk for 6 to 5000 via points under the
 // fixed and weighted policies, without and with pins and holds. Run: build/bin/planner_bench
 // [--benchmark_repetitions=5]
 #include "paper_data.h"
@@ -58,7 +58,7 @@ void plan(benchmark::State &state)
 void arguments(benchmark::internal::Benchmark *b)
 {
     for (int kind : {int(PolicyKind::Fixed), int(PolicyKind::Weighted)})
-        for (int m : {6, 100, 1000})
+        for (int m : {6, 100, 1000, 2000, 5000})
             b->Args({m, kind, int(VirtualKnots::Midpoint), 0});
     b->Args({6, int(PolicyKind::Fixed), int(VirtualKnots::Optimized), 0});
     // With pins and holds (issue 9).
@@ -69,7 +69,28 @@ void arguments(benchmark::internal::Benchmark *b)
     b->Unit(benchmark::kMillisecond);
 }
 
+//! The smallest feasible total time of a random script (fixed policy), searched from T_min of
+//! eq. (23) as the window's "Find shortest time" does.
+void shortestTime(benchmark::State &state)
+{
+    PlanInput in =
+        input(static_cast<int>(state.range(0)), PolicyKind::Fixed, VirtualKnots::Midpoint);
+    in.policy.totalTime = minimumTotalTime(in.viaPoints, in.limits);
+    ShortestTime r;
+    for (auto _ : state) {
+        r = bs::planner::shortestFeasibleTime(in);
+        // Not DoNotOptimize(r.totalTime): its "+m,r" operand passes a double through an integer
+        // register, and GCC 12 then stores garbage in it (the counter read 1.4e-312).
+        benchmark::DoNotOptimize(r.evaluations);
+    }
+    if (r.status != PlanStatus::Ok)
+        state.SkipWithError(r.message.c_str());
+    state.counters["evaluations"] = r.evaluations;
+    state.counters["total_time_s"] = r.totalTime;
+}
+
 } // namespace
 
 BENCHMARK(plan)->Apply(arguments);
+BENCHMARK(shortestTime)->Arg(100)->Arg(1000)->ArgName("via")->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

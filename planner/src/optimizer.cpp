@@ -273,8 +273,9 @@ bool evaluate(SplineSystem &system, const Subproblem &p,
         return false;
     if (withGradient)
         system.sensitivities(p.first, p.last, p.columns, sens);
-    // Which variables reach each piece (through the accelerations: their knots [from, to] meet
-    // the piece's two knots), and which set its interval directly (their column's entries).
+    // Which variables reach each piece (through the accelerations: the pieces between their
+    // knots [from, to], whose derivatives are zero at both ends), and which set its interval
+    // directly (their column's entries).
     const std::size_t pieces = p.last - p.first;
     auto &reachStart = out.reachStart, &reach = out.reach, &termStart = out.termStart;
     auto &fill = out.fill;
@@ -283,9 +284,9 @@ bool evaluate(SplineSystem &system, const Subproblem &p,
         reachStart.assign(pieces + 1, 0);
         termStart.assign(pieces + 1, 0);
         auto span = [&](std::size_t v, std::size_t &lo, std::size_t &hi) {
-            lo = std::max(p.first, sens.from[v] > 0 ? sens.from[v] - 1 : 0);
-            hi = std::min(p.last, sens.to[v] + 1);
-            return sens.to[v] > sens.from[v] && lo < hi;
+            lo = std::max(p.first, sens.from[v]);
+            hi = std::min(p.last, sens.to[v]);
+            return lo < hi;
         };
         std::size_t lo = 0, hi = 0;
         for (std::size_t v = 0; v < nv; ++v)
@@ -319,8 +320,10 @@ bool evaluate(SplineSystem &system, const Subproblem &p,
         const std::size_t i = piece - p.first;
         for (std::size_t r = reachStart[i]; r < reachStart[i + 1]; ++r) {
             const std::size_t v = reach[r];
-            outRow[v] += weight * (d[0] * sens.q(v, j, piece) + d[1] * sens.q(v, j, piece + 1) +
-                                   d[2] * sens.m(v, j, piece) + d[3] * sens.m(v, j, piece + 1));
+            // The piece lies within the variable's knots: its derivatives are stored for both ends.
+            const std::size_t k = piece - sens.from[v];
+            const double *dq = sens.dq[v][j].data() + k, *dm = sens.dm[v][j].data() + k;
+            outRow[v] += weight * (d[0] * dq[0] + d[1] * dq[1] + d[2] * dm[0] + d[3] * dm[1]);
         }
         for (std::size_t t = termStart[i]; t < termStart[i + 1]; ++t)
             outRow[terms[t].first] += weight * d[4] * terms[t].second;
@@ -351,7 +354,8 @@ bool evaluate(SplineSystem &system, const Subproblem &p,
             // M at knot k: every variable that reaches piece k reaches the knot.
             const std::size_t i = std::min(lc.index, p.last - 1) - p.first;
             for (std::size_t r = reachStart[i]; r < reachStart[i + 1]; ++r)
-                row[reach[r]] = d[2] * sens.m(reach[r], lc.cylinder, lc.index);
+                row[reach[r]] =
+                    d[2] * sens.dm[reach[r]][lc.cylinder][lc.index - sens.from[reach[r]]];
         } else {
             chain(lc.cylinder, lc.index, d, 1.0, row);
         }

@@ -78,7 +78,8 @@ public:
 
     //! Derivatives of q and M along each direction, after solve(a, b) with the same region.
     //! Each direction's are solved on its own knots [from, to]: its pieces and kReach knots on
-    //! each side, within [a, b]; outside them they are zero.
+    //! each side, within [a, b]; outside them, and at from and to themselves (held), they are
+    //! zero.
     //! dM[d][j][k - from[d]] and dq[d][j][k - from[d]] for knots k in [from[d], to[d]] (dq is
     //! non-zero only at the virtual knots). The directions that reach the whole region share one
     //! banded solve with 6 right-hand sides each; the others have one of their own.
@@ -86,15 +87,6 @@ public:
     {
         std::vector<std::size_t> from, to;
         std::vector<std::array<std::vector<double>, kCylinders>> dq, dm;
-        //! The derivative of M of cylinder j at knot k along direction d, 0 outside its knots.
-        double m(std::size_t d, int j, std::size_t k) const
-        {
-            return k < from[d] || k > to[d] ? 0.0 : dm[d][j][k - from[d]];
-        }
-        double q(std::size_t d, int j, std::size_t k) const
-        {
-            return k < from[d] || k > to[d] ? 0.0 : dq[d][j][k - from[d]];
-        }
     };
     void sensitivities(std::size_t a, std::size_t b, const std::vector<Direction> &directions,
                        Sensitivity &out);
