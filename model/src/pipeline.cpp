@@ -18,6 +18,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 namespace bs {
@@ -309,8 +310,20 @@ PlannedProject loadAndPlan(const PlanRequest &request, const std::atomic<bool> *
     }
     planned.input = std::move(*input);
     planned.result = planner::plan(planned.input, {}, cancel);
-    if (request.findShortestTime && planned.result.status != planner::PlanStatus::InputError)
-        planned.shortest = findShortestFeasibleTime(planned.input, {}, cancel);
+    if (request.findShortestTime && planned.result.status != planner::PlanStatus::InputError) {
+        if (planned.result.status == planner::PlanStatus::Infeasible &&
+            std::isfinite(planned.result.minFeasibleTime)) {
+            // The plan searched already, from its own total time, as the window's "Find
+            // shortest time" does then: one answer, not a second search from T_min that
+            // brackets the same time differently (4.9131 s and 4.9108 s on the paper's example).
+            planner::ShortestTime found;
+            found.status = planner::PlanStatus::Ok;
+            found.totalTime = planned.result.minFeasibleTime;
+            planned.shortest = found;
+        } else {
+            planned.shortest = findShortestFeasibleTime(planned.input, {}, cancel);
+        }
+    }
     planned.failure = PlannedProject::Failure::None;
     planned.error.clear();
     return planned;

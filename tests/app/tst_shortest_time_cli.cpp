@@ -60,6 +60,19 @@ private slots:
         qInfo("%s: --find-shortest-time %.4f s, bisection over --plan runs %.4f s",
               QTest::currentDataTag(), shortest, hi);
     }
+    // An infeasible plan offers its smallest feasible time; --find-shortest-time gives the same
+    // one, as the window does (it searched from T_min before, bracketing differently: 4.9131 s
+    // and 4.9108 s in one summary).
+    void oneAnswerForAnInfeasiblePlan()
+    {
+        const Run run = runApp({u"--plan"_s, example("paper-table3.json"), u"--json"_s,
+                                u"--find-shortest-time"_s, u"--total-time"_s, u"4.5"_s});
+        QCOMPARE(run.exitCode, 3);
+        const QJsonObject found = jsonOf(run);
+        QVERIFY2(found[u"min_feasible_time_s"_s].isDouble(), qPrintable(run.describe()));
+        QCOMPARE(found[u"shortest_feasible_time_s"_s].toDouble(),
+                 found[u"min_feasible_time_s"_s].toDouble());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestShortestTimeCli)
