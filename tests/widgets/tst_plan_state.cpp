@@ -83,6 +83,7 @@ private slots:
     void cancelInEveryStageIsCancelled();
     void progressMovesForwardInNamedStages();
     void firstIterateOfALongPlanIsDrawnOnTheDocumentSpan();
+    void aSearchDuringAPlanDoesNotLeaveItsIterate();
     void startingAPlanWhileOneRunsShowsTheNewOne();
     void anExceptionInTheWorkerIsAnErrorResult();
 
@@ -420,6 +421,27 @@ void TestPlanState::firstIterateOfALongPlanIsDrawnOnTheDocumentSpan()
     QTRY_VERIFY(charts->cylinderSeries(PlanCharts::Position).at(0)->count() > 100);
     m_window->cancelPlan();
     QVERIFY(finished.wait(kPlanTimeoutMs));
+}
+
+void TestPlanState::aSearchDuringAPlanDoesNotLeaveItsIterate()
+{
+    // Seen in the window: T typed, its plan running, "Find the shortest feasible time" pressed.
+    // The search replaces the plan run, and when it ended the charts still showed the dropped
+    // run's last iterate under "Planning: the curves show the solver's current step."
+    m_window->document()->reset(longProject(1000));
+    PlanningRunner *runner = m_window->runner();
+    QSignalSpy progress(runner, &PlanningRunner::progress);
+    QSignalSpy found(runner, &PlanningRunner::searchFinished);
+    QVERIFY(m_window->plan());
+    QVERIFY(progress.wait(kPlanTimeoutMs));
+    PlanCharts *charts = m_window->charts();
+    QVERIFY(charts->showsIterate());
+    QVERIFY(m_window->findShortestTime());
+    m_window->cancelPlan();
+    QVERIFY(found.wait(kPlanTimeoutMs));
+    QVERIFY(!charts->showsIterate());
+    QVERIFY2(!charts->readout().startsWith(QStringLiteral("Planning")),
+             qPrintable(charts->readout()));
 }
 
 void TestPlanState::startingAPlanWhileOneRunsShowsTheNewOne()

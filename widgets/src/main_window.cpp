@@ -1256,10 +1256,16 @@ void MainWindow::onSearchFinished(const SearchOutcome &outcome)
         return;
     }
     const planner::ShortestTime &r = outcome.result;
-    // The charts show the plan they showed before the search (its probes are not drawn).
-    m_summary->setOutOfDate(!m_shown);
-    if (m_shown)
-        m_summary->showResult(*m_shown->result, *m_shown->input);
+    // The charts show the plan they showed before the search (its probes are not drawn); a
+    // plan that was running when the search began has been dropped, and its last iterate, still
+    // labelled as the solver's current step, gives way to the plan before it.
+    if (m_charts->showsIterate()) {
+        showPlanBeforeRun(tr("Not planned"));
+    } else {
+        m_summary->setOutOfDate(!m_shown);
+        if (m_shown)
+            m_summary->showResult(*m_shown->result, *m_shown->input);
+    }
     switch (r.status) {
     case planner::PlanStatus::Ok: {
         m_fixTime = roundUpTime(r.totalTime);
@@ -1287,6 +1293,29 @@ void MainWindow::onSearchFinished(const SearchOutcome &outcome)
     }
 }
 
+void MainWindow::showPlanBeforeRun(const QString &noPlan)
+{
+    // The plan shown before the run comes back; it is out of date unless the document is as it
+    // was when that plan was made.
+    if (m_shown) {
+        m_charts->setPlan(m_shown->result, m_shown->input);
+        m_charts->setLimits(m_document->project().platform.limits);
+        showMotion();
+        m_summary->showResult(*m_shown->result, *m_shown->input);
+        m_model->setPlannedArrivals(m_shown->generation == m_document->generation()
+                                        ? m_shown->result->arrivalTimes
+                                        : std::vector<double>{});
+        if (m_shown->generation != m_document->generation())
+            markOutOfDate(tr("Out of date: planning was cancelled, and the document changed "
+                             "after this plan was made."));
+    } else {
+        m_charts->clear();
+        m_charts->setLimits(m_document->project().platform.limits);
+        showMotion();
+        m_summary->clear(noPlan);
+    }
+}
+
 void MainWindow::onFinished(const PlanOutcome &outcome)
 {
     if (outcome.generation != m_document->generation()) {
@@ -1296,25 +1325,7 @@ void MainWindow::onFinished(const PlanOutcome &outcome)
     }
     const planner::PlanResult &r = *outcome.result;
     if (r.status == planner::PlanStatus::Cancelled) {
-        // The plan shown before this run comes back; it is out of date unless the document is
-        // as it was when that plan was made.
-        if (m_shown) {
-            m_charts->setPlan(m_shown->result, m_shown->input);
-            m_charts->setLimits(m_document->project().platform.limits);
-            showMotion();
-            m_summary->showResult(*m_shown->result, *m_shown->input);
-            m_model->setPlannedArrivals(m_shown->generation == m_document->generation()
-                                            ? m_shown->result->arrivalTimes
-                                            : std::vector<double>{});
-            if (m_shown->generation != m_document->generation())
-                markOutOfDate(tr("Out of date: planning was cancelled, and the document changed "
-                                 "after this plan was made."));
-        } else {
-            m_charts->clear();
-            m_charts->setLimits(m_document->project().platform.limits);
-            showMotion();
-            m_summary->clear(tr("Cancelled"));
-        }
+        showPlanBeforeRun(tr("Cancelled"));
         m_statusLabel->setText(tr("Planning cancelled."));
         updateExportAction();
         emit planShown();

@@ -215,6 +215,10 @@ private:
     void onSearchFinished(const SearchOutcome &outcome);
     //! The plan on display no longer matches the document: greyed charts with `reason`.
     void markOutOfDate(const QString &reason);
+    //! After a plan run that was cancelled (or replaced by a search): the plan shown before it
+    //! comes back, out of date unless the document is as it was then; without one, nothing,
+    //! and the summary says `noPlan`.
+    void showPlanBeforeRun(const QString &noPlan);
     //! The plan on display (m_shown) to the clock and the 3D view, and its pose track, computed
     //! on a worker thread, to the pose charts and the 3D view.
     void showMotion();

@@ -82,6 +82,8 @@ public:
     //! "No plan yet") until the first iterate arrives.
     void showPlanningStarted();
     bool hasPlan() const { return m_spline != nullptr; }
+    //! True while the curves are a solver's iterate (showIterate), not a finished plan.
+    bool showsIterate() const { return m_spline && !m_result; }
     //! Marks the curves on display as no longer matching the document: greyed, with `reason`
     //! above the charts. An empty reason shows them as current again; setPlan() does so too.
     void setOutOfDate(const QString &reason);
