@@ -281,38 +281,31 @@ bool evaluate(SplineSystem &system, const Subproblem &p,
     auto &fill = out.fill;
     auto &terms = out.terms;
     if (withGradient) {
-        reachStart.assign(pieces + 1, 0);
-        termStart.assign(pieces + 1, 0);
-        auto span = [&](std::size_t v, std::size_t &lo, std::size_t &hi) {
-            lo = std::max(p.first, sens.from[v]);
-            hi = std::min(p.last, sens.to[v]);
-            return lo < hi;
+        // Buckets per piece of the region: `visit(v, add)` calls add(piece, entry) for each
+        // entry of variable v; start[i]..start[i + 1] index piece i's entries in `items`.
+        auto bucket = [&](auto &start, auto &items, auto visit) {
+            start.assign(pieces + 1, 0);
+            for (std::size_t v = 0; v < nv; ++v)
+                visit(v, [&](std::size_t piece, const auto &) { ++start[piece - p.first + 1]; });
+            for (std::size_t i = 0; i < pieces; ++i)
+                start[i + 1] += start[i];
+            items.resize(start.back());
+            fill.assign(start.begin(), start.end() - 1);
+            for (std::size_t v = 0; v < nv; ++v)
+                visit(v, [&](std::size_t piece, const auto &entry) {
+                    items[fill[piece - p.first]++] = entry;
+                });
         };
-        std::size_t lo = 0, hi = 0;
-        for (std::size_t v = 0; v < nv; ++v)
-            if (span(v, lo, hi))
-                for (std::size_t i = lo; i < hi; ++i)
-                    ++reachStart[i - p.first + 1];
-        for (std::size_t i = 0; i < pieces; ++i)
-            reachStart[i + 1] += reachStart[i];
-        reach.resize(reachStart.back());
-        fill.assign(reachStart.begin(), reachStart.end() - 1);
-        for (std::size_t v = 0; v < nv; ++v)
-            if (span(v, lo, hi))
-                for (std::size_t i = lo; i < hi; ++i)
-                    reach[fill[i - p.first]++] = v;
-        for (std::size_t v = 0; v < nv; ++v)
+        bucket(reachStart, reach, [&](std::size_t v, auto add) {
+            for (std::size_t i = std::max(p.first, sens.from[v]); i < std::min(p.last, sens.to[v]);
+                 ++i)
+                add(i, v);
+        });
+        bucket(termStart, terms, [&](std::size_t v, auto add) {
             for (const auto &[piece, c] : p.columns[v])
                 if (piece >= p.first && piece < p.last)
-                    ++termStart[piece - p.first + 1];
-        for (std::size_t i = 0; i < pieces; ++i)
-            termStart[i + 1] += termStart[i];
-        terms.resize(termStart.back());
-        fill.assign(termStart.begin(), termStart.end() - 1);
-        for (std::size_t v = 0; v < nv; ++v)
-            for (const auto &[piece, c] : p.columns[v])
-                if (piece >= p.first && piece < p.last)
-                    terms[fill[piece - p.first]++] = {v, c};
+                    add(piece, std::pair<std::size_t, double>{v, c});
+        });
     }
     // Chain rule for a piece-local function with partials d over (q0, q1, m0, m1, h): adds
     // weight * d(function)/dx_v to out[v] for every variable v.

@@ -212,9 +212,6 @@ private:
     std::vector<double> baseFromIntervals(const std::vector<double> &h) const;
 
     // windowed.cpp
-    //! Largest normalised limit constraint over the whole spline after a full solve.
-    double globalWorst();
-    double globalObjective(PolicyKind kind) const;
     //! Windowed optimisation for long scripts: alternately (1) scale whole blocks of intervals
     //! to move time between distant parts of the motion and (2) optimise overlapping windows of
     //! intervals with the accelerations a margin beyond them re-solved and those further out

@@ -7,25 +7,6 @@
 
 namespace bs::planner::detail {
 
-double Planner::globalWorst()
-{
-    double worst = -1.0, d[5];
-    for (const auto &c : detail::limitConstraints(0, m_n, m_n))
-        worst = std::max(worst, detail::limitValue(m_sys, c, m_in.limits, 0.0, d));
-    return worst;
-}
-
-double Planner::globalObjective(PolicyKind kind) const
-{
-    double f = 0.0, d[5];
-    for (std::size_t i = 0; i < m_n; ++i) {
-        f += weightOfTime(kind) * m_sys.h()[i];
-        for (int j = 0; j < kCylinders; ++j)
-            f += weightOfJerk(kind) * detail::jerkTerm(m_sys.piece(j, i), d);
-    }
-    return f;
-}
-
 std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
                                                 std::vector<double> x)
 {
@@ -53,7 +34,7 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
 
     // The plan's objective and its worst limit, piece by piece: piece i carries its time and
     // jerk terms, its velocity and stroke limits and the acceleration limit of knot i (knots
-    // 1..n-1), which together are globalObjective() and globalWorst().
+    // 1..n-1): every term of the objective and every limit of the whole spline once.
     std::vector<double> pieceF(m_n), pieceG(m_n);
     auto measure = [&](std::size_t i, double &f, double &g) {
         double d[5];
