@@ -42,6 +42,19 @@ public:
         std::sort(m_touched.begin(), m_touched.end());
         m_touched.erase(std::unique(m_touched.begin(), m_touched.end()), m_touched.end());
         m_all = limitConstraints(problem.first, problem.last, system.pieceCount());
+        m_pieceVariable.assign(system.pieceCount(), m_nv);
+        for (std::size_t v = 0; v < m_nv; ++v)
+            for (const auto &[p, c] : problem.columns[v])
+                m_pieceVariable[p] = v;
+    }
+
+    //! The variable that sets the piece of c (of knot c.index's first piece for an
+    //! acceleration), or m_nv for a piece no variable sets.
+    std::size_t variableOf(const LimitConstraint &c) const
+    {
+        const std::size_t p =
+            c.kind == LimitConstraint::Acceleration && c.index > 0 ? c.index - 1 : c.index;
+        return p < m_pieceVariable.size() ? m_pieceVariable[p] : m_nv;
     }
 
     std::vector<double> toScaled(const std::vector<double> &x) const
@@ -74,31 +87,55 @@ public:
     void setScreened(const std::vector<double> &x)
     {
         m_screened.clear();
+        m_isScreened.assign(m_all.size(), 0);
         if (!apply(x.data()))
             return;
         double d[5];
-        for (const auto &c : m_all)
-            if (limitValue(m_sys, c, m_p.limits, kLimitMargin, d) > screenThreshold(c))
-                m_screened.push_back(c);
+        std::vector<std::pair<double, std::size_t>> near; // (g, index in m_all)
+        for (std::size_t i = 0; i < m_all.size(); ++i) {
+            const double g = limitValue(m_sys, m_all[i], m_p.limits, kLimitMargin, d);
+            if (g > screenThreshold(m_all[i]))
+                near.push_back({g, i});
+        }
+        if (m_p.screenPerVariable > 0) {
+            // The nearest few of each kind per variable, nearest first.
+            std::sort(near.begin(), near.end(), [](auto &l, auto &r) { return l.first > r.first; });
+            std::vector<std::size_t> taken(3 * (m_nv + 1), 0);
+            std::size_t kept = 0;
+            for (const auto &entry : near) {
+                const LimitConstraint &c = m_all[entry.second];
+                std::size_t &count = taken[3 * variableOf(c) + static_cast<std::size_t>(c.kind)];
+                if (count < m_p.screenPerVariable) {
+                    ++count;
+                    near[kept++] = entry;
+                }
+            }
+            near.resize(kept);
+            std::sort(near.begin(), near.end(),
+                      [](auto &l, auto &r) { return l.second < r.second; });
+        }
+        for (const auto &[g, i] : near) {
+            m_screened.push_back(m_all[i]);
+            m_isScreened[i] = 1;
+        }
         m_cacheValid = false;
     }
 
-    //! Adds the constraints that are near or past their limit at x; true if any was added.
+    //! Adds the constraints that are near or past their limit at x (only those past it, when the
+    //! subproblem screens a few per variable); true if one added was past it.
     bool extendScreened(const std::vector<double> &x)
     {
         if (!apply(x.data()))
             return false;
         bool added = false, violated = false;
         double d[5];
-        for (const auto &c : m_all) {
-            const double g = limitValue(m_sys, c, m_p.limits, kLimitMargin, d);
-            if (g <= screenThreshold(c))
+        for (std::size_t i = 0; i < m_all.size(); ++i) {
+            const double g = limitValue(m_sys, m_all[i], m_p.limits, kLimitMargin, d);
+            if (g <= (m_p.screenPerVariable > 0 ? kConstraintTol : screenThreshold(m_all[i])))
                 continue;
-            const bool known = std::any_of(m_screened.begin(), m_screened.end(), [&](auto &s) {
-                return s.kind == c.kind && s.cylinder == c.cylinder && s.index == c.index;
-            });
-            if (!known) {
-                m_screened.push_back(c);
+            if (!m_isScreened[i]) {
+                m_screened.push_back(m_all[i]);
+                m_isScreened[i] = 1;
                 added = true;
                 violated = violated || g > kConstraintTol;
             }
@@ -243,6 +280,8 @@ private:
     std::vector<double> m_scale;
     std::vector<std::size_t> m_touched;
     std::vector<LimitConstraint> m_all, m_screened;
+    std::vector<char> m_isScreened;           // per entry of m_all
+    std::vector<std::size_t> m_pieceVariable; // per piece of the region: its variable, or m_nv
     SplineSystem::Sensitivity m_sens;
     Evaluation m_eval;
     bool m_cacheValid = false, m_cacheHasGradient = false;

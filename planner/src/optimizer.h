@@ -37,6 +37,11 @@ struct Subproblem
     std::vector<LinearConstraint> upperBounds; //!< sum <= bound, normalised by their bound
     std::vector<LinearConstraint> lowerBounds; //!< sum >= bound, normalised by their bound
     Limits limits;
+    //! When > 0, the solver is first given only this many limits of each kind per variable,
+    //! those nearest their limit, and each later round adds only the ones found broken (see
+    //! optimize()). For variables that each move many pieces alike, such as the windowed solve's
+    //! block factors, whose nearest limit stands for the others of its block.
+    std::size_t screenPerVariable = 0;
 };
 
 //! What a limit constraint refers to: the acceleration at a knot, the largest |velocity| on a

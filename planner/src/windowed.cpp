@@ -7,6 +7,16 @@
 
 namespace bs::planner::detail {
 
+namespace {
+//! Blocks in one coarse step: beyond this they go in windows (see the coarse step).
+constexpr std::size_t kCoarseWindow = 64;
+//! Limits of each kind the coarse step's solver sees per block at first: a block's factor
+//! stretches its pieces alike, so its nearest limit stands for the rest of its kind, and the
+//! ones found broken join in the next round (optimize()). Seeing all of them made its dense
+//! SQP cost O(limits * blocks^2) a step: 4000 limits at 5000 via points.
+constexpr std::size_t kCoarseScreen = 1;
+} // namespace
+
 std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
                                                 std::vector<double> x)
 {
@@ -152,14 +162,14 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
         if (sweep > 0)
             startRefining();
         const double sweepStartF = currentF, sweepStartWorst = currentWorst;
-        // (1) Coarse: one scale factor per block of w variables. Each stretch with a given
+        // (1) Coarse: one scale factor per block of variables. Each stretch with a given
         // moving time (a fixed T, the pins) keeps it: one equality per stretch over the blocks'
         // shares of it. Interval bounds become bounds on the factors when every variable is a
         // real interval; otherwise the coarse step is left out for bounded intervals.
         const bool bounded = !m_in.timing.empty() && !allFree(m_in.timing);
         if (kind != PolicyKind::MinSpeed && (m_base.perInterval() || !bounded)) {
-            // Blocks of up to w variables, never across the end of a stretch, so that each
-            // stretch's budget is its own blocks' business.
+            // Blocks never go across the end of a stretch, so that each stretch's budget is its
+            // own blocks' business.
             auto stretchOf = [&](std::size_t v) {
                 for (std::size_t i = 0; i < m_stretches.size(); ++i)
                     if (m_base.realInterval[v] >= m_stretches[i].first &&
@@ -167,70 +177,108 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
                         return static_cast<int>(i);
                 return -1;
             };
-            std::vector<std::size_t> blockOf(nv, 0);
-            std::vector<int> blockStretch;
-            for (std::size_t v = 0, inBlock = 0; v < nv; ++v) {
-                const int st = stretchOf(v);
-                if (v == 0 || inBlock == w || st != blockStretch.back()) {
-                    blockStretch.push_back(st);
-                    inBlock = 0;
+            // Levels of blocks: blocks of w variables, and while they are more than one
+            // coarse window holds, blocks of w of those, and so on; the coarsest goes first, so
+            // that time moves across the whole plan before it is shared out within each block.
+            std::vector<std::size_t> levels{w};
+            while ((nv + levels.back() - 1) / levels.back() > kCoarseWindow)
+                levels.push_back(levels.back() * w);
+            for (auto level = levels.rbegin(); level != levels.rend() && !feasibleProbe();
+                 ++level) {
+                const std::size_t blockSize = *level;
+                std::vector<std::size_t> blockOf(nv, 0);
+                std::vector<int> blockStretch;
+                for (std::size_t v = 0, inBlock = 0; v < nv; ++v) {
+                    const int st = stretchOf(v);
+                    if (v == 0 || inBlock == blockSize || st != blockStretch.back()) {
+                        blockStretch.push_back(st);
+                        inBlock = 0;
+                    }
+                    blockOf[v] = blockStretch.size() - 1;
+                    ++inBlock;
                 }
-                blockOf[v] = blockStretch.size() - 1;
-                ++inBlock;
-            }
-            detail::Subproblem sp;
-            sp.first = 0;
-            sp.last = m_n;
-            sp.limits = m_in.limits;
-            sp.timeWeight = weightOfTime(kind);
-            sp.jerkWeight = weightOfJerk(kind);
-            const std::size_t blocks = blockStretch.size();
-            std::vector<Direction> cols(blocks);
-            std::vector<double> smallest(blocks, INFINITY), lo(blocks, 0.05), hi(blocks, 20.0),
-                share(blocks, 0.0);
-            for (std::size_t v = 0; v < nv; ++v) {
-                const std::size_t g = blockOf[v];
-                for (const auto &[p, c] : m_base.columns[v]) {
-                    cols[g].push_back({p, c * x[v]});
-                    smallest[g] = std::min(smallest[g], c * x[v]);
+                // The blocks in windows of at most kCoarseWindow, half a window apart, each keeping
+                // the share of its stretches' time it holds (the whole budget when it holds the
+                // whole stretch): one dense SQP over every block costs O(blocks^3) a step, over 200
+                // blocks at 5000 via points.
+                const std::size_t blocks = blockStretch.size();
+                const std::size_t coarseStride = kCoarseWindow / 2;
+                for (std::size_t g0 = 0; g0 < blocks; g0 += coarseStride) {
+                    if (isCancelled())
+                        return std::nullopt;
+                    const std::size_t g1 = std::min(blocks, g0 + kCoarseWindow);
+                    const bool all = g0 == 0 && g1 == blocks;
+                    detail::Subproblem sp;
+                    sp.limits = m_in.limits;
+                    sp.timeWeight = weightOfTime(kind);
+                    sp.jerkWeight = weightOfJerk(kind);
+                    sp.screenPerVariable = kCoarseScreen;
+                    const std::size_t nb = g1 - g0;
+                    std::vector<Direction> cols(nb);
+                    std::vector<double> smallest(nb, INFINITY), lo(nb, 0.05), hi(nb, 20.0),
+                        share(nb, 0.0);
+                    std::size_t pFirst = m_n, pLast = 0;
+                    for (std::size_t v = 0; v < nv; ++v) {
+                        if (blockOf[v] < g0 || blockOf[v] >= g1)
+                            continue;
+                        const std::size_t g = blockOf[v] - g0;
+                        for (const auto &[p, c] : m_base.columns[v]) {
+                            cols[g].push_back({p, c * x[v]});
+                            smallest[g] = std::min(smallest[g], c * x[v]);
+                            pFirst = std::min(pFirst, p);
+                            pLast = std::max(pLast, p);
+                        }
+                        share[g] += m_base.columnSum(v) * x[v];
+                        if (m_base.perInterval()) {
+                            const std::size_t k = m_base.realInterval[v];
+                            lo[g] = std::max(lo[g], intervalMin(k) / x[v]);
+                            hi[g] = std::min(hi[g], intervalMax(k) / x[v]);
+                        }
+                    }
+                    sp.first = all || pFirst <= margin + 1 ? 0 : pFirst - margin;
+                    sp.last = all || pLast + 1 + margin + 1 >= m_n ? m_n : pLast + 1 + margin;
+                    for (std::size_t g = 0; g < nb; ++g) {
+                        sp.columns.push_back(cols[g]);
+                        sp.x0.push_back(1.0);
+                        sp.lower.push_back(std::max(lo[g], hMin / smallest[g]));
+                        sp.upper.push_back(std::max(hi[g], sp.lower.back()));
+                    }
+                    for (std::size_t i = 0; i < m_stretches.size(); ++i) {
+                        detail::LinearConstraint eq;
+                        double held = 0.0;
+                        for (std::size_t g = 0; g < nb; ++g)
+                            if (blockStretch[g0 + g] == static_cast<int>(i)) {
+                                eq.terms.push_back({g, share[g]});
+                                held += share[g];
+                            }
+                        const bool whole =
+                            (g0 == 0 || blockStretch[g0 - 1] != static_cast<int>(i)) &&
+                            (g1 == blocks || blockStretch[g1] != static_cast<int>(i));
+                        eq.bound = whole ? m_stretches[i].budget : held;
+                        if (!eq.terms.empty())
+                            sp.equalities.push_back(eq);
+                    }
+                    Region region = all ? save(0, m_n) : save(pFirst, pLast + 1);
+                    const std::vector<double> before = x;
+                    const auto out = detail::optimize(m_sys, sp, hooks(), nlopt::LD_SLSQP,
+                                                      opt.maxEvaluations, opt.tolerance);
+                    if (out.cancelled || isCancelled()) {
+                        m_cancelled = true;
+                        return std::nullopt;
+                    }
+                    for (const auto *s : {&out.x, out.haveBest ? &out.best : nullptr}) {
+                        if (!s)
+                            continue;
+                        std::vector<double> scaled = before;
+                        for (std::size_t v = 0; v < nv; ++v)
+                            if (blockOf[v] >= g0 && blockOf[v] < g1)
+                                scaled[v] *= (*s)[blockOf[v] - g0];
+                        if (tryAccept(scaled, region))
+                            region = all ? save(0, m_n) : save(pFirst, pLast + 1);
+                    }
+                    if (g1 == blocks || feasibleProbe())
+                        break;
                 }
-                share[g] += m_base.columnSum(v) * x[v];
-                if (m_base.perInterval()) {
-                    const std::size_t k = m_base.realInterval[v];
-                    lo[g] = std::max(lo[g], intervalMin(k) / x[v]);
-                    hi[g] = std::min(hi[g], intervalMax(k) / x[v]);
-                }
-            }
-            for (std::size_t g = 0; g < blocks; ++g) {
-                sp.columns.push_back(cols[g]);
-                sp.x0.push_back(1.0);
-                sp.lower.push_back(std::max(lo[g], hMin / smallest[g]));
-                sp.upper.push_back(std::max(hi[g], sp.lower.back()));
-            }
-            for (std::size_t i = 0; i < m_stretches.size(); ++i) {
-                detail::LinearConstraint eq;
-                for (std::size_t g = 0; g < blocks; ++g)
-                    if (blockStretch[g] == static_cast<int>(i))
-                        eq.terms.push_back({g, share[g]});
-                eq.bound = m_stretches[i].budget;
-                if (!eq.terms.empty())
-                    sp.equalities.push_back(eq);
-            }
-            Region whole = save(0, m_n);
-            const auto out = detail::optimize(m_sys, sp, hooks(), nlopt::LD_SLSQP,
-                                              opt.maxEvaluations, opt.tolerance);
-            if (out.cancelled || isCancelled()) {
-                m_cancelled = true;
-                return std::nullopt;
-            }
-            for (const auto *s : {&out.x, out.haveBest ? &out.best : nullptr}) {
-                if (!s)
-                    continue;
-                std::vector<double> scaled = x;
-                for (std::size_t v = 0; v < nv; ++v)
-                    scaled[v] *= (*s)[blockOf[v]];
-                if (tryAccept(scaled, whole))
-                    whole = save(0, m_n); // what the next candidate is judged against
             }
             stepDone();
             if (feasibleProbe())

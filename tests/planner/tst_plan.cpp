@@ -274,13 +274,25 @@ void TestPlan::windowedMatchesTheFullOptimum_data()
     QTest::addColumn<int>("viaPoints");
     QTest::addColumn<int>("policy");
     QTest::addColumn<int>("knots");
+    QTest::addColumn<int>("windowSize");
+    QTest::addColumn<bool>("pinned");
     const int fixed = int(PolicyKind::Fixed), midpoint = int(VirtualKnots::Midpoint);
-    QTest::addRow("100 fixed midpoint") << 100 << fixed << midpoint;
-    QTest::addRow("100 fixed optimized") << 100 << fixed << int(VirtualKnots::Optimized);
-    QTest::addRow("100 weighted midpoint") << 100 << int(PolicyKind::Weighted) << midpoint;
-    QTest::addRow("100 min_speed midpoint") << 100 << int(PolicyKind::MinSpeed) << midpoint;
-    QTest::addRow("200 fixed midpoint") << 200 << fixed << midpoint;
-    QTest::addRow("200 weighted midpoint") << 200 << int(PolicyKind::Weighted) << midpoint;
+    QTest::addRow("100 fixed midpoint") << 100 << fixed << midpoint << 24 << false;
+    QTest::addRow("100 fixed optimized")
+        << 100 << fixed << int(VirtualKnots::Optimized) << 24 << false;
+    QTest::addRow("100 weighted midpoint")
+        << 100 << int(PolicyKind::Weighted) << midpoint << 24 << false;
+    QTest::addRow("100 min_speed midpoint")
+        << 100 << int(PolicyKind::MinSpeed) << midpoint << 24 << false;
+    QTest::addRow("200 fixed midpoint") << 200 << fixed << midpoint << 24 << false;
+    QTest::addRow("200 weighted midpoint")
+        << 200 << int(PolicyKind::Weighted) << midpoint << 24 << false;
+    // Windows of 4 make 75 blocks of 4, more than one coarse step takes (64): the coarse step
+    // goes in windows, below a level of blocks of 16, as it does past 1536 via points with the
+    // default windows of 24. Pins every 10 via points end stretches inside the coarse windows.
+    QTest::addRow("300 fixed midpoint, windows of 4") << 300 << fixed << midpoint << 4 << false;
+    QTest::addRow("300 fixed midpoint, windows of 4, pinned")
+        << 300 << fixed << midpoint << 4 << true;
 }
 
 // The windowed solve against a second method, SLSQP on the whole problem at once (which takes
@@ -292,19 +304,41 @@ void TestPlan::windowedMatchesTheFullOptimum()
     QFETCH(int, viaPoints);
     QFETCH(int, policy);
     QFETCH(int, knots);
+    QFETCH(int, windowSize);
+    QFETCH(bool, pinned);
+    const int fixedPolicy = int(PolicyKind::Fixed);
     PlanInput in;
     in.viaPoints = testing_support::randomScript(viaPoints, 2026);
     in.policy.kind = static_cast<PolicyKind>(policy);
     in.policy.totalTime = 0.6 * (viaPoints - 1);
     in.virtualKnots = static_cast<VirtualKnots>(knots);
+    if (pinned) {
+        // Pinned where the equal-interval spline of 1.5 T arrives, so that a plan meets them.
+        PlanInput equal = in;
+        equal.policy.kind = PolicyKind::Equal;
+        equal.policy.totalTime *= 1.5;
+        const PlanResult e = plan(equal);
+        QCOMPARE(e.status, PlanStatus::Ok);
+        in.timing.assign(in.viaPoints.size(), ViaPointTiming{});
+        for (std::size_t v = 10; v + 1 < in.viaPoints.size(); v += 10)
+            in.timing[v].arrival = e.arrivalTimes[v];
+        in.policy.totalTime = equal.policy.totalTime;
+    }
     in.solver.windowThreshold = 1000; // the full problem
     const PlanResult full = plan(in);
     in.solver.windowThreshold = 10; // forced into windows
+    in.solver.windowSize = windowSize;
     const PlanResult windowed = plan(in);
     QCOMPARE(full.status, PlanStatus::Ok);
     QCOMPARE(windowed.status, PlanStatus::Ok);
     QVERIFY(!full.windowed);
     QVERIFY(windowed.windowed);
+    QVERIFY(verify(windowed.spline, in.viaPoints, in.limits, in.boundary).ok);
+    if (policy == fixedPolicy)
+        QCOMPARE_LE(std::abs(windowed.totalTime - in.policy.totalTime), 1e-9 * in.policy.totalTime);
+    for (std::size_t v = 0; v < in.timing.size(); ++v)
+        if (in.timing[v].pinned())
+            QCOMPARE_LE(std::abs(windowed.arrivalTimes[v] - in.timing[v].arrival), 1e-6);
     const double fullObjective =
         policy == int(PolicyKind::Weighted)
             ? in.policy.timeWeight * full.totalTime + in.policy.jerkWeight * full.jerk
