@@ -16,6 +16,7 @@ add_library(planner STATIC
   src/types.cpp
   src/verify.cpp
   src/windowed.cpp
+  src/newton.cpp
   src/session.cpp
 )
 add_library(bs::planner ALIAS planner)

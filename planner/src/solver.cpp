@@ -204,7 +204,8 @@ detail::Hooks Planner::hooks()
         const double budget = std::max(m_in.solver.maxEvaluations, 1);
         double local = 0.0;
         if (m_stage == PlanStage::FirstSolve)
-            local = m_windowed ? m_sweepShare : std::min(1.0, m_stageEvaluations / budget);
+            local =
+                m_windowed || m_newton ? m_sweepShare : std::min(1.0, m_stageEvaluations / budget);
         else
             local = m_stageEvaluations / (m_stageEvaluations + budget);
         m_progress.report(m_stage, local, objective, worst, [this] { return currentIterate(); });
@@ -393,6 +394,31 @@ std::vector<double> Planner::baseFromIntervals(const std::vector<double> &h) con
     return m_layout.realIntervals(h);
 }
 
+double Planner::pieceWorst(std::size_t i) const
+{
+    double d[5], g = -1.0;
+    for (int j = 0; j < kCylinders; ++j) {
+        for (auto k : {LimitConstraint::Velocity, LimitConstraint::Position})
+            g = std::max(g, detail::limitValue(m_sys, {k, j, i}, m_in.limits, 0.0, d));
+        if (i >= 1)
+            g = std::max(g, detail::limitValue(m_sys, {LimitConstraint::Acceleration, j, i},
+                                               m_in.limits, 0.0, d));
+    }
+    return g;
+}
+
+bool Planner::newtonApplies(PolicyKind kind, std::size_t variables) const
+{
+    // Not for a probe of the shortest-time search: near the shortest time the limits bind.
+    // Its step holds a column per stretch (H^-1 a_k): at most 4e6 numbers (32 MB), so that a
+    // session pinned at every sample (a stretch per via point) goes to the windows.
+    return m_in.solver.newton && !m_probing &&
+           (kind == PolicyKind::Fixed || kind == PolicyKind::Weighted) &&
+           static_cast<double>(m_stretches.size()) * static_cast<double>(variables) <= 4e6 &&
+           std::none_of(m_in.timing.begin(), m_in.timing.end(),
+                        [](const ViaPointTiming &t) { return t.bounded(); });
+}
+
 std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
 {
     m_stretches = stretchesFor(kind, total);
@@ -418,7 +444,21 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
         total = moving + holds;
     const auto x0 = initialVariables(kind, moving);
     const bool windowed = static_cast<int>(x0.size()) > std::max(m_in.solver.windowThreshold, 2);
-    std::optional<Candidate> best = windowed ? solveWindowed(kind, total, x0) : solveFull(kind, x0);
+    std::optional<Candidate> best;
+    if (windowed && newtonApplies(kind, x0.size())) {
+        // Where no limit is reached, the whole problem's optimum in O(n) per step; otherwise
+        // the windows, from the same start.
+        m_newton = true;
+        auto newton = solveNewton(kind, total, travelProportional(kind, x0));
+        m_newton = false;
+        m_sweepShare = 0.0;
+        if (m_cancelled)
+            return best;
+        if (newton && newton->verification.ok)
+            best = std::move(newton);
+    }
+    if (!best)
+        best = windowed ? solveWindowed(kind, total, x0) : solveFull(kind, x0);
     if (m_cancelled)
         return best;
     // Windows that each keep their own share of time cannot always climb out of an

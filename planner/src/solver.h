@@ -211,6 +211,22 @@ private:
     std::vector<double> travelProportional(PolicyKind kind, const std::vector<double> &x0) const;
     std::vector<double> baseFromIntervals(const std::vector<double> &h) const;
 
+    //! The largest normalised limit value g (<= 0 within) of piece i of m_sys: its velocity and
+    //! stroke limits and the acceleration limit of knot i (knots 1..n-1), so that pieces 0..n-1
+    //! cover every limit of the spline once.
+    double pieceWorst(std::size_t i) const;
+
+    // newton.cpp
+    //! Newton's method on the whole problem without its limits, from x: the Hessian of the
+    //! objective in the variables by differences of adjoint gradients, kept to a band, and the
+    //! stretches as equalities. The plan where the gradient vanishes, or nothing when it was not
+    //! reached (a bound in the way, cancelled); whether it keeps the limits is the caller's
+    //! question (its verification).
+    std::optional<Candidate> solveNewton(PolicyKind kind, double total, std::vector<double> x);
+    //! Whether solveNewton() applies: the fixed and weighted policies, no interval bounds, not
+    //! too many stretches for the number of variables, not a probe.
+    bool newtonApplies(PolicyKind kind, std::size_t variables) const;
+
     // windowed.cpp
     //! Windowed optimisation for long scripts: alternately (1) scale whole blocks of intervals
     //! to move time between distant parts of the motion and (2) optimise overlapping windows of
@@ -250,6 +266,7 @@ private:
     int m_evaluations = 0;
     bool m_cancelled = false;
     bool m_windowed = false;
+    bool m_newton = false; //!< solveNewton() is running: its progress is m_sweepShare
     PlanStage m_stage = PlanStage::FirstSolve;
     int m_stageEvaluations = 0; //!< evaluations since the stage began
     double m_sweepShare = 0.0;  //!< share of the first windowed sweep done (0..1)

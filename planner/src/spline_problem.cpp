@@ -3,6 +3,7 @@
 #include <lapacke.h>
 
 #include <cmath>
+#include <numeric>
 
 namespace bs::planner::detail {
 
@@ -233,37 +234,11 @@ void SplineSystem::solveSensitivities(std::size_t a, std::size_t b, const Factor
     // fixed knots (M_k = value) do not depend on h.
     auto &rhs = m_rhs;
     rhs.assign(r * kCylinders * nd, 0.0);
-    auto addRow = [&](std::size_t d, int j, std::size_t i, double value) {
-        if (i > a && i < b && !isFixed(i))
-            rhs[(d * kCylinders + static_cast<std::size_t>(j)) * r + (i - a - 1)] -= value;
-    };
-    for (std::size_t d = 0; d < nd; ++d) {
-        for (const auto &[p, coef] : directions[which[d]]) {
-            if (p < a || p >= b)
-                continue; // outside the region: held fixed
-            const double hp = m_h[p];
-            for (int j = 0; j < kCylinders; ++j) {
-                const auto &q = m_q[j];
-                const auto &m = m_m[j];
-                // Row i = p, where h_p is h_i: d/dh_i [2 h_i M_i + h_i M_{i+1} - 6 dq/h_i].
-                addRow(d, j, p,
-                       coef * (2.0 * m[p] + m[p + 1] + 6.0 * (q[p + 1] - q[p]) / (hp * hp)));
-                // Row i = p+1, where h_p is h_{i-1}.
-                addRow(d, j, p + 1,
-                       coef * (m[p] + 2.0 * m[p + 1] - 6.0 * (q[p + 1] - q[p]) / (hp * hp)));
-                // Through the virtual positions of eq. (9), which hang on their owner pieces.
-                for (const std::size_t k : {p, p + 1}) {
-                    if (!affine(k) || virtualAt(k).owner != p)
-                        continue;
-                    const double dqk = coef * virtualRuleDerivative(j, k);
-                    // q_k enters rows k-1 (as q_{i+1}), k (as q_i) and k+1 (as q_{i-1}).
-                    addRow(d, j, k - 1, -6.0 / m_h[k - 1] * dqk);
-                    addRow(d, j, k, (6.0 / m_h[k] + 6.0 / m_h[k - 1]) * dqk);
-                    addRow(d, j, k + 1, -6.0 / m_h[k] * dqk);
-                }
-            }
-        }
-    }
+    for (std::size_t d = 0; d < nd; ++d)
+        for (int j = 0; j < kCylinders; ++j)
+            residualDerivative(a, b, directions[which[d]], j, [&](std::size_t i, double value) {
+                rhs[(d * kCylinders + static_cast<std::size_t>(j)) * r + (i - a - 1)] += value;
+            });
     LAPACKE_dgttrs(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(r),
                    static_cast<lapack_int>(kCylinders * nd), f.dl.data(), f.d.data(), f.du.data(),
                    f.du2.data(), f.ipiv.data(), rhs.data(), static_cast<lapack_int>(r));
@@ -286,6 +261,92 @@ void SplineSystem::solveSensitivities(std::size_t a, std::size_t b, const Factor
             }
         }
     }
+}
+
+template <class Add>
+void SplineSystem::residualDerivative(std::size_t a, std::size_t b, const Direction &direction,
+                                      int j, Add add) const
+{
+    auto affine = [&](std::size_t k) { return isVirtual(k) && a < k && k < b; };
+    auto addRow = [&](std::size_t i, double value) {
+        if (i > a && i < b && !isFixed(i))
+            add(i, -value);
+    };
+    const auto &q = m_q[j];
+    const auto &m = m_m[j];
+    for (const auto &[p, coef] : direction) {
+        if (p < a || p >= b)
+            continue; // outside the region: held fixed
+        const double hp = m_h[p];
+        // Row i = p, where h_p is h_i: d/dh_i [2 h_i M_i + h_i M_{i+1} - 6 dq/h_i].
+        addRow(p, coef * (2.0 * m[p] + m[p + 1] + 6.0 * (q[p + 1] - q[p]) / (hp * hp)));
+        // Row i = p+1, where h_p is h_{i-1}.
+        addRow(p + 1, coef * (m[p] + 2.0 * m[p + 1] - 6.0 * (q[p + 1] - q[p]) / (hp * hp)));
+        // Through the virtual positions of eq. (9), which hang on their owner pieces.
+        for (const std::size_t k : {p, p + 1}) {
+            if (!affine(k) || virtualAt(k).owner != p)
+                continue;
+            const double dqk = coef * virtualRuleDerivative(j, k);
+            // q_k enters rows k-1 (as q_{i+1}), k (as q_i) and k+1 (as q_{i-1}).
+            addRow(k - 1, -6.0 / m_h[k - 1] * dqk);
+            addRow(k, (6.0 / m_h[k] + 6.0 / m_h[k - 1]) * dqk);
+            addRow(k + 1, -6.0 / m_h[k] * dqk);
+        }
+    }
+}
+
+bool SplineSystem::adjointGradient(const Partials &f, const std::vector<Direction> &columns,
+                                   std::vector<double> &gradient)
+{
+    const std::size_t a = 0, b = m_n;
+    gradient.assign(columns.size(), 0.0);
+    if (b < a + 2)
+        return false;
+    if (m_factorA != a || m_factorB != b)
+        if (!factorize(a, b))
+            return false;
+    const std::size_t r = b - a - 1;
+    auto affine = [&](std::size_t k) { return isVirtual(k) && a < k && k < b; };
+    // The adjoint of eq. (13): A^T lambda = df/dM, where a virtual knot's position
+    // q_k = alpha + beta M_k (eq. (9)) carries df/dq_k into M_k. Then
+    // df/dx = df/dx at fixed M + lambda . (-dr/dh . column), the right-hand sides of
+    // sensitivities() dotted with lambda instead of solved for.
+    auto &lambda = m_rhs;
+    lambda.assign(r * kCylinders, 0.0);
+    for (int j = 0; j < kCylinders; ++j)
+        for (std::size_t i = a + 1; i < b; ++i) {
+            if (isFixed(i))
+                continue;
+            double g = f.m[j][i];
+            if (affine(i)) {
+                const double hk = m_h[virtualAt(i).owner];
+                g += hk * hk / 6.0 * f.q[j][i];
+            }
+            lambda[static_cast<std::size_t>(j) * r + (i - a - 1)] = g;
+        }
+    if (LAPACKE_dgttrs(LAPACK_COL_MAJOR, 'T', static_cast<lapack_int>(r), kCylinders,
+                       m_factors.dl.data(), m_factors.d.data(), m_factors.du.data(),
+                       m_factors.du2.data(), m_factors.ipiv.data(), lambda.data(),
+                       static_cast<lapack_int>(r)) != 0)
+        return false;
+    for (std::size_t v = 0; v < columns.size(); ++v) {
+        double g = 0.0;
+        for (const auto &[p, coef] : columns[v]) {
+            g += coef * f.h[p];
+            // A virtual position moves with its owner's interval at fixed M.
+            for (int j = 0; j < kCylinders; ++j)
+                for (const std::size_t k : {p, p + 1})
+                    if (affine(k) && virtualAt(k).owner == p)
+                        g += coef * virtualRuleDerivative(j, k) * f.q[j][k];
+        }
+        for (int j = 0; j < kCylinders; ++j) {
+            const double *l = &lambda[static_cast<std::size_t>(j) * r];
+            residualDerivative(a, b, columns[v], j,
+                               [&](std::size_t i, double value) { g += l[i - a - 1] * value; });
+        }
+        gradient[v] = g;
+    }
+    return std::isfinite(std::accumulate(gradient.begin(), gradient.end(), 0.0));
 }
 
 double velocityAtStart(const PieceState &p, double d[5])

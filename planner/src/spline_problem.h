@@ -91,6 +91,19 @@ public:
     void sensitivities(std::size_t a, std::size_t b, const std::vector<Direction> &directions,
                        Sensitivity &out);
 
+    //! Partial derivatives of a function of the whole spline at fixed q and M: over every knot's
+    //! position and acceleration per cylinder, and over every piece's interval.
+    struct Partials
+    {
+        std::array<std::vector<double>, kCylinders> q, m;
+        std::vector<double> h;
+    };
+    //! The gradient of that function along each column (d/dx_v with h = sum_v x_v column_v),
+    //! with M following h through eq. (13): one adjoint solve per cylinder, after solveAll()
+    //! with the same h. False when the system is singular.
+    bool adjointGradient(const Partials &f, const std::vector<Direction> &columns,
+                         std::vector<double> &gradient);
+
 private:
     bool isVirtual(std::size_t k) const { return m_virtualOf[k] >= 0; }
     bool isFixed(std::size_t k) const { return m_layout.isFixed(k); }
@@ -103,6 +116,11 @@ private:
     void virtualRule(int j, std::size_t k, double &alpha, double &beta) const;
     //! d(alpha + beta M_k)/d h_p at fixed M, for the virtual knot k and the piece p it hangs on.
     double virtualRuleDerivative(int j, std::size_t k) const;
+    //! Calls add(i, value) with the entries of -(dr/dh . direction) at fixed M for cylinder j,
+    //! row by knot i in (a, b), where r is eq. (13)'s residual on the region [a, b].
+    template <class Add>
+    void residualDerivative(std::size_t a, std::size_t b, const Direction &direction, int j,
+                            Add add) const;
     //! LU factors of the tridiagonal matrix of eq. (13) on a region of knots (LAPACK dgttrf).
     struct Factors
     {

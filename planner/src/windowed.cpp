@@ -49,15 +49,9 @@ std::optional<Candidate> Planner::solveWindowed(PolicyKind kind, double total,
     auto measure = [&](std::size_t i, double &f, double &g) {
         double d[5];
         f = weightOfTime(kind) * m_sys.h()[i];
-        g = -1.0;
-        for (int j = 0; j < kCylinders; ++j) {
+        for (int j = 0; j < kCylinders; ++j)
             f += weightOfJerk(kind) * detail::jerkTerm(m_sys.piece(j, i), d);
-            for (auto k : {LimitConstraint::Velocity, LimitConstraint::Position})
-                g = std::max(g, detail::limitValue(m_sys, {k, j, i}, m_in.limits, 0.0, d));
-            if (i >= 1)
-                g = std::max(g, detail::limitValue(m_sys, {LimitConstraint::Acceleration, j, i},
-                                                   m_in.limits, 0.0, d));
-        }
+        g = pieceWorst(i);
     };
     double currentF = 0.0, currentWorst = -1.0;
     // The whole spline solved afresh and measured: at the start and after every sweep.

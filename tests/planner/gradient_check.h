@@ -145,6 +145,69 @@ inline QString checkGradients(const std::vector<bs::planner::CylinderValues> &vi
             ++count;
         }
     }
+    if (!gc.region) {
+        // The adjoint gradient (SplineSystem::adjointGradient, for Newton's method) of the
+        // objective plus a weighted sum of every piece's start velocity, which unlike the jerk
+        // also depends on the virtual knots' positions (eq. (9)), against central differences.
+        auto scalar = [&](const std::vector<double> &xv, SplineSystem::Partials *f) {
+            auto &h = system.h();
+            for (const auto &col : sp.columns)
+                for (const auto &[piece, c] : col)
+                    h[piece] = 0.0;
+            for (std::size_t v = 0; v < nv; ++v)
+                for (const auto &[piece, c] : sp.columns[v])
+                    h[piece] += c * xv[v];
+            if (!system.solveAll())
+                return std::nan("");
+            if (f) {
+                for (int j = 0; j < kCylinders; ++j) {
+                    f->q[j].assign(n + 1, 0.0);
+                    f->m[j].assign(n + 1, 0.0);
+                }
+                f->h.assign(n, 0.0);
+            }
+            double value = 0.0, d[5];
+            for (std::size_t i = 0; i < n; ++i) {
+                value += sp.timeWeight * h[i];
+                if (f)
+                    f->h[i] += sp.timeWeight;
+                for (int j = 0; j < kCylinders; ++j) {
+                    const double weight = 1e3 * std::sin(static_cast<double>(i) + 7.0 * j);
+                    double dv[5];
+                    value += jerkTerm(system.piece(j, i), d) +
+                             weight * velocityAtStart(system.piece(j, i), dv);
+                    if (!f)
+                        continue;
+                    f->q[j][i] += d[0] + weight * dv[0];
+                    f->q[j][i + 1] += d[1] + weight * dv[1];
+                    f->m[j][i] += d[2] + weight * dv[2];
+                    f->m[j][i + 1] += d[3] + weight * dv[3];
+                    f->h[i] += d[4] + weight * dv[4];
+                }
+            }
+            return value;
+        };
+        SplineSystem::Partials partials;
+        const double value = scalar(x, &partials);
+        std::vector<double> adjoint;
+        if (!system.adjointGradient(partials, sp.columns, adjoint))
+            return "the adjoint solve failed";
+        for (std::size_t v = 0; v < nv; ++v) {
+            const double step = 1e-6 * x[v];
+            std::vector<double> xp = x, xm = x;
+            xp[v] += step;
+            xm[v] -= step;
+            const double fd = (scalar(xp, nullptr) - scalar(xm, nullptr)) / (2.0 * step);
+            // As for the objective above.
+            const double scale = std::abs(value) / x[v] + std::abs(adjoint[v]);
+            if (!(std::abs(fd - adjoint[v]) <= 1e-6 * scale))
+                return QString("adjoint d f / d x%1: %2, finite differences %3")
+                    .arg(v)
+                    .arg(adjoint[v], 0, 'g', 12)
+                    .arg(fd, 0, 'g', 12);
+            ++count;
+        }
+    }
     if (checked)
         *checked = count;
     return {};

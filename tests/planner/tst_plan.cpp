@@ -30,6 +30,7 @@ private slots:
     void windowedMatchesTheFullOptimum_data();
     void windowedMatchesTheFullOptimum();
     void thousandViaPoints();
+    void limitsReachedGoToTheWindows();
     void keepsTheStrokeBetweenViaPoints();
 };
 
@@ -276,29 +277,42 @@ void TestPlan::windowedMatchesTheFullOptimum_data()
     QTest::addColumn<int>("knots");
     QTest::addColumn<int>("windowSize");
     QTest::addColumn<bool>("pinned");
-    const int fixed = int(PolicyKind::Fixed), midpoint = int(VirtualKnots::Midpoint);
-    QTest::addRow("100 fixed midpoint") << 100 << fixed << midpoint << 24 << false;
-    QTest::addRow("100 fixed optimized")
-        << 100 << fixed << int(VirtualKnots::Optimized) << 24 << false;
-    QTest::addRow("100 weighted midpoint")
-        << 100 << int(PolicyKind::Weighted) << midpoint << 24 << false;
-    QTest::addRow("100 min_speed midpoint")
-        << 100 << int(PolicyKind::MinSpeed) << midpoint << 24 << false;
-    QTest::addRow("200 fixed midpoint") << 200 << fixed << midpoint << 24 << false;
-    QTest::addRow("200 weighted midpoint")
-        << 200 << int(PolicyKind::Weighted) << midpoint << 24 << false;
+    QTest::addColumn<bool>("newton");
+    const int fixed = int(PolicyKind::Fixed), weighted = int(PolicyKind::Weighted);
+    const int midpoint = int(VirtualKnots::Midpoint), optimized = int(VirtualKnots::Optimized);
+    for (const bool newton : {false, true}) {
+        const char *method = newton ? "Newton" : "windows";
+        QTest::addRow("%s: 100 fixed midpoint", method)
+            << 100 << fixed << midpoint << 24 << false << newton;
+        QTest::addRow("%s: 100 fixed optimized", method)
+            << 100 << fixed << optimized << 24 << false << newton;
+        QTest::addRow("%s: 100 weighted midpoint", method)
+            << 100 << weighted << midpoint << 24 << false << newton;
+        QTest::addRow("%s: 100 weighted optimized", method)
+            << 100 << weighted << optimized << 24 << false << newton;
+        QTest::addRow("%s: 200 fixed midpoint", method)
+            << 200 << fixed << midpoint << 24 << false << newton;
+        QTest::addRow("%s: 200 weighted midpoint", method)
+            << 200 << weighted << midpoint << 24 << false << newton;
+        QTest::addRow("%s: 300 fixed midpoint, pinned", method)
+            << 300 << fixed << midpoint << 24 << true << newton;
+    }
+    QTest::addRow("windows: 100 min_speed midpoint")
+        << 100 << int(PolicyKind::MinSpeed) << midpoint << 24 << false << false;
     // Windows of 4 make 75 blocks of 4, more than one coarse step takes (64): the coarse step
     // goes in windows, below a level of blocks of 16, as it does past 1536 via points with the
     // default windows of 24. Pins every 10 via points end stretches inside the coarse windows.
-    QTest::addRow("300 fixed midpoint, windows of 4") << 300 << fixed << midpoint << 4 << false;
-    QTest::addRow("300 fixed midpoint, windows of 4, pinned")
-        << 300 << fixed << midpoint << 4 << true;
+    QTest::addRow("windows: 300 fixed midpoint, windows of 4")
+        << 300 << fixed << midpoint << 4 << false << false;
+    QTest::addRow("windows: 300 fixed midpoint, windows of 4, pinned")
+        << 300 << fixed << midpoint << 4 << true << false;
 }
 
-// The windowed solve against a second method, SLSQP on the whole problem at once (which takes
-// about a second at 200 via points and grows as n^3): the windows reach the same optimum to
-// 1e-6 of the objective. (Full SLSQP stops at its own tolerance, so the windows are often a
-// little below it.)
+// The windowed solve and Newton's method against a second method, SLSQP on the whole problem at
+// once (which takes about a second at 200 via points and grows as n^3): both reach the same
+// optimum to 1e-6 of the objective. (Full SLSQP stops at its own tolerance, so they are often a
+// little below it.) These scripts keep their limits at the optimum, where Newton's method
+// applies; limitsReachedGoToTheWindows covers the others.
 void TestPlan::windowedMatchesTheFullOptimum()
 {
     QFETCH(int, viaPoints);
@@ -306,6 +320,7 @@ void TestPlan::windowedMatchesTheFullOptimum()
     QFETCH(int, knots);
     QFETCH(int, windowSize);
     QFETCH(bool, pinned);
+    QFETCH(bool, newton);
     const int fixedPolicy = int(PolicyKind::Fixed);
     PlanInput in;
     in.viaPoints = testing_support::randomScript(viaPoints, 2026);
@@ -326,13 +341,16 @@ void TestPlan::windowedMatchesTheFullOptimum()
     }
     in.solver.windowThreshold = 1000; // the full problem
     const PlanResult full = plan(in);
-    in.solver.windowThreshold = 10; // forced into windows
+    in.solver.windowThreshold = 10; // forced into windows, or Newton's method
     in.solver.windowSize = windowSize;
+    in.solver.newton = newton;
     const PlanResult windowed = plan(in);
     QCOMPARE(full.status, PlanStatus::Ok);
     QCOMPARE(windowed.status, PlanStatus::Ok);
     QVERIFY(!full.windowed);
-    QVERIFY(windowed.windowed);
+    QCOMPARE(windowed.windowed, !newton);
+    QCOMPARE(windowed.algorithm,
+             std::string(newton ? "Newton (banded Hessian)" : "SLSQP (windowed)"));
     QVERIFY(verify(windowed.spline, in.viaPoints, in.limits, in.boundary).ok);
     if (policy == fixedPolicy)
         QCOMPARE_LE(std::abs(windowed.totalTime - in.policy.totalTime), 1e-9 * in.policy.totalTime);
@@ -360,9 +378,28 @@ void TestPlan::thousandViaPoints()
     in.policy.totalTime = 0.6 * 999;
     const PlanResult r = plan(in);
     QCOMPARE(r.status, PlanStatus::Ok);
-    QVERIFY(r.windowed);
+    QCOMPARE(r.algorithm, std::string("Newton (banded Hessian)"));
     QCOMPARE_LT(r.jerk, r.baselineJerk);
     QVERIFY(verify(r.spline, in.viaPoints, in.limits, in.boundary).ok);
+}
+
+void TestPlan::limitsReachedGoToTheWindows()
+{
+    // At 0.5 s per interval the optimum without limits breaks a limit (Newton's plan fails its
+    // verification), so the windows plan it, with their limits, from the same start.
+    PlanInput in;
+    in.viaPoints = testing_support::randomScript(300, 42);
+    in.policy.totalTime = 0.5 * 299;
+    const PlanResult r = plan(in);
+    QCOMPARE(r.status, PlanStatus::Ok);
+    QCOMPARE(r.algorithm, std::string("SLSQP (windowed)"));
+    QVERIFY(verify(r.spline, in.viaPoints, in.limits, in.boundary).ok);
+    // Newton's method alone would have planned a lower jerk that breaks a limit: the limits
+    // really bind.
+    in.solver.windowThreshold = 10;
+    in.solver.windowSweeps = 0; // the windows do nothing: the start, or Newton's plan if kept
+    const PlanResult start = plan(in);
+    QVERIFY(start.algorithm != "Newton (banded Hessian)");
 }
 
 void TestPlan::keepsTheStrokeBetweenViaPoints()

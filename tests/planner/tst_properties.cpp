@@ -83,7 +83,7 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
     QFETCH(int, last);
     std::uniform_int_distribution<int> count(2, 40);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    int feasible = 0, comparedToBaseline = 0, windowedFeasible = 0;
+    int feasible = 0, comparedToBaseline = 0, windowedFeasible = 0, newtonFeasible = 0;
     for (int c = first; c <= last; ++c) {
         std::mt19937 rng = caseGenerator(g_seed, c);
         PlanInput in;
@@ -110,21 +110,25 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
                                      : (policy == 1 ? PolicyKind::Weighted : PolicyKind::MinSpeed);
         in.policy.totalTime = std::max(tMin, tRef * std::max(s, 1e-3) * (0.6 + unit(rng)));
         in.solver.searchMinFeasibleTime = false; // tst_plan covers the search
-        // Every fourth case goes through the windowed optimiser (small windows, many seams).
+        // Every fourth case is solved as a long script: Newton's method first where it applies,
+        // or every eighth, the windowed optimiser alone (small windows, many seams).
         const bool forceWindows = c % 4 == 3 && m >= 12;
         if (forceWindows) {
             in.solver.windowThreshold = 8;
             in.solver.windowSize = 6;
             in.solver.windowMargin = 4;
+            in.solver.newton = c % 8 == 3;
         }
         const PlanResult r = plan(in);
-        const QString where = QString("case %1 (seed %2): %3 via points, %4, %5%6")
-                                  .arg(c)
-                                  .arg(g_seed)
-                                  .arg(m)
-                                  .arg(toString(in.policy.kind))
-                                  .arg(toString(in.virtualKnots))
-                                  .arg(forceWindows ? ", windowed" : "");
+        const QString where =
+            QString("case %1 (seed %2): %3 via points, %4, %5%6")
+                .arg(c)
+                .arg(g_seed)
+                .arg(m)
+                .arg(toString(in.policy.kind))
+                .arg(toString(in.virtualKnots))
+                .arg(forceWindows ? (in.solver.newton ? ", long (Newton first)" : ", windowed")
+                                  : "");
         if (r.status == PlanStatus::InputError) {
             // Only the documented reasons: a dwell under min_speed or no motion at all.
             QVERIFY2(r.message.find("same") != std::string::npos ||
@@ -138,6 +142,7 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
             continue;
         ++feasible;
         windowedFeasible += r.windowed ? 1 : 0;
+        newtonFeasible += r.algorithm == "Newton (banded Hessian)" ? 1 : 0;
         const QString broken = sampledViolation(r.spline, in.limits);
         QVERIFY2(broken.isEmpty(), qPrintable(where + ": " + broken));
         if (in.policy.kind == PolicyKind::Fixed && r.baselineFeasible) {
@@ -149,8 +154,9 @@ void TestProperties::feasiblePlansKeepEveryLimitWhenSampledDensely()
         }
     }
     const int cases = last - first + 1;
-    qInfo("%d cases, %d feasible (%d of them windowed), %d compared with a feasible baseline",
-          cases, feasible, windowedFeasible, comparedToBaseline);
+    qInfo("%d cases, %d feasible (%d of them windowed, %d by Newton's method), %d compared with "
+          "a feasible baseline",
+          cases, feasible, windowedFeasible, newtonFeasible, comparedToBaseline);
     // The total times straddle the baseline's limit (0.6x to 1.6x), so most cases are feasible;
     // a batch of 50 with half or fewer would mean the planner fails where it should not.
     QVERIFY(feasible > cases / 2);

@@ -148,7 +148,7 @@ void TestMainWindow::planCompletesOnTheWorkerAndFillsTheCharts()
 
 void TestMainWindow::cancelEndsALongRun()
 {
-    m_window->document()->reset(longProject(1000));
+    m_window->document()->reset(slowProject());
     PlanningRunner *runner = m_window->runner();
     QSignalSpy progress(runner, &PlanningRunner::progress);
     QSignalSpy finished(runner, &PlanningRunner::finished);
@@ -168,7 +168,7 @@ void TestMainWindow::cancelEndsALongRun()
 
 void TestMainWindow::eventLoopKeepsRunningWhilePlanning()
 {
-    m_window->document()->reset(longProject(1000));
+    m_window->document()->reset(slowProject());
     int ticks = 0;
     QTimer timer;
     timer.setInterval(5);
@@ -198,7 +198,7 @@ void TestMainWindow::eventLoopKeepsRunningWhilePlanning()
 
 void TestMainWindow::staleResultsAreDropped()
 {
-    m_window->document()->reset(longProject(300));
+    m_window->document()->reset(slowProject());
     PlanningRunner *runner = m_window->runner();
     QSignalSpy finished(runner, &PlanningRunner::finished);
     QSignalSpy shown(m_window.get(), &MainWindow::planShown);

@@ -371,7 +371,7 @@ void TestPlanState::cancelInEveryStageIsCancelled()
 
 void TestPlanState::progressMovesForwardInNamedStages()
 {
-    m_window->document()->reset(longProject(300));
+    m_window->document()->reset(slowProject());
     PlanningRunner *runner = m_window->runner();
     int lastEvaluation = 0, lastBar = 0, backwards = 0, unnamed = 0;
     double lastFraction = 0.0;
@@ -400,8 +400,8 @@ void TestPlanState::progressMovesForwardInNamedStages()
 
 void TestPlanState::firstIterateOfALongPlanIsDrawnOnTheDocumentSpan()
 {
-    m_window->document()->reset(longProject(1000));
-    const double total = 0.6 * 999;
+    m_window->document()->reset(slowProject());
+    const double total = slowProject().policy.totalTime;
     PlanningRunner *runner = m_window->runner();
     QSignalSpy progress(runner, &PlanningRunner::progress);
     QSignalSpy finished(runner, &PlanningRunner::finished);
@@ -428,7 +428,7 @@ void TestPlanState::aSearchDuringAPlanDoesNotLeaveItsIterate()
     // Seen in the window: T typed, its plan running, "Find the shortest feasible time" pressed.
     // The search replaces the plan run, and when it ended the charts still showed the dropped
     // run's last iterate under "Planning: the curves show the solver's current step."
-    m_window->document()->reset(longProject(1000));
+    m_window->document()->reset(slowProject());
     PlanningRunner *runner = m_window->runner();
     QSignalSpy progress(runner, &PlanningRunner::progress);
     QSignalSpy found(runner, &PlanningRunner::searchFinished);
@@ -451,7 +451,7 @@ void TestPlanState::startingAPlanWhileOneRunsShowsTheNewOne()
     QString error;
     const auto fast = toPlanInput(paper, QStringLiteral("paper"), &error);
     QVERIFY2(fast, qPrintable(error));
-    const auto slow = toPlanInput(longProject(300), QStringLiteral("long"), &error);
+    const auto slow = toPlanInput(slowProject(), QStringLiteral("long"), &error);
     QVERIFY2(slow, qPrintable(error));
     {
         PlanningRunner runner;

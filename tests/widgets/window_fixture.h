@@ -59,6 +59,16 @@ inline bs::Project longProject(int viaPoints)
     return project;
 }
 
+//! A project whose plan runs for a second or more, for tests that act while it runs: 300 random
+//! via points at 0.5 s each, so fast that the optimum without limits breaks them and the
+//! windowed solve plans it, not Newton's method (tens of milliseconds at 0.6 s each).
+inline bs::Project slowProject()
+{
+    bs::Project project = longProject(300);
+    project.policy.totalTime = 0.5 * 299;
+    return project;
+}
+
 //! Runs `handle` on the next modal dialog, from the event loop that its exec() runs (exec()
 //! blocks the test until the dialog closes).
 inline void whenModal(std::function<void(QWidget *)> handle)

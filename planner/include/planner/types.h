@@ -83,6 +83,9 @@ struct SolverOptions
     int windowSize = 24;   //!< real intervals optimised together in one window
     int windowMargin = 8;  //!< knots beyond a window whose accelerations are re-solved with it
     int windowSweeps = 12; //!< at most this many passes of (coarse, windowed) refinement
+    //! Above windowThreshold, first try Newton's method on the whole problem (fixed and weighted
+    //! policies without interval bounds); its plan is kept when it keeps every limit.
+    bool newton = true;
     bool searchMinFeasibleTime = true; //!< on an infeasible fixed-T plan, look for the smallest T
     //! On an infeasible plan with pins, look for the earliest arrival each unmet pin allows (one
     //! probe series per pin: a session's pinned samples skip it).

@@ -1,0 +1,223 @@
+// Newton's method on the whole problem for long scripts, where no limit is reached: the reduced
+// Hessian of eq. (15) in the intervals is banded in effect, so a step costs O(n) (section 4, for
+// many via points; docs/planner.md).
+#include "solver.h"
+
+#include <lapacke.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace bs::planner::detail {
+
+namespace {
+
+//! Half-bandwidth of the Hessian kept. Its entries fall by about 2 - sqrt(3) = 0.27 per knot
+//! (the decay of the inverse of eq. (13)), so those left out are below 0.27^9 = 8e-6 of the
+//! diagonal: they slow Newton's convergence to that linear rate, never its answer, which is
+//! where the exact gradient vanishes.
+constexpr std::size_t kBand = 8;
+//! Iterations before giving the problem to the windows.
+constexpr int kMaxIterations = 40;
+//! Finite-difference step for the Hessian, relative to each variable: about the square root of
+//! the gradient's relative rounding (1e-14), which balances rounding against truncation.
+constexpr double kStep = 1e-7;
+
+} // namespace
+
+std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std::vector<double> x)
+{
+    const std::size_t nv = x.size();
+    const double wT = weightOfTime(kind), wJ = weightOfJerk(kind);
+    const double hMin = minimumInterval(total);
+    std::vector<double> lower(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+        lower[v] = m_base.lowerBound(v, hMin);
+    // The stretches' times (the total time, the pins) as equalities A x = b.
+    detail::Subproblem sp;
+    addStretches(sp, 0, nv, x, [](std::size_t v) { return v; });
+    const std::size_t ns = sp.equalities.size();
+
+    // The worst limit of the current iterate, for the progress reports (measured once a step).
+    double worst = 0.0;
+    SplineSystem::Partials f;
+    for (int j = 0; j < kCylinders; ++j) {
+        f.q[j].resize(m_n + 1);
+        f.m[j].resize(m_n + 1);
+    }
+    f.h.resize(m_n);
+    // The objective timeWeight * sum h + jerkWeight * J (eq. (15), (20)) at xv, and its gradient.
+    auto evaluate = [&](const std::vector<double> &xv, std::vector<double> &gradient,
+                        double &value) {
+        if (isCancelled())
+            return false;
+        m_sys.h() = m_base.intervals(xv, m_n);
+        if (!m_sys.solveAll())
+            return false;
+        for (int j = 0; j < kCylinders; ++j) {
+            std::fill(f.q[j].begin(), f.q[j].end(), 0.0);
+            std::fill(f.m[j].begin(), f.m[j].end(), 0.0);
+        }
+        value = 0.0;
+        double d[5];
+        for (std::size_t i = 0; i < m_n; ++i) {
+            value += wT * m_sys.h()[i];
+            f.h[i] = wT;
+            for (int j = 0; j < kCylinders; ++j) {
+                value += wJ * jerkTerm(m_sys.piece(j, i), d);
+                f.q[j][i] += wJ * d[0];
+                f.q[j][i + 1] += wJ * d[1];
+                f.m[j][i] += wJ * d[2];
+                f.m[j][i + 1] += wJ * d[3];
+                f.h[i] += wJ * d[4];
+            }
+        }
+        if (!m_sys.adjointGradient(f, m_base.columns, gradient) || !std::isfinite(value))
+            return false;
+        hooks().onEvaluation(value, worst);
+        return true;
+    };
+
+    const std::size_t band = std::min(kBand, nv - 1), groups = 2 * band + 1;
+    const std::size_t ldab = band + 1;
+    std::vector<double> g(nv), gp(nv), xp(nv), hess(ldab * nv), d(nv), z(nv), w(nv * ns);
+    std::vector<double> trial(nv), gt(nv);
+    auto measureWorst = [&] {
+        worst = -1.0;
+        for (std::size_t i = 0; i < m_n; ++i)
+            worst = std::max(worst, pieceWorst(i));
+    };
+    double value = 0.0;
+    if (!evaluate(x, g, value))
+        return std::nullopt;
+    measureWorst();
+    bool converged = false;
+    for (int it = 0; it < kMaxIterations; ++it) {
+        m_sweepShare = std::min(1.0, (it + 1.0) / 12.0);
+        // (1) The banded Hessian by differences of the gradient, 2 band + 1 gradients at once
+        // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
+        std::fill(hess.begin(), hess.end(), 0.0);
+        std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
+        for (std::size_t c = 0; c < groups; ++c) {
+            xp = x;
+            for (std::size_t v = c; v < nv; v += groups)
+                xp[v] += kStep * std::max(std::abs(x[v]), hMin);
+            double vp = 0.0;
+            if (!evaluate(xp, gp, vp))
+                return std::nullopt;
+            for (std::size_t v = c; v < nv; v += groups) {
+                const double step = xp[v] - x[v];
+                const std::size_t u0 = v >= band ? v - band : 0, u1 = std::min(nv, v + band + 1);
+                for (std::size_t u = u0; u < u1; ++u)
+                    full[u * groups + (v + band - u)] = (gp[u] - g[u]) / step;
+            }
+        }
+        // Symmetrised into LAPACK's lower band storage: AB(1 + u - v, v) = H(u, v), u >= v.
+        double diagonal = 0.0;
+        for (std::size_t v = 0; v < nv; ++v)
+            for (std::size_t u = v; u < std::min(nv, v + band + 1); ++u) {
+                const double huv =
+                    0.5 * (full[u * groups + (v + band - u)] + full[v * groups + (u + band - v)]);
+                hess[v * ldab + (u - v)] = huv;
+                if (u == v)
+                    diagonal = std::max(diagonal, std::abs(huv));
+            }
+        // (2) Its Cholesky factors, shifted by a multiple of the identity until they exist.
+        std::vector<double> factors;
+        double shift = 0.0;
+        for (int attempt = 0; attempt < 12; ++attempt) {
+            factors = hess;
+            for (std::size_t v = 0; v < nv; ++v)
+                factors[v * ldab] += shift;
+            if (LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
+                               static_cast<lapack_int>(band), factors.data(),
+                               static_cast<lapack_int>(ldab)) == 0)
+                break;
+            shift = shift == 0.0 ? 1e-10 * diagonal : 10.0 * shift;
+            factors.clear();
+        }
+        if (factors.empty())
+            return std::nullopt;
+        auto solveH = [&](double *rhs, std::size_t columns) {
+            return LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
+                                  static_cast<lapack_int>(band), static_cast<lapack_int>(columns),
+                                  factors.data(), static_cast<lapack_int>(ldab), rhs,
+                                  static_cast<lapack_int>(nv)) == 0;
+        };
+        // (3) The step: H d + A^T y = -g with A d = b - A x, by the Schur complement
+        // S = A H^-1 A^T (one row per stretch).
+        for (std::size_t v = 0; v < nv; ++v)
+            z[v] = -g[v];
+        if (!solveH(z.data(), 1))
+            return std::nullopt;
+        d = z;
+        if (ns > 0) {
+            std::fill(w.begin(), w.end(), 0.0);
+            for (std::size_t k = 0; k < ns; ++k)
+                for (const auto &[v, coef] : sp.equalities[k].terms)
+                    w[k * nv + v] = coef;
+            if (!solveH(w.data(), ns))
+                return std::nullopt;
+            std::vector<double> s(ns * ns, 0.0), y(ns, 0.0);
+            for (std::size_t k = 0; k < ns; ++k) {
+                const auto &eq = sp.equalities[k];
+                double az = 0.0, ax = 0.0;
+                for (const auto &[v, coef] : eq.terms) {
+                    az += coef * z[v];
+                    ax += coef * x[v];
+                    for (std::size_t l = 0; l < ns; ++l)
+                        s[l * ns + k] += coef * w[l * nv + v];
+                }
+                y[k] = az - (eq.bound - ax);
+            }
+            if (LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(ns), 1, s.data(),
+                              static_cast<lapack_int>(ns), y.data(),
+                              static_cast<lapack_int>(ns)) != 0)
+                return std::nullopt;
+            for (std::size_t k = 0; k < ns; ++k)
+                for (std::size_t v = 0; v < nv; ++v)
+                    d[v] -= w[k * nv + v] * y[k];
+        }
+        // (4) A line search that keeps every interval at least hMin (never reaching it: a bound
+        // that would be reached is one this method does not handle) and the objective falling.
+        double alpha = 1.0;
+        for (std::size_t v = 0; v < nv; ++v)
+            if (d[v] < 0.0)
+                alpha = std::min(alpha, 0.5 * (x[v] - lower[v]) / -d[v]);
+        // Newton's decrement -g.d / 2 estimates how far the objective is above the optimum
+        // (Boyd and Vandenberghe, Convex Optimization, 9.5.1): done when that is 1e-12 of it.
+        const double slope = std::inner_product(g.begin(), g.end(), d.begin(), 0.0);
+        if (-0.5 * slope <= 1e-12 * std::abs(value)) {
+            converged = true;
+            break;
+        }
+        bool stepped = false;
+        double trialValue = 0.0;
+        for (int halving = 0; halving < 40; ++halving, alpha *= 0.5) {
+            for (std::size_t v = 0; v < nv; ++v)
+                trial[v] = x[v] + alpha * d[v];
+            if (!evaluate(trial, gt, trialValue)) {
+                if (m_cancelled)
+                    return std::nullopt;
+                continue;
+            }
+            if (trialValue <= value + 1e-4 * alpha * slope) {
+                stepped = true;
+                break;
+            }
+        }
+        if (!stepped)
+            break;
+        x = trial;
+        g = gt;
+        value = trialValue;
+        measureWorst(); // of the trial, the last spline solved
+    }
+    if (!converged)
+        return std::nullopt;
+    m_sweepShare = 1.0;
+    return candidate(m_base.intervals(x, m_n), kind, "Newton (banded Hessian)");
+}
+
+} // namespace bs::planner::detail
