@@ -215,6 +215,12 @@ private:
     //! stroke limits and the acceleration limit of knot i (knots 1..n-1), so that pieces 0..n-1
     //! cover every limit of the spline once.
     double pieceWorst(std::size_t i) const;
+    //! Where the windows start after Newton's plan broke a limit: from a start that keeps the
+    //! limits, the point furthest towards Newton's plan that still keeps them; otherwise the
+    //! one of the two that breaks them less (a window's step is kept when it lowers the worst
+    //! excess, so the windows never end further from feasible than they began).
+    std::vector<double> windowStart(const std::vector<double> &start,
+                                    const std::vector<double> &newton);
 
     // newton.cpp
     //! Newton's method on the whole problem without its limits, from x: the Hessian of the

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <map>
+#include <tuple>
 
 using namespace bs::planner;
 
@@ -278,34 +280,43 @@ void TestPlan::windowedMatchesTheFullOptimum_data()
     QTest::addColumn<int>("windowSize");
     QTest::addColumn<bool>("pinned");
     QTest::addColumn<bool>("newton");
+    QTest::addColumn<double>("secondsPerInterval");
     const int fixed = int(PolicyKind::Fixed), weighted = int(PolicyKind::Weighted);
     const int midpoint = int(VirtualKnots::Midpoint), optimized = int(VirtualKnots::Optimized);
     for (const bool newton : {false, true}) {
         const char *method = newton ? "Newton" : "windows";
         QTest::addRow("%s: 100 fixed midpoint", method)
-            << 100 << fixed << midpoint << 24 << false << newton;
+            << 100 << fixed << midpoint << 24 << false << newton << 0.6;
         QTest::addRow("%s: 100 fixed optimized", method)
-            << 100 << fixed << optimized << 24 << false << newton;
+            << 100 << fixed << optimized << 24 << false << newton << 0.6;
         QTest::addRow("%s: 100 weighted midpoint", method)
-            << 100 << weighted << midpoint << 24 << false << newton;
+            << 100 << weighted << midpoint << 24 << false << newton << 0.6;
         QTest::addRow("%s: 100 weighted optimized", method)
-            << 100 << weighted << optimized << 24 << false << newton;
+            << 100 << weighted << optimized << 24 << false << newton << 0.6;
         QTest::addRow("%s: 200 fixed midpoint", method)
-            << 200 << fixed << midpoint << 24 << false << newton;
+            << 200 << fixed << midpoint << 24 << false << newton << 0.6;
         QTest::addRow("%s: 200 weighted midpoint", method)
-            << 200 << weighted << midpoint << 24 << false << newton;
+            << 200 << weighted << midpoint << 24 << false << newton << 0.6;
         QTest::addRow("%s: 300 fixed midpoint, pinned", method)
-            << 300 << fixed << midpoint << 24 << true << newton;
+            << 300 << fixed << midpoint << 24 << true << newton << 0.6;
     }
     QTest::addRow("windows: 100 min_speed midpoint")
-        << 100 << int(PolicyKind::MinSpeed) << midpoint << 24 << false << false;
+        << 100 << int(PolicyKind::MinSpeed) << midpoint << 24 << false << false << 0.6;
     // Windows of 4 make 75 blocks of 4, more than one coarse step takes (64): the coarse step
     // goes in windows, below a level of blocks of 16, as it does past 1536 via points with the
     // default windows of 24. Pins every 10 via points end stretches inside the coarse windows.
     QTest::addRow("windows: 300 fixed midpoint, windows of 4")
-        << 300 << fixed << midpoint << 4 << false << false;
+        << 300 << fixed << midpoint << 4 << false << false << 0.6;
     QTest::addRow("windows: 300 fixed midpoint, windows of 4, pinned")
-        << 300 << fixed << midpoint << 4 << true << false;
+        << 300 << fixed << midpoint << 4 << true << false << 0.6;
+    // At 0.5 s per interval the optimum without limits breaks them: Newton's plan is not kept,
+    // and the windows start towards it (Planner::windowStart). Where limits bind the windows
+    // stop short of the full optimum: for this script 3.3e-5 above it from their own start and
+    // 2.2e-4 from Newton's side (lower than their own in six of seven scripts tried, and three
+    // to four times faster; docs/planner.md). The bound here is that known gap, not the 1e-6
+    // of issue 12, which stays open for it.
+    QTest::addRow("Newton, then windows: 300 fixed midpoint at 0.5 s")
+        << 300 << fixed << midpoint << 24 << false << true << 0.5;
 }
 
 // The windowed solve and Newton's method against a second method, SLSQP on the whole problem at
@@ -321,11 +332,12 @@ void TestPlan::windowedMatchesTheFullOptimum()
     QFETCH(int, windowSize);
     QFETCH(bool, pinned);
     QFETCH(bool, newton);
+    QFETCH(double, secondsPerInterval);
     const int fixedPolicy = int(PolicyKind::Fixed);
     PlanInput in;
     in.viaPoints = testing_support::randomScript(viaPoints, 2026);
     in.policy.kind = static_cast<PolicyKind>(policy);
-    in.policy.totalTime = 0.6 * (viaPoints - 1);
+    in.policy.totalTime = secondsPerInterval * (viaPoints - 1);
     in.virtualKnots = static_cast<VirtualKnots>(knots);
     if (pinned) {
         // Pinned where the equal-interval spline of 1.5 T arrives, so that a plan meets them.
@@ -339,8 +351,14 @@ void TestPlan::windowedMatchesTheFullOptimum()
             in.timing[v].arrival = e.arrivalTimes[v];
         in.policy.totalTime = equal.policy.totalTime;
     }
-    in.solver.windowThreshold = 1000; // the full problem
-    const PlanResult full = plan(in);
+    // The full problem, once per input (rows that differ only in the method share it).
+    static std::map<std::tuple<int, int, int, bool, double>, PlanResult> fullPlans;
+    const auto key = std::make_tuple(viaPoints, policy, knots, pinned, secondsPerInterval);
+    if (!fullPlans.count(key)) {
+        in.solver.windowThreshold = 1000;
+        fullPlans[key] = plan(in);
+    }
+    const PlanResult &full = fullPlans[key];
     in.solver.windowThreshold = 10; // forced into windows, or Newton's method
     in.solver.windowSize = windowSize;
     in.solver.newton = newton;
@@ -348,9 +366,10 @@ void TestPlan::windowedMatchesTheFullOptimum()
     QCOMPARE(full.status, PlanStatus::Ok);
     QCOMPARE(windowed.status, PlanStatus::Ok);
     QVERIFY(!full.windowed);
-    QCOMPARE(windowed.windowed, !newton);
+    const bool newtonKept = newton && secondsPerInterval > 0.5;
+    QCOMPARE(windowed.windowed, !newtonKept);
     QCOMPARE(windowed.algorithm,
-             std::string(newton ? "Newton (banded Hessian)" : "SLSQP (windowed)"));
+             std::string(newtonKept ? "Newton (banded Hessian)" : "SLSQP (windowed)"));
     QVERIFY(verify(windowed.spline, in.viaPoints, in.limits, in.boundary).ok);
     if (policy == fixedPolicy)
         QCOMPARE_LE(std::abs(windowed.totalTime - in.policy.totalTime), 1e-9 * in.policy.totalTime);
@@ -368,7 +387,7 @@ void TestPlan::windowedMatchesTheFullOptimum()
     const double gap = windowedObjective / fullObjective - 1.0;
     qInfo("full %.10g (%d evaluations), windowed %.10g (%d evaluations): %+.2e", fullObjective,
           full.evaluations, windowedObjective, windowed.evaluations, gap);
-    QCOMPARE_LE(gap, 1e-6);
+    QCOMPARE_LE(gap, secondsPerInterval > 0.5 ? 1e-6 : 1e-3);
 }
 
 void TestPlan::thousandViaPoints()
@@ -386,20 +405,22 @@ void TestPlan::thousandViaPoints()
 void TestPlan::limitsReachedGoToTheWindows()
 {
     // At 0.5 s per interval the optimum without limits breaks a limit (Newton's plan fails its
-    // verification), so the windows plan it, with their limits, from the same start.
+    // verification), so the windows plan it, with their limits.
     PlanInput in;
     in.viaPoints = testing_support::randomScript(300, 42);
     in.policy.totalTime = 0.5 * 299;
     const PlanResult r = plan(in);
     QCOMPARE(r.status, PlanStatus::Ok);
     QCOMPARE(r.algorithm, std::string("SLSQP (windowed)"));
-    QVERIFY(verify(r.spline, in.viaPoints, in.limits, in.boundary).ok);
-    // Newton's method alone would have planned a lower jerk that breaks a limit: the limits
-    // really bind.
-    in.solver.windowThreshold = 10;
-    in.solver.windowSweeps = 0; // the windows do nothing: the start, or Newton's plan if kept
-    const PlanResult start = plan(in);
-    QVERIFY(start.algorithm != "Newton (banded Hessian)");
+    const Verification v = verify(r.spline, in.viaPoints, in.limits, in.boundary);
+    QVERIFY(v.ok);
+    // The limits really bind at the plan: some cylinder runs at its velocity or acceleration
+    // limit to within a thousandth.
+    double reach = 0.0;
+    for (int j = 0; j < kCylinders; ++j)
+        reach = std::max({reach, v.maxVelocity[j] / in.limits.velocity[j],
+                          v.maxAcceleration[j] / in.limits.acceleration[j]});
+    QCOMPARE_GT(reach, 0.999);
 }
 
 void TestPlan::keepsTheStrokeBetweenViaPoints()

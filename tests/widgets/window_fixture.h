@@ -59,13 +59,14 @@ inline bs::Project longProject(int viaPoints)
     return project;
 }
 
-//! A project whose plan runs for a second or more, for tests that act while it runs: 300 random
-//! via points at 0.5 s each, so fast that the optimum without limits breaks them and the
-//! windowed solve plans it, not Newton's method (tens of milliseconds at 0.6 s each).
+//! A project whose plan runs for most of a second (more under the sanitizers), for tests that
+//! act while it runs: 600 random via points at 0.5 s each, so fast that the optimum without
+//! limits breaks them and the windowed solve finishes the plan after Newton's method (which
+//! alone plans 1000 of them at 0.6 s each in a tenth of a second).
 inline bs::Project slowProject()
 {
-    bs::Project project = longProject(300);
-    project.policy.totalTime = 0.5 * 299;
+    bs::Project project = longProject(600);
+    project.policy.totalTime = 0.5 * 599;
     return project;
 }
 
