@@ -1,6 +1,7 @@
-// Newton's method on the whole problem for long scripts, where no limit is reached: the reduced
-// Hessian of eq. (15) in the intervals is banded in effect, so a step costs O(n) (section 4, for
-// many via points; docs/planner.md).
+// Newton's method on the whole problem for long scripts: the reduced Hessian of eq. (15) in the
+// intervals is banded in effect and every limit is local to a piece, so a step costs O(n)
+// (section 4, for many via points; docs/planner.md). The limits that the optimum without them
+// breaks are held by an augmented Lagrangian.
 #include "solver.h"
 
 #include <lapacke.h>
@@ -18,11 +19,18 @@ namespace {
 //! diagonal: they slow Newton's convergence to that linear rate, never its answer, which is
 //! where the exact gradient vanishes.
 constexpr std::size_t kBand = 8;
-//! Iterations before giving the problem to the windows.
+//! Newton iterations of one (inner) problem before giving the plan to the windows.
 constexpr int kMaxIterations = 40;
 //! Finite-difference step for the Hessian, relative to each variable: about the square root of
 //! the gradient's relative rounding (1e-14), which balances rounding against truncation.
 constexpr double kStep = 1e-7;
+//! The augmented Lagrangian's aim inside each limit it holds (relative, as kLimitMargin), what
+//! it accepts of a limit past that aim, its first penalty (relative to the objective) and its
+//! outer iterations.
+constexpr double kAim = kLimitMargin;
+constexpr double kAimTolerance = 0.5 * kLimitMargin;
+constexpr double kRho = 10.0;
+constexpr int kMaxOuter = 30;
 
 } // namespace
 
@@ -41,6 +49,14 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
 
     // The worst limit of the current iterate, for the progress reports (measured once a step).
     double worst = 0.0;
+    // The limits the augmented Lagrangian holds, with their multipliers, and its penalty.
+    struct Term
+    {
+        LimitConstraint c;
+        double lambda = 0.0;
+    };
+    std::vector<Term> terms;
+    double rho = 1.0;
     SplineSystem::Partials f;
     for (int j = 0; j < kCylinders; ++j) {
         f.q[j].resize(m_n + 1);
@@ -73,6 +89,27 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 f.h[i] += wJ * d[4];
             }
         }
+        // The augmented Lagrangian's terms (rho / 2) max(0, g_k + lambda_k / rho)^2 for the
+        // limits it holds (none in the first solve).
+        for (const Term &t : terms) {
+            const double gk = limitValue(m_sys, t.c, m_in.limits, kAim, d);
+            const double sk = gk + t.lambda / rho;
+            if (!(sk > 0.0))
+                continue;
+            value += 0.5 * rho * sk * sk;
+            const double coef = rho * sk;
+            const int j = t.c.cylinder;
+            const std::size_t i = t.c.index;
+            if (t.c.kind == LimitConstraint::Acceleration) {
+                f.m[j][i] += coef * d[2];
+                continue;
+            }
+            f.q[j][i] += coef * d[0];
+            f.q[j][i + 1] += coef * d[1];
+            f.m[j][i] += coef * d[2];
+            f.m[j][i + 1] += coef * d[3];
+            f.h[i] += coef * d[4];
+        }
         if (!m_sys.adjointGradient(f, m_base.columns, gradient) || !std::isfinite(value))
             return false;
         hooks().onEvaluation(value, worst);
@@ -89,132 +126,183 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             worst = std::max(worst, pieceWorst(i));
     };
     double value = 0.0;
-    if (!evaluate(x, g, value))
-        return std::nullopt;
-    measureWorst();
-    bool converged = false;
-    for (int it = 0; it < kMaxIterations; ++it) {
-        m_sweepShare = std::min(1.0, (it + 1.0) / 12.0);
-        // (1) The banded Hessian by differences of the gradient, 2 band + 1 gradients at once
-        // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
-        std::fill(hess.begin(), hess.end(), 0.0);
-        std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
-        for (std::size_t c = 0; c < groups; ++c) {
-            xp = x;
-            for (std::size_t v = c; v < nv; v += groups)
-                xp[v] += kStep * std::max(std::abs(x[v]), hMin);
-            double vp = 0.0;
-            if (!evaluate(xp, gp, vp))
-                return std::nullopt;
-            for (std::size_t v = c; v < nv; v += groups) {
-                const double step = xp[v] - x[v];
-                const std::size_t u0 = v >= band ? v - band : 0, u1 = std::min(nv, v + band + 1);
-                for (std::size_t u = u0; u < u1; ++u)
-                    full[u * groups + (v + band - u)] = (gp[u] - g[u]) / step;
-            }
-        }
-        // Symmetrised into LAPACK's lower band storage: AB(1 + u - v, v) = H(u, v), u >= v.
-        double diagonal = 0.0;
-        for (std::size_t v = 0; v < nv; ++v)
-            for (std::size_t u = v; u < std::min(nv, v + band + 1); ++u) {
-                const double huv =
-                    0.5 * (full[u * groups + (v + band - u)] + full[v * groups + (u + band - v)]);
-                hess[v * ldab + (u - v)] = huv;
-                if (u == v)
-                    diagonal = std::max(diagonal, std::abs(huv));
-            }
-        // (2) Its Cholesky factors, shifted by a multiple of the identity until they exist.
-        std::vector<double> factors;
-        double shift = 0.0;
-        for (int attempt = 0; attempt < 12; ++attempt) {
-            factors = hess;
-            for (std::size_t v = 0; v < nv; ++v)
-                factors[v * ldab] += shift;
-            if (LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
-                               static_cast<lapack_int>(band), factors.data(),
-                               static_cast<lapack_int>(ldab)) == 0)
-                break;
-            shift = shift == 0.0 ? 1e-10 * diagonal : 10.0 * shift;
-            factors.clear();
-        }
-        if (factors.empty())
-            return std::nullopt;
-        auto solveH = [&](double *rhs, std::size_t columns) {
-            return LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
-                                  static_cast<lapack_int>(band), static_cast<lapack_int>(columns),
-                                  factors.data(), static_cast<lapack_int>(ldab), rhs,
-                                  static_cast<lapack_int>(nv)) == 0;
-        };
-        // (3) The step: H d + A^T y = -g with A d = b - A x, by the Schur complement
-        // S = A H^-1 A^T (one row per stretch).
-        for (std::size_t v = 0; v < nv; ++v)
-            z[v] = -g[v];
-        if (!solveH(z.data(), 1))
-            return std::nullopt;
-        d = z;
-        if (ns > 0) {
-            std::fill(w.begin(), w.end(), 0.0);
-            for (std::size_t k = 0; k < ns; ++k)
-                for (const auto &[v, coef] : sp.equalities[k].terms)
-                    w[k * nv + v] = coef;
-            if (!solveH(w.data(), ns))
-                return std::nullopt;
-            std::vector<double> s(ns * ns, 0.0), y(ns, 0.0);
-            for (std::size_t k = 0; k < ns; ++k) {
-                const auto &eq = sp.equalities[k];
-                double az = 0.0, ax = 0.0;
-                for (const auto &[v, coef] : eq.terms) {
-                    az += coef * z[v];
-                    ax += coef * x[v];
-                    for (std::size_t l = 0; l < ns; ++l)
-                        s[l * ns + k] += coef * w[l * nv + v];
+    // Newton's method from x on the current objective: true when it converged.
+    auto minimize = [&]() -> bool {
+        if (!evaluate(x, g, value))
+            return false;
+        measureWorst();
+        bool converged = false;
+        for (int it = 0; it < kMaxIterations; ++it) {
+            m_sweepShare = std::min(1.0, (it + 1.0) / 12.0);
+            // (1) The banded Hessian by differences of the gradient, 2 band + 1 gradients at once
+            // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
+            std::fill(hess.begin(), hess.end(), 0.0);
+            std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
+            for (std::size_t c = 0; c < groups; ++c) {
+                xp = x;
+                for (std::size_t v = c; v < nv; v += groups)
+                    xp[v] += kStep * std::max(std::abs(x[v]), hMin);
+                double vp = 0.0;
+                if (!evaluate(xp, gp, vp))
+                    return false;
+                for (std::size_t v = c; v < nv; v += groups) {
+                    const double step = xp[v] - x[v];
+                    const std::size_t u0 = v >= band ? v - band : 0,
+                                      u1 = std::min(nv, v + band + 1);
+                    for (std::size_t u = u0; u < u1; ++u)
+                        full[u * groups + (v + band - u)] = (gp[u] - g[u]) / step;
                 }
-                y[k] = az - (eq.bound - ax);
             }
-            if (LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(ns), 1, s.data(),
-                              static_cast<lapack_int>(ns), y.data(),
-                              static_cast<lapack_int>(ns)) != 0)
-                return std::nullopt;
-            for (std::size_t k = 0; k < ns; ++k)
-                for (std::size_t v = 0; v < nv; ++v)
-                    d[v] -= w[k * nv + v] * y[k];
-        }
-        // (4) A line search that keeps every interval at least hMin (never reaching it: a bound
-        // that would be reached is one this method does not handle) and the objective falling.
-        double alpha = 1.0;
-        for (std::size_t v = 0; v < nv; ++v)
-            if (d[v] < 0.0)
-                alpha = std::min(alpha, 0.5 * (x[v] - lower[v]) / -d[v]);
-        // Newton's decrement -g.d / 2 estimates how far the objective is above the optimum
-        // (Boyd and Vandenberghe, Convex Optimization, 9.5.1): done when that is 1e-12 of it.
-        const double slope = std::inner_product(g.begin(), g.end(), d.begin(), 0.0);
-        if (-0.5 * slope <= 1e-12 * std::abs(value)) {
-            converged = true;
-            break;
-        }
-        bool stepped = false;
-        double trialValue = 0.0;
-        for (int halving = 0; halving < 40; ++halving, alpha *= 0.5) {
+            // Symmetrised into LAPACK's lower band storage: AB(1 + u - v, v) = H(u, v), u >= v.
+            double diagonal = 0.0;
             for (std::size_t v = 0; v < nv; ++v)
-                trial[v] = x[v] + alpha * d[v];
-            if (!evaluate(trial, gt, trialValue)) {
-                if (m_cancelled)
-                    return std::nullopt;
-                continue;
+                for (std::size_t u = v; u < std::min(nv, v + band + 1); ++u) {
+                    const double huv = 0.5 * (full[u * groups + (v + band - u)] +
+                                              full[v * groups + (u + band - v)]);
+                    hess[v * ldab + (u - v)] = huv;
+                    if (u == v)
+                        diagonal = std::max(diagonal, std::abs(huv));
+                }
+            // (2) Its Cholesky factors, shifted by a multiple of the identity until they exist.
+            std::vector<double> factors;
+            double shift = 0.0;
+            for (int attempt = 0; attempt < 12; ++attempt) {
+                factors = hess;
+                for (std::size_t v = 0; v < nv; ++v)
+                    factors[v * ldab] += shift;
+                if (LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
+                                   static_cast<lapack_int>(band), factors.data(),
+                                   static_cast<lapack_int>(ldab)) == 0)
+                    break;
+                shift = shift == 0.0 ? 1e-10 * diagonal : 10.0 * shift;
+                factors.clear();
             }
-            if (trialValue <= value + 1e-4 * alpha * slope) {
-                stepped = true;
+            if (factors.empty())
+                return false;
+            auto solveH = [&](double *rhs, std::size_t columns) {
+                return LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
+                                      static_cast<lapack_int>(band),
+                                      static_cast<lapack_int>(columns), factors.data(),
+                                      static_cast<lapack_int>(ldab), rhs,
+                                      static_cast<lapack_int>(nv)) == 0;
+            };
+            // (3) The step: H d + A^T y = -g with A d = b - A x, by the Schur complement
+            // S = A H^-1 A^T (one row per stretch).
+            for (std::size_t v = 0; v < nv; ++v)
+                z[v] = -g[v];
+            if (!solveH(z.data(), 1))
+                return false;
+            d = z;
+            if (ns > 0) {
+                std::fill(w.begin(), w.end(), 0.0);
+                for (std::size_t k = 0; k < ns; ++k)
+                    for (const auto &[v, coef] : sp.equalities[k].terms)
+                        w[k * nv + v] = coef;
+                if (!solveH(w.data(), ns))
+                    return false;
+                std::vector<double> s(ns * ns, 0.0), y(ns, 0.0);
+                for (std::size_t k = 0; k < ns; ++k) {
+                    const auto &eq = sp.equalities[k];
+                    double az = 0.0, ax = 0.0;
+                    for (const auto &[v, coef] : eq.terms) {
+                        az += coef * z[v];
+                        ax += coef * x[v];
+                        for (std::size_t l = 0; l < ns; ++l)
+                            s[l * ns + k] += coef * w[l * nv + v];
+                    }
+                    y[k] = az - (eq.bound - ax);
+                }
+                if (LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(ns), 1, s.data(),
+                                  static_cast<lapack_int>(ns), y.data(),
+                                  static_cast<lapack_int>(ns)) != 0)
+                    return false;
+                for (std::size_t k = 0; k < ns; ++k)
+                    for (std::size_t v = 0; v < nv; ++v)
+                        d[v] -= w[k * nv + v] * y[k];
+            }
+            // (4) A line search that keeps every interval at least hMin (never reaching it: a bound
+            // that would be reached is one this method does not handle) and the objective falling.
+            double alpha = 1.0;
+            for (std::size_t v = 0; v < nv; ++v)
+                if (d[v] < 0.0)
+                    alpha = std::min(alpha, 0.5 * (x[v] - lower[v]) / -d[v]);
+            // Newton's decrement -g.d / 2 estimates how far the objective is above the optimum
+            // (Boyd and Vandenberghe, Convex Optimization, 9.5.1): done when that is 1e-12 of it.
+            const double slope = std::inner_product(g.begin(), g.end(), d.begin(), 0.0);
+            if (-0.5 * slope <= 1e-12 * std::abs(value)) {
+                converged = true;
                 break;
             }
+            bool stepped = false;
+            double trialValue = 0.0;
+            for (int halving = 0; halving < 40; ++halving, alpha *= 0.5) {
+                for (std::size_t v = 0; v < nv; ++v)
+                    trial[v] = x[v] + alpha * d[v];
+                if (!evaluate(trial, gt, trialValue)) {
+                    if (m_cancelled)
+                        return false;
+                    continue;
+                }
+                if (trialValue <= value + 1e-4 * alpha * slope) {
+                    stepped = true;
+                    break;
+                }
+            }
+            if (!stepped)
+                break;
+            x = trial;
+            g = gt;
+            value = trialValue;
+            measureWorst(); // of the trial, the last spline solved
         }
-        if (!stepped)
+        return converged;
+    };
+    if (!minimize())
+        return std::nullopt;
+    // Where a limit is broken: the augmented Lagrangian (Nocedal and Wright, Numerical
+    // Optimization, 17.4) over the limits found broken so far, each aimed kAim inside, with
+    // Newton's method for each inner problem, from where the last one ended.
+    const auto all = limitConstraints(0, m_n, m_n);
+    std::vector<char> held(all.size(), 0);
+    double previous = value, lastViolation = std::numeric_limits<double>::infinity();
+    double rhoUsed = 0.0;
+    bool settled = false;
+    for (int outer = 0; outer < kMaxOuter; ++outer) {
+        if (m_cancelled)
+            return std::nullopt;
+        m_sys.h() = m_base.intervals(x, m_n);
+        if (!m_sys.solveAll())
+            return std::nullopt;
+        double violation = 0.0, dd[5];
+        for (std::size_t k = 0; k < all.size(); ++k) {
+            const double gk = limitValue(m_sys, all[k], m_in.limits, kAim, dd);
+            violation = std::max(violation, gk);
+            if (gk > 0.0 && !held[k]) {
+                held[k] = 1;
+                terms.push_back({all[k], 0.0});
+            }
+        }
+        settled = terms.empty() || (violation <= kAimTolerance &&
+                                    std::abs(previous - value) <= 1e-10 * std::abs(value));
+        if (settled)
             break;
-        x = trial;
-        g = gt;
-        value = trialValue;
-        measureWorst(); // of the trial, the last spline solved
+        if (outer == 0)
+            rho = kRho * std::abs(value);
+        else if (violation > 0.25 * lastViolation)
+            rho *= 10.0;
+        lastViolation = violation;
+        // The multipliers from the inner problem just solved (the first one had no penalty).
+        if (outer > 0)
+            for (Term &t : terms) {
+                const double gk = limitValue(m_sys, t.c, m_in.limits, kAim, dd);
+                t.lambda = std::max(0.0, t.lambda + rhoUsed * gk);
+            }
+        rhoUsed = rho;
+        previous = value;
+        if (!minimize())
+            return std::nullopt;
     }
-    if (!converged)
+    if (!settled)
         return std::nullopt;
     m_sweepShare = 1.0;
     return candidate(m_base.intervals(x, m_n), kind, "Newton (banded Hessian)");

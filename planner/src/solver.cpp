@@ -394,40 +394,6 @@ std::vector<double> Planner::baseFromIntervals(const std::vector<double> &h) con
     return m_layout.realIntervals(h);
 }
 
-std::vector<double> Planner::windowStart(const std::vector<double> &start,
-                                         const std::vector<double> &newton)
-{
-    auto worstAt = [&](double t) {
-        std::vector<double> x(start.size());
-        for (std::size_t v = 0; v < x.size(); ++v)
-            x[v] = start[v] + t * (newton[v] - start[v]);
-        m_sys.h() = m_base.intervals(x, m_n);
-        if (!m_sys.solveAll())
-            return std::numeric_limits<double>::infinity();
-        double worst = -1.0;
-        for (std::size_t i = 0; i < m_n; ++i)
-            worst = std::max(worst, pieceWorst(i));
-        return worst;
-    };
-    auto blend = [&](double t) {
-        std::vector<double> x(start.size());
-        for (std::size_t v = 0; v < x.size(); ++v)
-            x[v] = start[v] + t * (newton[v] - start[v]);
-        return x;
-    };
-    // Both satisfy the stretches, and so does every point between them.
-    const double atStart = worstAt(0.0), atNewton = worstAt(1.0);
-    if (atStart > 0.0)
-        return atNewton < atStart ? newton : start;
-    // The start keeps the limits: as far towards Newton's plan as they stay kept (to 1/4096).
-    double lo = 0.0, hi = 1.0;
-    for (int k = 0; k < 12; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (worstAt(mid) <= 0.0 ? lo : hi) = mid;
-    }
-    return blend(lo);
-}
-
 double Planner::pieceWorst(std::size_t i) const
 {
     double d[5], g = -1.0;
@@ -479,10 +445,8 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
     const auto x0 = initialVariables(kind, moving);
     const bool windowed = static_cast<int>(x0.size()) > std::max(m_in.solver.windowThreshold, 2);
     std::optional<Candidate> best;
-    std::vector<double> windowsFrom = x0;
     if (windowed && newtonApplies(kind, x0.size())) {
-        // Where no limit is reached, the whole problem's optimum in O(n) per step; otherwise
-        // the windows, started towards it (windowStart()).
+        // The whole problem's optimum in O(n) per step; when it does not converge, the windows.
         m_newton = true;
         auto newton = solveNewton(kind, total, travelProportional(kind, x0));
         m_newton = false;
@@ -491,11 +455,9 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
             return best;
         if (newton && newton->verification.ok)
             best = std::move(newton);
-        else if (newton)
-            windowsFrom = windowStart(x0, baseFromIntervals(newton->h));
     }
     if (!best)
-        best = windowed ? solveWindowed(kind, total, windowsFrom) : solveFull(kind, x0);
+        best = windowed ? solveWindowed(kind, total, x0) : solveFull(kind, x0);
     if (m_cancelled)
         return best;
     // Windows that each keep their own share of time cannot always climb out of an

@@ -215,19 +215,13 @@ private:
     //! stroke limits and the acceleration limit of knot i (knots 1..n-1), so that pieces 0..n-1
     //! cover every limit of the spline once.
     double pieceWorst(std::size_t i) const;
-    //! Where the windows start after Newton's plan broke a limit: from a start that keeps the
-    //! limits, the point furthest towards Newton's plan that still keeps them; otherwise the
-    //! one of the two that breaks them less (a window's step is kept when it lowers the worst
-    //! excess, so the windows never end further from feasible than they began).
-    std::vector<double> windowStart(const std::vector<double> &start,
-                                    const std::vector<double> &newton);
 
     // newton.cpp
-    //! Newton's method on the whole problem without its limits, from x: the Hessian of the
-    //! objective in the variables by differences of adjoint gradients, kept to a band, and the
-    //! stretches as equalities. The plan where the gradient vanishes, or nothing when it was not
-    //! reached (a bound in the way, cancelled); whether it keeps the limits is the caller's
-    //! question (its verification).
+    //! Newton's method on the whole problem from x: the Hessian of the objective in the
+    //! variables by differences of adjoint gradients, kept to a band, and the stretches as
+    //! equalities; then, for the limits its optimum breaks, an augmented Lagrangian solved the
+    //! same way. Its plan, or nothing when it did not converge (a bound in the way, too many
+    //! rounds, cancelled); whether the plan keeps the limits is its verification's question.
     std::optional<Candidate> solveNewton(PolicyKind kind, double total, std::vector<double> x);
     //! Whether solveNewton() applies: the fixed and weighted policies, no interval bounds, not
     //! too many stretches for the number of variables, not a probe.

@@ -32,7 +32,7 @@ private slots:
     void windowedMatchesTheFullOptimum_data();
     void windowedMatchesTheFullOptimum();
     void thousandViaPoints();
-    void limitsReachedGoToTheWindows();
+    void limitsThatBindAreHeld();
     void keepsTheStrokeBetweenViaPoints();
 };
 
@@ -309,14 +309,14 @@ void TestPlan::windowedMatchesTheFullOptimum_data()
         << 300 << fixed << midpoint << 4 << false << false << 0.6;
     QTest::addRow("windows: 300 fixed midpoint, windows of 4, pinned")
         << 300 << fixed << midpoint << 4 << true << false << 0.6;
-    // At 0.5 s per interval the optimum without limits breaks them: Newton's plan is not kept,
-    // and the windows start towards it (Planner::windowStart). Where limits bind the windows
-    // stop short of the full optimum: for this script 3.3e-5 above it from their own start and
-    // 2.2e-4 from Newton's side (lower than their own in six of seven scripts tried, and three
-    // to four times faster; docs/planner.md). The bound here is that known gap, not the 1e-6
-    // of issue 12, which stays open for it.
-    QTest::addRow("Newton, then windows: 300 fixed midpoint at 0.5 s")
+    // At 0.5 s per interval the optimum without limits breaks them: Newton's method holds
+    // them by its augmented Lagrangian. The windows stop short of the full optimum there:
+    // 3.3e-5 above it for this script, the known gap of the fallback (docs/planner.md), which
+    // their row's bound (1e-4) allows for.
+    QTest::addRow("Newton: 300 fixed midpoint at 0.5 s, limits binding")
         << 300 << fixed << midpoint << 24 << false << true << 0.5;
+    QTest::addRow("windows: 300 fixed midpoint at 0.5 s, limits binding")
+        << 300 << fixed << midpoint << 24 << false << false << 0.5;
 }
 
 // The windowed solve and Newton's method against a second method, SLSQP on the whole problem at
@@ -366,10 +366,9 @@ void TestPlan::windowedMatchesTheFullOptimum()
     QCOMPARE(full.status, PlanStatus::Ok);
     QCOMPARE(windowed.status, PlanStatus::Ok);
     QVERIFY(!full.windowed);
-    const bool newtonKept = newton && secondsPerInterval > 0.5;
-    QCOMPARE(windowed.windowed, !newtonKept);
+    QCOMPARE(windowed.windowed, !newton);
     QCOMPARE(windowed.algorithm,
-             std::string(newtonKept ? "Newton (banded Hessian)" : "SLSQP (windowed)"));
+             std::string(newton ? "Newton (banded Hessian)" : "SLSQP (windowed)"));
     QVERIFY(verify(windowed.spline, in.viaPoints, in.limits, in.boundary).ok);
     if (policy == fixedPolicy)
         QCOMPARE_LE(std::abs(windowed.totalTime - in.policy.totalTime), 1e-9 * in.policy.totalTime);
@@ -387,7 +386,7 @@ void TestPlan::windowedMatchesTheFullOptimum()
     const double gap = windowedObjective / fullObjective - 1.0;
     qInfo("full %.10g (%d evaluations), windowed %.10g (%d evaluations): %+.2e", fullObjective,
           full.evaluations, windowedObjective, windowed.evaluations, gap);
-    QCOMPARE_LE(gap, secondsPerInterval > 0.5 ? 1e-6 : 1e-3);
+    QCOMPARE_LE(gap, newton || secondsPerInterval > 0.5 ? 1e-6 : 1e-4);
 }
 
 void TestPlan::thousandViaPoints()
@@ -402,25 +401,24 @@ void TestPlan::thousandViaPoints()
     QVERIFY(verify(r.spline, in.viaPoints, in.limits, in.boundary).ok);
 }
 
-void TestPlan::limitsReachedGoToTheWindows()
+void TestPlan::limitsThatBindAreHeld()
 {
-    // At 0.5 s per interval the optimum without limits breaks a limit (Newton's plan fails its
-    // verification), so the windows plan it, with their limits.
+    // At 0.5 s per interval the optimum without limits breaks some: Newton's method holds them
+    // (its augmented Lagrangian), and its plan keeps every limit with a cylinder at one.
     PlanInput in;
     in.viaPoints = testing_support::randomScript(300, 42);
     in.policy.totalTime = 0.5 * 299;
     const PlanResult r = plan(in);
     QCOMPARE(r.status, PlanStatus::Ok);
-    QCOMPARE(r.algorithm, std::string("SLSQP (windowed)"));
+    QCOMPARE(r.algorithm, std::string("Newton (banded Hessian)"));
     const Verification v = verify(r.spline, in.viaPoints, in.limits, in.boundary);
     QVERIFY(v.ok);
-    // The limits really bind at the plan: some cylinder runs at its velocity or acceleration
-    // limit to within a thousandth.
     double reach = 0.0;
     for (int j = 0; j < kCylinders; ++j)
         reach = std::max({reach, v.maxVelocity[j] / in.limits.velocity[j],
                           v.maxAcceleration[j] / in.limits.acceleration[j]});
     QCOMPARE_GT(reach, 0.999);
+    QCOMPARE_LT(reach, 1.0);
 }
 
 void TestPlan::keepsTheStrokeBetweenViaPoints()

@@ -59,14 +59,16 @@ inline bs::Project longProject(int viaPoints)
     return project;
 }
 
-//! A project whose plan runs for most of a second (more under the sanitizers), for tests that
-//! act while it runs: 600 random via points at 0.5 s each, so fast that the optimum without
-//! limits breaks them and the windowed solve finishes the plan after Newton's method (which
-//! alone plans 1000 of them at 0.6 s each in a tenth of a second).
+//! A project whose plan runs for a second or more (more under the sanitizers), for tests that
+//! act while it runs: 600 random via points at 0.5 s each with one interval bounded (at least
+//! 0.1 s, which the plan keeps anyway), so that the windowed solve plans it: Newton's method,
+//! which leaves interval bounds to the windows, plans 1000 via points in a tenth of a second.
 inline bs::Project slowProject()
 {
     bs::Project project = longProject(600);
     project.policy.totalTime = 0.5 * 599;
+    project.timing.assign(project.viaPoints.size(), bs::planner::ViaPointTiming{});
+    project.timing[0].minInterval = 0.1;
     return project;
 }
 
