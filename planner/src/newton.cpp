@@ -30,12 +30,16 @@ constexpr double kStep = 1e-7;
 constexpr double kAim = kLimitMargin;
 constexpr double kAimTolerance = 0.5 * kLimitMargin;
 constexpr double kRho = 10.0;
+//! How far the penalty may grow before a limit still broken means no plan keeps them.
+constexpr double kRhoGrowth = 1e4;
 constexpr int kMaxOuter = 30;
 
 } // namespace
 
-std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std::vector<double> x)
+std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std::vector<double> x,
+                                              bool &settled)
 {
+    settled = false;
     const std::size_t nv = x.size();
     const double wT = weightOfTime(kind), wJ = weightOfJerk(kind);
     const double hMin = minimumInterval(total);
@@ -49,6 +53,12 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
 
     // The worst limit of the current iterate, for the progress reports (measured once a step).
     double worst = 0.0;
+    bool probeAnswered = false; // a probe's iterate kept every limit
+    double objective = 0.0;     // of the last evaluation, without the penalties
+    // The best iterate that kept every limit (kLimitMargin inside), for a run that does not
+    // converge.
+    std::vector<double> bestFeasible;
+    double bestObjective = std::numeric_limits<double>::infinity();
     // The limits the augmented Lagrangian holds, with their multipliers, and its penalty.
     struct Term
     {
@@ -76,6 +86,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             std::fill(f.m[j].begin(), f.m[j].end(), 0.0);
         }
         value = 0.0;
+        objective = 0.0;
         double d[5];
         for (std::size_t i = 0; i < m_n; ++i) {
             value += wT * m_sys.h()[i];
@@ -89,6 +100,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 f.h[i] += wJ * d[4];
             }
         }
+        objective = value;
         // The augmented Lagrangian's terms (rho / 2) max(0, g_k + lambda_k / rho)^2 for the
         // limits it holds (none in the first solve).
         for (const Term &t : terms) {
@@ -254,25 +266,39 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             g = gt;
             value = trialValue;
             measureWorst(); // of the trial, the last spline solved
+            if (worst <= -kLimitMargin && objective < bestObjective) {
+                bestObjective = objective;
+                bestFeasible = x;
+            }
+            if (m_probing && worst <= -kLimitMargin) {
+                probeAnswered = true;
+                return true;
+            }
         }
         return converged;
     };
+    // Not converged: the best plan met that keeps every limit, if there was one.
+    auto unsettled = [&]() -> std::optional<Candidate> {
+        if (bestFeasible.empty() || m_cancelled)
+            return std::nullopt;
+        return candidate(m_base.intervals(bestFeasible, m_n), kind,
+                         "Newton (banded Hessian, not converged)");
+    };
     if (!minimize())
-        return std::nullopt;
+        return unsettled();
     // Where a limit is broken: the augmented Lagrangian (Nocedal and Wright, Numerical
     // Optimization, 17.4) over the limits found broken so far, each aimed kAim inside, with
     // Newton's method for each inner problem, from where the last one ended.
     const auto all = limitConstraints(0, m_n, m_n);
     std::vector<char> held(all.size(), 0);
     double previous = value, lastViolation = std::numeric_limits<double>::infinity();
-    double rhoUsed = 0.0;
-    bool settled = false;
+    double rhoFirst = 0.0, rhoUsed = 0.0;
     for (int outer = 0; outer < kMaxOuter; ++outer) {
         if (m_cancelled)
             return std::nullopt;
         m_sys.h() = m_base.intervals(x, m_n);
         if (!m_sys.solveAll())
-            return std::nullopt;
+            return unsettled();
         double violation = 0.0, dd[5];
         for (std::size_t k = 0; k < all.size(); ++k) {
             const double gk = limitValue(m_sys, all[k], m_in.limits, kAim, dd);
@@ -282,14 +308,21 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 terms.push_back({all[k], 0.0});
             }
         }
-        settled = terms.empty() || (violation <= kAimTolerance &&
-                                    std::abs(previous - value) <= 1e-10 * std::abs(value));
+        // A probe of the shortest-time search asks only whether its time is feasible: the first
+        // iterate that keeps every limit answers it.
+        settled = terms.empty() || probeAnswered ||
+                  (violation <= kAimTolerance &&
+                   (m_probing || std::abs(previous - value) <= 1e-10 * std::abs(value)));
         if (settled)
             break;
         if (outer == 0)
-            rho = kRho * std::abs(value);
+            rho = rhoFirst = kRho * std::abs(value);
         else if (violation > 0.25 * lastViolation)
             rho *= 10.0;
+        // A penalty 10^4 times its first that still leaves a limit broken: no plan of this time
+        // keeps them, as far as this method finds.
+        if (rho > kRhoGrowth * rhoFirst)
+            return unsettled();
         lastViolation = violation;
         // The multipliers from the inner problem just solved (the first one had no penalty).
         if (outer > 0)
@@ -300,10 +333,10 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         rhoUsed = rho;
         previous = value;
         if (!minimize())
-            return std::nullopt;
+            return unsettled();
     }
     if (!settled)
-        return std::nullopt;
+        return unsettled();
     m_sweepShare = 1.0;
     return candidate(m_base.intervals(x, m_n), kind, "Newton (banded Hessian)");
 }

@@ -409,11 +409,9 @@ double Planner::pieceWorst(std::size_t i) const
 
 bool Planner::newtonApplies(PolicyKind kind, std::size_t variables) const
 {
-    // Not for a probe of the shortest-time search: near the shortest time the limits bind.
     // Its step holds a column per stretch (H^-1 a_k): at most 4e6 numbers (32 MB), so that a
     // session pinned at every sample (a stretch per via point) goes to the windows.
-    return m_in.solver.newton && !m_probing &&
-           (kind == PolicyKind::Fixed || kind == PolicyKind::Weighted) &&
+    return m_in.solver.newton && (kind == PolicyKind::Fixed || kind == PolicyKind::Weighted) &&
            static_cast<double>(m_stretches.size()) * static_cast<double>(variables) <= 4e6 &&
            std::none_of(m_in.timing.begin(), m_in.timing.end(),
                         [](const ViaPointTiming &t) { return t.bounded(); });
@@ -445,27 +443,37 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
     const auto x0 = initialVariables(kind, moving);
     const bool windowed = static_cast<int>(x0.size()) > std::max(m_in.solver.windowThreshold, 2);
     std::optional<Candidate> best;
+    // A probe of the shortest-time search that Newton's method answered "no" is not asked again
+    // of the windows: on the scripts measured they never found a plan it did not (1000 via
+    // points: the same 442.53 s, in 24 s instead of 9 s).
+    bool answered = false;
     if (windowed && newtonApplies(kind, x0.size())) {
-        // The whole problem's optimum in O(n) per step; when it does not converge, the windows.
+        // The whole problem's optimum in O(n) per step; when it does not converge, the windows
+        // (with its best plan that keeps the limits, if it had one, as a rival).
         m_newton = true;
-        auto newton = solveNewton(kind, total, travelProportional(kind, x0));
+        bool settled = false;
+        auto newton = solveNewton(kind, total, travelProportional(kind, x0), settled);
         m_newton = false;
         m_sweepShare = 0.0;
         if (m_cancelled)
             return best;
         if (newton && newton->verification.ok)
             best = std::move(newton);
+        answered = settled || m_probing;
     }
-    if (!best)
-        best = windowed ? solveWindowed(kind, total, x0) : solveFull(kind, x0);
-    if (m_cancelled)
-        return best;
+    if (!answered) {
+        auto other = windowed ? solveWindowed(kind, total, x0) : solveFull(kind, x0);
+        if (m_cancelled)
+            return best;
+        if (other && better(*other, best))
+            best = std::move(other);
+    }
     // Windows that each keep their own share of time cannot always climb out of an
     // infeasible start. Then start where the motion needs time, and for problems the dense
     // solver still handles in seconds, solve the whole problem at once.
     // (A probe of a search tries the second start too, but not the dense solve: it would cost
     // seconds on every infeasible probe.)
-    if (windowed && !(best && best->verification.ok)) {
+    if (windowed && !answered && !(best && best->verification.ok)) {
         auto again = solveWindowed(kind, total, travelProportional(kind, x0));
         if (m_cancelled)
             return best;

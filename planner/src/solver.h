@@ -220,9 +220,12 @@ private:
     //! Newton's method on the whole problem from x: the Hessian of the objective in the
     //! variables by differences of adjoint gradients, kept to a band, and the stretches as
     //! equalities; then, for the limits its optimum breaks, an augmented Lagrangian solved the
-    //! same way. Its plan, or nothing when it did not converge (a bound in the way, too many
-    //! rounds, cancelled); whether the plan keeps the limits is its verification's question.
-    std::optional<Candidate> solveNewton(PolicyKind kind, double total, std::vector<double> x);
+    //! same way. Whether its plan keeps the limits is its verification's question.
+    //! `settled`: whether it converged (for a probe of the search: found a plan that keeps
+    //! every limit); when it did not, the plan returned, if any, is the best one it met that
+    //! keeps them.
+    std::optional<Candidate> solveNewton(PolicyKind kind, double total, std::vector<double> x,
+                                         bool &settled);
     //! Whether solveNewton() applies: the fixed and weighted policies, no interval bounds, not
     //! too many stretches for the number of variables, not a probe.
     bool newtonApplies(PolicyKind kind, std::size_t variables) const;

@@ -24,6 +24,7 @@ private slots:
     void equalPolicyIsTheBaseline();
     void fixedBelowTMinIsAnInputError();
     void infeasibleFixedReportsSmallestFeasibleTime();
+    void aLongScriptPlansAtItsShortestFeasibleTime();
     void inputErrors_data();
     void inputErrors();
     void cancelStopsPromptly();
@@ -153,6 +154,25 @@ void TestPlan::infeasibleFixedReportsSmallestFeasibleTime()
     const PlanResult again = plan(in);
     QCOMPARE(again.status, PlanStatus::Ok);
     QVERIFY(verify(again.spline, in.viaPoints, in.limits, in.boundary).ok);
+}
+
+void TestPlan::aLongScriptPlansAtItsShortestFeasibleTime()
+{
+    // The search's probes of a long script are Newton's (planner/src/newton.cpp): the time it
+    // reports must plan, as the window's Fix and --find-shortest-time then ask it to.
+    PlanInput in;
+    in.viaPoints = testing_support::randomScript(100, 42);
+    in.policy.totalTime = 0.35 * 99;
+    const PlanResult r = plan(in);
+    QCOMPARE(r.status, PlanStatus::Infeasible);
+    QVERIFY(std::isfinite(r.minFeasibleTime));
+    QCOMPARE_GT(r.minFeasibleTime, in.policy.totalTime);
+    in.policy.totalTime = r.minFeasibleTime;
+    const PlanResult again = plan(in);
+    QCOMPARE(again.status, PlanStatus::Ok);
+    QVERIFY(verify(again.spline, in.viaPoints, in.limits, in.boundary).ok);
+    qInfo("shortest feasible time %.4f s, planned by %s", r.minFeasibleTime,
+          again.algorithm.c_str());
 }
 
 void TestPlan::inputErrors_data()
