@@ -309,10 +309,12 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             }
         }
         // A probe of the shortest-time search asks only whether its time is feasible: the first
-        // iterate that keeps every limit answers it.
-        settled = terms.empty() || probeAnswered ||
-                  (violation <= kAimTolerance &&
-                   (m_probing || std::abs(previous - value) <= 1e-10 * std::abs(value)));
+        // iterate that keeps every limit kLimitMargin inside answers it. A whole run with the
+        // same time takes the same steps up to there and keeps that iterate as its best
+        // feasible one, so the time a probe found feasible plans.
+        settled =
+            terms.empty() || probeAnswered ||
+            (violation <= kAimTolerance && std::abs(previous - value) <= 1e-10 * std::abs(value));
         if (settled)
             break;
         if (outer == 0)
