@@ -13,6 +13,19 @@
 
 using namespace bs::planner;
 
+namespace {
+
+//! A random script of `viaPoints` via points under the fixed policy, `secondsPerInterval` each.
+PlanInput randomInput(int viaPoints, unsigned seed, double secondsPerInterval)
+{
+    PlanInput in;
+    in.viaPoints = testing_support::randomScript(viaPoints, seed);
+    in.policy.totalTime = secondsPerInterval * (viaPoints - 1);
+    return in;
+}
+
+} // namespace
+
 class TestPlan : public QObject
 {
     Q_OBJECT
@@ -160,9 +173,7 @@ void TestPlan::aLongScriptPlansAtItsShortestFeasibleTime()
 {
     // The search's probes of a long script are Newton's (planner/src/newton.cpp): the time it
     // reports must plan, as the window's Fix and --find-shortest-time then ask it to.
-    PlanInput in;
-    in.viaPoints = testing_support::randomScript(100, 42);
-    in.policy.totalTime = 0.35 * 99;
+    PlanInput in = randomInput(100, 42, 0.35);
     const PlanResult r = plan(in);
     QCOMPARE(r.status, PlanStatus::Infeasible);
     QVERIFY(std::isfinite(r.minFeasibleTime));
@@ -411,9 +422,7 @@ void TestPlan::windowedMatchesTheFullOptimum()
 
 void TestPlan::thousandViaPoints()
 {
-    PlanInput in;
-    in.viaPoints = testing_support::randomScript(1000, 1000);
-    in.policy.totalTime = 0.6 * 999;
+    const PlanInput in = randomInput(1000, 1000, 0.6);
     const PlanResult r = plan(in);
     QCOMPARE(r.status, PlanStatus::Ok);
     QCOMPARE(r.algorithm, std::string("Newton (banded Hessian)"));
@@ -425,9 +434,7 @@ void TestPlan::limitsThatBindAreHeld()
 {
     // At 0.5 s per interval the optimum without limits breaks some: Newton's method holds them
     // (its augmented Lagrangian), and its plan keeps every limit with a cylinder at one.
-    PlanInput in;
-    in.viaPoints = testing_support::randomScript(300, 42);
-    in.policy.totalTime = 0.5 * 299;
+    const PlanInput in = randomInput(300, 42, 0.5);
     const PlanResult r = plan(in);
     QCOMPARE(r.status, PlanStatus::Ok);
     QCOMPARE(r.algorithm, std::string("Newton (banded Hessian)"));
