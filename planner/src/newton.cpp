@@ -150,7 +150,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
             std::fill(hess.begin(), hess.end(), 0.0);
             std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
-            for (std::size_t c = 0; c < groups; ++c) {
+            for (std::size_t c = 0; c < std::min(groups, nv); ++c) {
                 xp = x;
                 for (std::size_t v = c; v < nv; v += groups)
                     xp[v] += kStep * std::max(std::abs(x[v]), hMin);
@@ -238,6 +238,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             for (std::size_t v = 0; v < nv; ++v)
                 if (d[v] < 0.0)
                     alpha = std::min(alpha, 0.5 * (x[v] - lower[v]) / -d[v]);
+            if (!(alpha > 0.0))
+                break; // an interval at its smallest already: a bound this method does not hold
             // Newton's decrement -g.d / 2 estimates how far the objective is above the optimum
             // (Boyd and Vandenberghe, Convex Optimization, 9.5.1): done when that is 1e-12 of it.
             const double slope = std::inner_product(g.begin(), g.end(), d.begin(), 0.0);
@@ -318,7 +320,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         if (settled)
             break;
         if (outer == 0)
-            rho = rhoFirst = kRho * std::abs(value);
+            rho = rhoFirst = kRho * std::max(std::abs(value), 1e-300);
         else if (violation > 0.25 * lastViolation)
             rho *= 10.0;
         // A penalty 10^4 times its first that still leaves a limit broken: no plan of this time
@@ -340,7 +342,14 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     if (!settled)
         return unsettled();
     m_sweepShare = 1.0;
-    return candidate(m_base.intervals(x, m_n), kind, "Newton (banded Hessian)");
+    Candidate plan = candidate(m_base.intervals(x, m_n), kind, "Newton (banded Hessian)");
+    if (!plan.verification.ok) {
+        // Its own limits met, the independent check not (it also checks continuity, timing and
+        // the ends): the windows get their turn, with the best iterate that passed as a rival.
+        settled = false;
+        return unsettled();
+    }
+    return plan;
 }
 
 } // namespace bs::planner::detail

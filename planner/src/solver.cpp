@@ -409,9 +409,11 @@ double Planner::pieceWorst(std::size_t i) const
 
 bool Planner::newtonApplies(PolicyKind kind, std::size_t variables) const
 {
-    // Its step holds a column per stretch (H^-1 a_k): at most 4e6 numbers (32 MB), so that a
-    // session pinned at every sample (a stretch per via point) goes to the windows.
+    // Its step holds a column per stretch (H^-1 a_k): at most 4e6 numbers (32 MB), and solves
+    // their Schur complement, dense: at most 500 stretches (500^3 / 3 flops). A session pinned
+    // at every sample (a stretch per via point) goes to the windows.
     return m_in.solver.newton && (kind == PolicyKind::Fixed || kind == PolicyKind::Weighted) &&
+           m_stretches.size() <= 500 &&
            static_cast<double>(m_stretches.size()) * static_cast<double>(variables) <= 4e6 &&
            std::none_of(m_in.timing.begin(), m_in.timing.end(),
                         [](const ViaPointTiming &t) { return t.bounded(); });
@@ -459,7 +461,8 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
             return best;
         if (newton && newton->verification.ok)
             best = std::move(newton);
-        answered = settled || m_probing;
+        // Settled and verified, or a probe's answer either way.
+        answered = m_probing || (settled && best);
     }
     if (!answered) {
         auto other = windowed ? solveWindowed(kind, total, x0) : solveFull(kind, x0);

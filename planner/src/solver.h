@@ -227,7 +227,7 @@ private:
     std::optional<Candidate> solveNewton(PolicyKind kind, double total, std::vector<double> x,
                                          bool &settled);
     //! Whether solveNewton() applies: the fixed and weighted policies, no interval bounds, not
-    //! too many stretches for the number of variables, not a probe.
+    //! too many stretches (at most 500, and 4e6 for their number times the variables').
     bool newtonApplies(PolicyKind kind, std::size_t variables) const;
 
     // windowed.cpp

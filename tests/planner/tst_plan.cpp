@@ -328,7 +328,7 @@ void TestPlan::windowedMatchesTheFullOptimum_data()
             << 200 << fixed << midpoint << 24 << false << newton << 0.6;
         QTest::addRow("%s: 200 weighted midpoint", method)
             << 200 << weighted << midpoint << 24 << false << newton << 0.6;
-        QTest::addRow("%s: 300 fixed midpoint, pinned", method)
+        QTest::addRow("%s: 300 fixed midpoint, pins and holds", method)
             << 300 << fixed << midpoint << 24 << true << newton << 0.6;
     }
     QTest::addRow("windows: 100 min_speed midpoint")
@@ -338,7 +338,7 @@ void TestPlan::windowedMatchesTheFullOptimum_data()
     // default windows of 24. Pins every 10 via points end stretches inside the coarse windows.
     QTest::addRow("windows: 300 fixed midpoint, windows of 4")
         << 300 << fixed << midpoint << 4 << false << false << 0.6;
-    QTest::addRow("windows: 300 fixed midpoint, windows of 4, pinned")
+    QTest::addRow("windows: 300 fixed midpoint, windows of 4, pins and holds")
         << 300 << fixed << midpoint << 4 << true << false << 0.6;
     // At 0.5 s per interval the optimum without limits breaks them: Newton's method holds
     // them by its augmented Lagrangian. The windows stop short of the full optimum there:
@@ -371,15 +371,21 @@ void TestPlan::windowedMatchesTheFullOptimum()
     in.policy.totalTime = secondsPerInterval * (viaPoints - 1);
     in.virtualKnots = static_cast<VirtualKnots>(knots);
     if (pinned) {
-        // Pinned where the equal-interval spline of 1.5 T arrives, so that a plan meets them.
+        // A hold of 1 s every 30 via points (each move its own spline, its ends fixed knots),
+        // and pins every 10 where the equal-interval spline of 1.5 T with those holds arrives,
+        // so that a plan meets them.
+        in.timing.assign(in.viaPoints.size(), ViaPointTiming{});
+        for (std::size_t v = 30; v + 1 < in.viaPoints.size(); v += 30)
+            in.timing[v].hold = 1.0;
+        in.policy.totalTime += totalHold(in.timing);
         PlanInput equal = in;
         equal.policy.kind = PolicyKind::Equal;
         equal.policy.totalTime *= 1.5;
         const PlanResult e = plan(equal);
         QCOMPARE(e.status, PlanStatus::Ok);
-        in.timing.assign(in.viaPoints.size(), ViaPointTiming{});
         for (std::size_t v = 10; v + 1 < in.viaPoints.size(); v += 10)
-            in.timing[v].arrival = e.arrivalTimes[v];
+            if (!in.timing[v].held())
+                in.timing[v].arrival = e.arrivalTimes[v];
         in.policy.totalTime = equal.policy.totalTime;
     }
     // The full problem, once per input (rows that differ only in the method share it).

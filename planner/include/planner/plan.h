@@ -120,9 +120,12 @@ struct PlanResult
     std::vector<Violation> violations; //!< empty when Ok
     //! When a fixed-T plan is infeasible: the smallest total time for which one was found [s].
     double minFeasibleTime = std::numeric_limits<double>::quiet_NaN();
-    int evaluations = 0;   //!< objective evaluations, all stages
-    double solveMs = 0.0;  //!< wall time of plan() [ms]
-    std::string algorithm; //!< what produced the plan, e.g. "SLSQP", "SLSQP (windowed)"
+    int evaluations = 0;  //!< objective evaluations, all stages
+    double solveMs = 0.0; //!< wall time of plan() [ms]
+    //! What produced the plan, e.g. "SLSQP", "SLSQP (windowed)", "Newton (banded Hessian)".
+    std::string algorithm;
+    //! The windowed solve ran: a long script where Newton's method does not apply or did not
+    //! converge (the plan is still the better of the two; `algorithm` says whose).
     bool windowed = false;
 };
 
