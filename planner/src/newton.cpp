@@ -51,7 +51,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     addStretches(sp, 0, nv, x, [](std::size_t v) { return v; });
     const std::size_t ns = sp.equalities.size();
 
-    // The worst limit of the current iterate, for the progress reports (measured once a step).
+    // The worst limit of the current iterate (measured once a step): for the progress reports,
+    // the best feasible iterate and a probe's answer.
     double worst = 0.0;
     bool probeAnswered = false; // a probe's iterate kept every limit
     double objective = 0.0;     // of the last evaluation, without the penalties

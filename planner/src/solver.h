@@ -272,7 +272,7 @@ private:
     bool m_newton = false; //!< solveNewton() is running: its progress is m_sweepShare
     PlanStage m_stage = PlanStage::FirstSolve;
     int m_stageEvaluations = 0; //!< evaluations since the stage began
-    double m_sweepShare = 0.0;  //!< share of the first windowed sweep done (0..1)
+    double m_sweepShare = 0.0;  //!< share of the first windowed sweep (or Newton run) done (0..1)
 };
 
 template <class Index>
