@@ -19,8 +19,9 @@ namespace {
 //! diagonal: they slow Newton's convergence to that linear rate, never its answer, which is
 //! where the exact gradient vanishes.
 constexpr std::size_t kBand = 8;
-//! Newton iterations of one (inner) problem before giving the plan to the windows.
-constexpr int kMaxIterations = 40;
+//! New Hessians, and steps, of one (inner) problem before it counts as unfinished.
+constexpr int kMaxHessians = 40;
+constexpr int kMaxSteps = 200;
 //! Finite-difference step for the Hessian, relative to each variable: about the square root of
 //! the gradient's relative rounding (1e-14), which balances rounding against truncation.
 constexpr double kStep = 1e-7;
@@ -33,6 +34,10 @@ constexpr double kRho = 10.0;
 //! How far the penalty may grow before a limit still broken means no plan keeps them.
 constexpr double kRhoGrowth = 1e4;
 constexpr int kMaxOuter = 30;
+//! Newton's decrement, relative to the objective, at which a problem counts as solved.
+constexpr double kTolerance = 1e-12;
+//! A stale Hessian is kept while each step shrinks the decrement at least this much.
+constexpr double kContraction = 0.5;
 
 } // namespace
 
@@ -133,129 +138,179 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     const std::size_t ldab = band + 1;
     std::vector<double> g(nv), gp(nv), xp(nv), hess(ldab * nv), d(nv), z(nv), w(nv * ns);
     std::vector<double> trial(nv), gt(nv);
+    std::vector<double> factors, schur;
+    auto solveH = [&](double *rhs, std::size_t columns) {
+        return LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
+                              static_cast<lapack_int>(band), static_cast<lapack_int>(columns),
+                              factors.data(), static_cast<lapack_int>(ldab), rhs,
+                              static_cast<lapack_int>(nv)) == 0;
+    };
     auto measureWorst = [&] {
         worst = -1.0;
         for (std::size_t i = 0; i < m_n; ++i)
             worst = std::max(worst, pieceWorst(i));
     };
     double value = 0.0;
-    // Newton's method from x on the current objective: true when it converged.
-    auto minimize = [&]() -> bool {
-        if (!evaluate(x, g, value))
+    // The Hessian's Cholesky factors and, for the stretches, W = H^-1 A^T and the Cholesky factors
+    // of S = A W, kept from one iteration to the next (and from one inner problem of the
+    // augmented Lagrangian to the next while its penalty and terms stay): a stale Hessian costs
+    // one gradient a step instead of 2 band + 2 (Shamanskii's modification of Newton's method).
+    bool haveFactors = false;
+    double factorsRho = 0.0;
+    std::size_t factorsTerms = 0;
+    // Computes the banded Hessian at x (whose gradient is g) and its factors.
+    auto refresh = [&]() -> bool {
+        haveFactors = false;
+        // (1) The banded Hessian by differences of the gradient, 2 band + 1 gradients at once
+        // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
+        std::fill(hess.begin(), hess.end(), 0.0);
+        std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
+        for (std::size_t c = 0; c < std::min(groups, nv); ++c) {
+            xp = x;
+            for (std::size_t v = c; v < nv; v += groups)
+                xp[v] += kStep * std::max(std::abs(x[v]), hMin);
+            double vp = 0.0;
+            if (!evaluate(xp, gp, vp))
+                return false;
+            for (std::size_t v = c; v < nv; v += groups) {
+                const double step = xp[v] - x[v];
+                const std::size_t u0 = v >= band ? v - band : 0, u1 = std::min(nv, v + band + 1);
+                for (std::size_t u = u0; u < u1; ++u)
+                    full[u * groups + (v + band - u)] = (gp[u] - g[u]) / step;
+            }
+        }
+        // Symmetrised into LAPACK's lower band storage: AB(1 + u - v, v) = H(u, v), u >= v.
+        double diagonal = 0.0;
+        for (std::size_t v = 0; v < nv; ++v)
+            for (std::size_t u = v; u < std::min(nv, v + band + 1); ++u) {
+                const double huv =
+                    0.5 * (full[u * groups + (v + band - u)] + full[v * groups + (u + band - v)]);
+                hess[v * ldab + (u - v)] = huv;
+                if (u == v)
+                    diagonal = std::max(diagonal, std::abs(huv));
+            }
+        // (2) Its Cholesky factors, shifted by a multiple of the identity until they exist.
+        double shift = 0.0;
+        bool factored = false;
+        for (int attempt = 0; attempt < 12 && !factored; ++attempt) {
+            factors = hess;
+            for (std::size_t v = 0; v < nv; ++v)
+                factors[v * ldab] += shift;
+            factored = LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
+                                      static_cast<lapack_int>(band), factors.data(),
+                                      static_cast<lapack_int>(ldab)) == 0;
+            shift = shift == 0.0 ? 1e-10 * diagonal : 10.0 * shift;
+        }
+        if (!factored)
             return false;
+        // (3) For the stretches: W = H^-1 A^T and the factors of S = A W (one row per stretch).
+        if (ns > 0) {
+            std::fill(w.begin(), w.end(), 0.0);
+            for (std::size_t k = 0; k < ns; ++k)
+                for (const auto &[v, coef] : sp.equalities[k].terms)
+                    w[k * nv + v] = coef;
+            if (!solveH(w.data(), ns))
+                return false;
+            schur.assign(ns * ns, 0.0);
+            for (std::size_t k = 0; k < ns; ++k)
+                for (const auto &[v, coef] : sp.equalities[k].terms)
+                    for (std::size_t l = 0; l < ns; ++l)
+                        schur[l * ns + k] += coef * w[l * nv + v];
+            if (LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(ns), schur.data(),
+                               static_cast<lapack_int>(ns)) != 0)
+                return false;
+        }
+        haveFactors = true;
+        factorsRho = rho;
+        factorsTerms = terms.size();
+        return true;
+    };
+    // The Newton step d at x: H d + A^T y = -g with A d = b - A x, by the Schur complement.
+    auto direction = [&]() -> bool {
+        for (std::size_t v = 0; v < nv; ++v)
+            z[v] = -g[v];
+        if (!solveH(z.data(), 1))
+            return false;
+        d = z;
+        if (ns == 0)
+            return true;
+        std::vector<double> y(ns, 0.0);
+        for (std::size_t k = 0; k < ns; ++k) {
+            const auto &eq = sp.equalities[k];
+            double az = 0.0, ax = 0.0;
+            for (const auto &[v, coef] : eq.terms) {
+                az += coef * z[v];
+                ax += coef * x[v];
+            }
+            y[k] = az - (eq.bound - ax);
+        }
+        if (LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(ns), 1, schur.data(),
+                           static_cast<lapack_int>(ns), y.data(), static_cast<lapack_int>(ns)) != 0)
+            return false;
+        for (std::size_t k = 0; k < ns; ++k)
+            for (std::size_t v = 0; v < nv; ++v)
+                d[v] -= w[k * nv + v] * y[k];
+        return true;
+    };
+    // Newton's method from x on the current objective.
+    enum class NewtonOutcome
+    {
+        Converged,
+        Unfinished,
+        Failed
+    };
+    auto minimize = [&]() -> NewtonOutcome {
+        if (!evaluate(x, g, value))
+            return NewtonOutcome::Failed;
         measureWorst();
-        bool converged = false;
-        for (int it = 0; it < kMaxIterations; ++it) {
+        // The decrement of the last step taken: a stale Hessian is kept while each step shrinks it
+        // by kContraction, a rate at which one gradient a step beats a new Hessian.
+        double lastDecrement = std::numeric_limits<double>::infinity();
+        bool forceFresh = false;
+        for (int it = 0, hessians = 0; it < kMaxSteps;) {
             m_sweepShare = std::min(1.0, (it + 1.0) / 12.0);
-            // (1) The banded Hessian by differences of the gradient, 2 band + 1 gradients at once
-            // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
-            std::fill(hess.begin(), hess.end(), 0.0);
-            std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
-            for (std::size_t c = 0; c < std::min(groups, nv); ++c) {
-                xp = x;
-                for (std::size_t v = c; v < nv; v += groups)
-                    xp[v] += kStep * std::max(std::abs(x[v]), hMin);
-                double vp = 0.0;
-                if (!evaluate(xp, gp, vp))
-                    return false;
-                for (std::size_t v = c; v < nv; v += groups) {
-                    const double step = xp[v] - x[v];
-                    const std::size_t u0 = v >= band ? v - band : 0,
-                                      u1 = std::min(nv, v + band + 1);
-                    for (std::size_t u = u0; u < u1; ++u)
-                        full[u * groups + (v + band - u)] = (gp[u] - g[u]) / step;
-                }
+            const bool stale =
+                haveFactors && !forceFresh && factorsRho == rho && factorsTerms == terms.size();
+            if (!stale) {
+                if (++hessians > kMaxHessians)
+                    return NewtonOutcome::Unfinished;
+                if (!refresh())
+                    return NewtonOutcome::Failed;
             }
-            // Symmetrised into LAPACK's lower band storage: AB(1 + u - v, v) = H(u, v), u >= v.
-            double diagonal = 0.0;
-            for (std::size_t v = 0; v < nv; ++v)
-                for (std::size_t u = v; u < std::min(nv, v + band + 1); ++u) {
-                    const double huv = 0.5 * (full[u * groups + (v + band - u)] +
-                                              full[v * groups + (u + band - v)]);
-                    hess[v * ldab + (u - v)] = huv;
-                    if (u == v)
-                        diagonal = std::max(diagonal, std::abs(huv));
-                }
-            // (2) Its Cholesky factors, shifted by a multiple of the identity until they exist.
-            std::vector<double> factors;
-            double shift = 0.0;
-            for (int attempt = 0; attempt < 12; ++attempt) {
-                factors = hess;
-                for (std::size_t v = 0; v < nv; ++v)
-                    factors[v * ldab] += shift;
-                if (LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
-                                   static_cast<lapack_int>(band), factors.data(),
-                                   static_cast<lapack_int>(ldab)) == 0)
-                    break;
-                shift = shift == 0.0 ? 1e-10 * diagonal : 10.0 * shift;
-                factors.clear();
-            }
-            if (factors.empty())
-                return false;
-            auto solveH = [&](double *rhs, std::size_t columns) {
-                return LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
-                                      static_cast<lapack_int>(band),
-                                      static_cast<lapack_int>(columns), factors.data(),
-                                      static_cast<lapack_int>(ldab), rhs,
-                                      static_cast<lapack_int>(nv)) == 0;
-            };
-            // (3) The step: H d + A^T y = -g with A d = b - A x, by the Schur complement
-            // S = A H^-1 A^T (one row per stretch).
-            for (std::size_t v = 0; v < nv; ++v)
-                z[v] = -g[v];
-            if (!solveH(z.data(), 1))
-                return false;
-            d = z;
-            if (ns > 0) {
-                std::fill(w.begin(), w.end(), 0.0);
-                for (std::size_t k = 0; k < ns; ++k)
-                    for (const auto &[v, coef] : sp.equalities[k].terms)
-                        w[k * nv + v] = coef;
-                if (!solveH(w.data(), ns))
-                    return false;
-                std::vector<double> s(ns * ns, 0.0), y(ns, 0.0);
-                for (std::size_t k = 0; k < ns; ++k) {
-                    const auto &eq = sp.equalities[k];
-                    double az = 0.0, ax = 0.0;
-                    for (const auto &[v, coef] : eq.terms) {
-                        az += coef * z[v];
-                        ax += coef * x[v];
-                        for (std::size_t l = 0; l < ns; ++l)
-                            s[l * ns + k] += coef * w[l * nv + v];
-                    }
-                    y[k] = az - (eq.bound - ax);
-                }
-                if (LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(ns), 1, s.data(),
-                                  static_cast<lapack_int>(ns), y.data(),
-                                  static_cast<lapack_int>(ns)) != 0)
-                    return false;
-                for (std::size_t k = 0; k < ns; ++k)
-                    for (std::size_t v = 0; v < nv; ++v)
-                        d[v] -= w[k * nv + v] * y[k];
-            }
-            // (4) A line search that keeps every interval at least hMin (never reaching it: a bound
-            // that would be reached is one this method does not handle) and the objective falling.
+            if (!direction())
+                return NewtonOutcome::Failed;
+            // (4) A line search that keeps every interval at least hMin (never reaching it: a
+            // bound that would be reached is one this method does not handle) and the objective
+            // falling.
             double alpha = 1.0;
             for (std::size_t v = 0; v < nv; ++v)
                 if (d[v] < 0.0)
                     alpha = std::min(alpha, 0.5 * (x[v] - lower[v]) / -d[v]);
+            // Newton's decrement -g.d / 2 estimates how far the objective is above the optimum
+            // (Boyd and Vandenberghe, Convex Optimization, 9.5.1): done when that is kTolerance
+            // of it. With a stale Hessian H~ it is g.H~^-1 g / 2, an estimate within the spread
+            // of the eigenvalues of H~^-1 H.
+            const double slope = std::inner_product(g.begin(), g.end(), d.begin(), 0.0);
+            const double decrement = -0.5 * slope;
+            if (stale &&
+                !(decrement <= kContraction * lastDecrement && slope < 0.0 && alpha > 0.0)) {
+                forceFresh = true; // the stale Hessian no longer contracts: a new one, same x
+                continue;
+            }
+            forceFresh = false;
             if (!(alpha > 0.0))
                 break; // an interval at its smallest already: a bound this method does not hold
-            // Newton's decrement -g.d / 2 estimates how far the objective is above the optimum
-            // (Boyd and Vandenberghe, Convex Optimization, 9.5.1): done when that is 1e-12 of it.
-            const double slope = std::inner_product(g.begin(), g.end(), d.begin(), 0.0);
-            if (-0.5 * slope <= 1e-12 * std::abs(value)) {
-                converged = true;
-                break;
-            }
+            if (decrement <= kTolerance * std::abs(value))
+                return NewtonOutcome::Converged;
             bool stepped = false;
             double trialValue = 0.0;
+            const double firstAlpha = alpha;
             for (int halving = 0; halving < 40; ++halving, alpha *= 0.5) {
                 for (std::size_t v = 0; v < nv; ++v)
                     trial[v] = x[v] + alpha * d[v];
                 if (!evaluate(trial, gt, trialValue)) {
                     if (m_cancelled)
-                        return false;
+                        return NewtonOutcome::Failed;
                     continue;
                 }
                 if (trialValue <= value + 1e-4 * alpha * slope) {
@@ -263,8 +318,16 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                     break;
                 }
             }
-            if (!stepped)
-                break;
+            if (!stepped) {
+                if (!stale)
+                    break;
+                forceFresh = true; // the stale Hessian's step failed: a new one, same x
+                continue;
+            }
+            ++it;
+            // A step the stale Hessian had to shorten: its model is off, a new one next step.
+            forceFresh = stale && alpha < firstAlpha;
+            lastDecrement = decrement;
             x = trial;
             g = gt;
             value = trialValue;
@@ -275,10 +338,10 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             }
             if (m_probing && worst <= -kLimitMargin) {
                 probeAnswered = true;
-                return true;
+                return NewtonOutcome::Converged;
             }
         }
-        return converged;
+        return NewtonOutcome::Unfinished;
     };
     // Not converged: the best plan met that keeps every limit, if there was one.
     auto unsettled = [&]() -> std::optional<Candidate> {
@@ -287,7 +350,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         return candidate(m_base.intervals(bestFeasible, m_n), kind,
                          "Newton (banded Hessian, not converged)");
     };
-    if (!minimize())
+    if (minimize() != NewtonOutcome::Converged)
         return unsettled();
     // Where a limit is broken: the augmented Lagrangian (Nocedal and Wright, Numerical
     // Optimization, 17.4) over the limits found broken so far, each aimed kAim inside, with
@@ -296,6 +359,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     std::vector<char> held(all.size(), 0);
     double previous = value, lastViolation = std::numeric_limits<double>::infinity();
     double rhoFirst = 0.0, rhoUsed = 0.0;
+    // An inner problem left unfinished (out of steps, or stalled) still moved the iterate and the
+    // multipliers' estimates on, so the outer iterations go on; only a finished one settles.
+    bool innerConverged = true;
     for (int outer = 0; outer < kMaxOuter; ++outer) {
         if (m_cancelled)
             return std::nullopt;
@@ -315,9 +381,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         // iterate that keeps every limit kLimitMargin inside answers it. A whole run with the
         // same time takes the same steps up to there and keeps that iterate as its best
         // feasible one, so the time a probe found feasible plans.
-        settled =
-            terms.empty() || probeAnswered ||
-            (violation <= kAimTolerance && std::abs(previous - value) <= 1e-10 * std::abs(value));
+        settled = terms.empty() || probeAnswered ||
+                  (innerConverged && violation <= kAimTolerance &&
+                   std::abs(previous - value) <= 1e-10 * std::abs(value));
         if (settled)
             break;
         if (outer == 0)
@@ -337,8 +403,10 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             }
         rhoUsed = rho;
         previous = value;
-        if (!minimize())
+        const NewtonOutcome inner = minimize();
+        if (inner == NewtonOutcome::Failed)
             return unsettled();
+        innerConverged = inner == NewtonOutcome::Converged;
     }
     if (!settled)
         return unsettled();
