@@ -17,6 +17,7 @@ add_library(planner STATIC
   src/verify.cpp
   src/windowed.cpp
   src/newton.cpp
+  src/time_scaling.cpp
   src/session.cpp
 )
 add_library(bs::planner ALIAS planner)

@@ -19,6 +19,10 @@ namespace {
 //! diagonal: they slow Newton's convergence to that linear rate, never its answer, which is
 //! where the exact gradient vanishes.
 constexpr std::size_t kBand = 8;
+//! The barrier's (the shortest time's) half-bandwidth: near a limit its term's curvature,
+//! 1 / g^2, is many orders of magnitude above its neighbours', and reaches that much further
+//! before 0.27 per knot makes it small (band 8 converged linearly there, at 0.9 a step).
+constexpr std::size_t kBarrierBand = 12;
 //! New Hessians, and steps, of one (inner) problem before it counts as unfinished.
 constexpr int kMaxHessians = 40;
 constexpr int kMaxSteps = 200;
@@ -34,16 +38,28 @@ constexpr double kRho = 10.0;
 //! How far the penalty may grow before a limit still broken means no plan keeps them.
 constexpr double kRhoGrowth = 1e4;
 constexpr int kMaxOuter = 30;
+//! How near its limit (in the normalised value g) a limit is held from the start of a run from
+//! a plan that keeps every limit.
+constexpr double kNearLimit = 0.05;
 //! Newton's decrement, relative to the objective, at which a problem counts as solved.
 constexpr double kTolerance = 1e-12;
+//! How far above the shortest time the barrier's last point may be, relative: m / t.
+constexpr double kBarrierGap = 5e-4;
+//! The barrier's first t, times m / T: its first centre lies about 1 / 10 of T from the shortest
+//! time, near the start (at t = m / T it lies far beyond, and the way there and back cost 30 %
+//! more).
+constexpr double kBarrierStart = 10.0;
 //! A stale Hessian is kept while each step shrinks the decrement at least this much.
 constexpr double kContraction = 0.5;
 
 } // namespace
 
 std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std::vector<double> x,
-                                              bool &settled)
+                                              bool &settled, NewtonRun run,
+                                              std::vector<double> *shortest)
 {
+    const bool fromFeasible = run == NewtonRun::FromFeasible;
+    const bool barrier = run == NewtonRun::ShortestTime;
     settled = false;
     const std::size_t nv = x.size();
     const double wT = weightOfTime(kind), wJ = weightOfJerk(kind);
@@ -53,7 +69,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         lower[v] = m_base.lowerBound(v, hMin);
     // The stretches' times (the total time, the pins) as equalities A x = b.
     detail::Subproblem sp;
-    addStretches(sp, 0, nv, x, [](std::size_t v) { return v; });
+    if (!barrier) // the shortest time has no anchors (scaling applies only without pins)
+        addStretches(sp, 0, nv, x, [](std::size_t v) { return v; });
     const std::size_t ns = sp.equalities.size();
 
     // The worst limit of the current iterate (measured once a step): for the progress reports,
@@ -73,12 +90,30 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     };
     std::vector<Term> terms;
     double rho = 1.0;
+    // The shortest-time problem's barrier parameter t (rho holds it too, so that a new t means
+    // a new Hessian), and every limit with its logarithmic barrier.
+    double barrierT = 0.0;
+    const auto all = limitConstraints(0, m_n, m_n);
     SplineSystem::Partials f;
     for (int j = 0; j < kCylinders; ++j) {
         f.q[j].resize(m_n + 1);
         f.m[j].resize(m_n + 1);
     }
     f.h.resize(m_n);
+    // Adds coef times a limit's partials d (over q0, q1, m0, m1, h of its piece) to f.
+    auto addPartials = [&](const LimitConstraint &c, double coef, const double d[5]) {
+        const int j = c.cylinder;
+        const std::size_t i = c.index;
+        if (c.kind == LimitConstraint::Acceleration) {
+            f.m[j][i] += coef * d[2];
+            return;
+        }
+        f.q[j][i] += coef * d[0];
+        f.q[j][i + 1] += coef * d[1];
+        f.m[j][i] += coef * d[2];
+        f.m[j][i + 1] += coef * d[3];
+        f.h[i] += coef * d[4];
+    };
     // The objective timeWeight * sum h + jerkWeight * J (eq. (15), (20)) at xv, and its gradient.
     auto evaluate = [&](const std::vector<double> &xv, std::vector<double> &gradient,
                         double &value) {
@@ -91,22 +126,38 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             std::fill(f.q[j].begin(), f.q[j].end(), 0.0);
             std::fill(f.m[j].begin(), f.m[j].end(), 0.0);
         }
-        value = 0.0;
         objective = 0.0;
         double d[5];
-        for (std::size_t i = 0; i < m_n; ++i) {
-            value += wT * m_sys.h()[i];
-            f.h[i] = wT;
-            for (int j = 0; j < kCylinders; ++j) {
-                value += wJ * jerkTerm(m_sys.piece(j, i), d);
-                f.q[j][i] += wJ * d[0];
-                f.q[j][i + 1] += wJ * d[1];
-                f.m[j][i] += wJ * d[2];
-                f.m[j][i + 1] += wJ * d[3];
-                f.h[i] += wJ * d[4];
+        if (barrier) {
+            // min T subject to every limit, by t T - sum_k log(-g_k) (Boyd and Vandenberghe,
+            // Convex Optimization, 11.2): defined only where every limit is kept kAim inside.
+            for (std::size_t i = 0; i < m_n; ++i) {
+                objective += m_sys.h()[i];
+                f.h[i] = barrierT;
             }
+            value = barrierT * objective;
+            for (const LimitConstraint &c : all) {
+                const double gk = limitValue(m_sys, c, m_in.limits, kAim, d);
+                if (!(gk < 0.0))
+                    return false;
+                value -= std::log(-gk);
+                addPartials(c, -1.0 / gk, d);
+            }
+        } else {
+            for (std::size_t i = 0; i < m_n; ++i) {
+                objective += wT * m_sys.h()[i];
+                f.h[i] = wT;
+                for (int j = 0; j < kCylinders; ++j) {
+                    objective += wJ * jerkTerm(m_sys.piece(j, i), d);
+                    f.q[j][i] += wJ * d[0];
+                    f.q[j][i + 1] += wJ * d[1];
+                    f.m[j][i] += wJ * d[2];
+                    f.m[j][i + 1] += wJ * d[3];
+                    f.h[i] += wJ * d[4];
+                }
+            }
+            value = objective;
         }
-        objective = value;
         // The augmented Lagrangian's terms (rho / 2) max(0, g_k + lambda_k / rho)^2 for the
         // limits it holds (none in the first solve).
         for (const Term &t : terms) {
@@ -115,18 +166,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             if (!(sk > 0.0))
                 continue;
             value += 0.5 * rho * sk * sk;
-            const double coef = rho * sk;
-            const int j = t.c.cylinder;
-            const std::size_t i = t.c.index;
-            if (t.c.kind == LimitConstraint::Acceleration) {
-                f.m[j][i] += coef * d[2];
-                continue;
-            }
-            f.q[j][i] += coef * d[0];
-            f.q[j][i + 1] += coef * d[1];
-            f.m[j][i] += coef * d[2];
-            f.m[j][i + 1] += coef * d[3];
-            f.h[i] += coef * d[4];
+            addPartials(t.c, rho * sk, d);
         }
         if (!m_sys.adjointGradient(f, m_base.columns, gradient) || !std::isfinite(value))
             return false;
@@ -134,7 +174,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         return true;
     };
 
-    const std::size_t band = std::min(kBand, nv - 1), groups = 2 * band + 1;
+    const std::size_t band = std::min(barrier ? kBarrierBand : kBand, nv - 1),
+                      groups = 2 * band + 1;
     const std::size_t ldab = band + 1;
     std::vector<double> g(nv), gp(nv), xp(nv), hess(ldab * nv), d(nv), z(nv), w(nv * ns);
     std::vector<double> trial(nv), gt(nv);
@@ -151,6 +192,17 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             worst = std::max(worst, pieceWorst(i));
     };
     double value = 0.0;
+    // Keeps the iterate x (just evaluated and measured) if it is the best one yet that keeps
+    // every limit; true when that answers a probe.
+    auto noteIterate = [&] {
+        if (worst <= -kLimitMargin && objective < bestObjective) {
+            bestObjective = objective;
+            bestFeasible = x;
+        }
+        if (m_probing && !barrier && worst <= -kLimitMargin)
+            probeAnswered = true;
+        return probeAnswered;
+    };
     // The Hessian's Cholesky factors and, for the stretches, W = H^-1 A^T and the Cholesky factors
     // of S = A W, kept from one iteration to the next (and from one inner problem of the
     // augmented Lagrangian to the next while its penalty and terms stay): a stale Hessian costs
@@ -166,11 +218,17 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         std::fill(hess.begin(), hess.end(), 0.0);
         std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
         for (std::size_t c = 0; c < std::min(groups, nv); ++c) {
-            xp = x;
-            for (std::size_t v = c; v < nv; v += groups)
-                xp[v] += kStep * std::max(std::abs(x[v]), hMin);
-            double vp = 0.0;
-            if (!evaluate(xp, gp, vp))
+            // Forwards, or where that leaves the barrier's domain (a limit reached), backwards.
+            bool evaluated = false;
+            for (const double sign : {1.0, -1.0}) {
+                xp = x;
+                for (std::size_t v = c; v < nv; v += groups)
+                    xp[v] += sign * kStep * std::max(std::abs(x[v]), hMin);
+                double vp = 0.0;
+                if ((evaluated = evaluate(xp, gp, vp)) || !barrier || m_cancelled)
+                    break;
+            }
+            if (!evaluated)
                 return false;
             for (std::size_t v = c; v < nv; v += groups) {
                 const double step = xp[v] - x[v];
@@ -192,7 +250,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         // (2) Its Cholesky factors, shifted by a multiple of the identity until they exist.
         double shift = 0.0;
         bool factored = false;
-        for (int attempt = 0; attempt < 12 && !factored; ++attempt) {
+        for (int attempt = 0; attempt < 16 && !factored; ++attempt) {
             factors = hess;
             for (std::size_t v = 0; v < nv; ++v)
                 factors[v * ldab] += shift;
@@ -252,6 +310,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 d[v] -= w[k * nv + v] * y[k];
         return true;
     };
+    // The share of the run's stage each minimize() reports, about 12 steps for the whole.
+    double shareFrom = 0.0, shareTo = 1.0;
     // Newton's method from x on the current objective.
     enum class NewtonOutcome
     {
@@ -263,12 +323,14 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         if (!evaluate(x, g, value))
             return NewtonOutcome::Failed;
         measureWorst();
+        if (noteIterate())
+            return NewtonOutcome::Converged;
         // The decrement of the last step taken: a stale Hessian is kept while each step shrinks it
         // by kContraction, a rate at which one gradient a step beats a new Hessian.
         double lastDecrement = std::numeric_limits<double>::infinity();
         bool forceFresh = false;
         for (int it = 0, hessians = 0; it < kMaxSteps;) {
-            m_sweepShare = std::min(1.0, (it + 1.0) / 12.0);
+            m_sweepShare = shareFrom + (shareTo - shareFrom) * std::min(1.0, (it + 1.0) / 12.0);
             const bool stale =
                 haveFactors && !forceFresh && factorsRho == rho && factorsTerms == terms.size();
             if (!stale) {
@@ -332,14 +394,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             g = gt;
             value = trialValue;
             measureWorst(); // of the trial, the last spline solved
-            if (worst <= -kLimitMargin && objective < bestObjective) {
-                bestObjective = objective;
-                bestFeasible = x;
-            }
-            if (m_probing && worst <= -kLimitMargin) {
-                probeAnswered = true;
+            if (noteIterate())
                 return NewtonOutcome::Converged;
-            }
         }
         return NewtonOutcome::Unfinished;
     };
@@ -350,14 +406,73 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         return candidate(m_base.intervals(bestFeasible, m_n), kind,
                          "Newton (banded Hessian, not converged)");
     };
-    if (minimize() != NewtonOutcome::Converged)
+    std::vector<char> held(all.size(), 0);
+    double dd[5];
+    // Holds every limit not yet held whose value (aimed kAim inside) is above `above`; returns
+    // the largest value, and in `added` whether any was new.
+    auto holdLimits = [&](double above, bool &added) {
+        double violation = 0.0;
+        added = false;
+        for (std::size_t k = 0; k < all.size(); ++k) {
+            const double gk = limitValue(m_sys, all[k], m_in.limits, kAim, dd);
+            violation = std::max(violation, gk);
+            if (gk > above && !held[k]) {
+                held[k] = 1;
+                added = true;
+                terms.push_back({all[k], 0.0});
+            }
+        }
+        return violation;
+    };
+    if (barrier) {
+        // The central path from t = kBarrierStart m / T (m limits), t ten times larger each time,
+        // to where m / t, which bounds how far its point is above the shortest time (the duality
+        // gap, Boyd and Vandenberghe 11.2.2), is kBarrierGap of T.
+        if (!evaluate(x, g, value))
+            return std::nullopt; // a start that does not keep every limit
+        const double m = static_cast<double>(all.size());
+        barrierT = kBarrierStart * m / objective;
+        // Progress: the first centre is the first solve, the others refine it, a share each.
+        const double centres =
+            1.0 + std::ceil(std::log10(m / (kBarrierGap * objective) / barrierT));
+        bool last = false;
+        for (int centre = 0; !last; ++centre) {
+            const double enough = m / (kBarrierGap * objective);
+            last = barrierT >= enough;
+            rho = barrierT;
+            if (centre == 1)
+                startRefining();
+            const double refining = std::max(centres - 1.0, 1.0);
+            shareFrom = centre == 0 ? 0.0 : std::min(1.0, (centre - 1.0) / refining);
+            shareTo = centre == 0 ? 1.0 : std::min(1.0, centre / refining);
+            if (minimize() == NewtonOutcome::Failed)
+                return std::nullopt;
+            barrierT = std::min(10.0 * barrierT, std::max(enough, barrierT));
+            if (!last && !evaluate(x, g, value))
+                return std::nullopt;
+        }
+        settled = true;
+        if (shortest)
+            *shortest = x;
+        return std::nullopt;
+    }
+    if (fromFeasible) {
+        // From a plan that keeps every limit (the shortest-time shape scaled): the objective
+        // with the limits within kNearLimit of theirs held from the start (its optimum without
+        // them lies far away, beyond them).
+        if (!evaluate(x, g, value))
+            return unsettled();
+        measureWorst();
+        noteIterate();
+    } else if (minimize() != NewtonOutcome::Converged) {
         return unsettled();
+    }
     // Where a limit is broken: the augmented Lagrangian (Nocedal and Wright, Numerical
     // Optimization, 17.4) over the limits found broken so far, each aimed kAim inside, with
     // Newton's method for each inner problem, from where the last one ended.
-    const auto all = limitConstraints(0, m_n, m_n);
-    std::vector<char> held(all.size(), 0);
-    double previous = value, lastViolation = std::numeric_limits<double>::infinity();
+    // (From a shape the limits are held before the objective was minimised once.)
+    double previous = fromFeasible ? std::numeric_limits<double>::infinity() : value;
+    double lastViolation = std::numeric_limits<double>::infinity();
     double rhoFirst = 0.0, rhoUsed = 0.0;
     // An inner problem left unfinished (out of steps, or stalled) still moved the iterate and the
     // multipliers' estimates on, so the outer iterations go on; only a finished one settles.
@@ -368,15 +483,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         m_sys.h() = m_base.intervals(x, m_n);
         if (!m_sys.solveAll())
             return unsettled();
-        double violation = 0.0, dd[5];
-        for (std::size_t k = 0; k < all.size(); ++k) {
-            const double gk = limitValue(m_sys, all[k], m_in.limits, kAim, dd);
-            violation = std::max(violation, gk);
-            if (gk > 0.0 && !held[k]) {
-                held[k] = 1;
-                terms.push_back({all[k], 0.0});
-            }
-        }
+        bool added = false;
+        const double violation = holdLimits(fromFeasible && outer == 0 ? -kNearLimit : 0.0, added);
         // A probe of the shortest-time search asks only whether its time is feasible: the first
         // iterate that keeps every limit kLimitMargin inside answers it. A whole run with the
         // same time takes the same steps up to there and keeps that iterate as its best

@@ -200,7 +200,27 @@ ShortestTime searchShortestTime(const PlanInput &input, ProgressTracker &progres
         out.totalTime = std::numeric_limits<double>::quiet_NaN();
         return out;
     };
-    // The search's share of the progress: growing T its first 30 %, the bisection the rest.
+    // For the fixed policy, where scaling time keeps the limits, the shortest time is found
+    // directly, by a barrier from a shape with every piece at a limit, and a plan of any time
+    // from there on starts from its shape when it finds none itself (docs/planner.md, "The
+    // shortest feasible time"). (Below the time asked for it would contradict that time's
+    // plan: then the probes decide.)
+    if (probe.policy.kind == PolicyKind::Fixed) {
+        double shortestTotal = 0.0;
+        progress.beginProbe(0.0, 1.0);
+        detail::Planner shaper(probe, progress, cancel, true);
+        const bool direct = shaper.shortestShape(shortestTotal).has_value();
+        out.evaluations += shaper.evaluations();
+        if (shaper.isCancelled())
+            return cancelled();
+        if (direct && shortestTotal >= probe.policy.totalTime) {
+            out.status = PlanStatus::Ok;
+            out.totalTime = shortestTotal;
+            return out;
+        }
+    }
+    // Elsewhere, probes: the search's share of the progress: growing T its first 30 %, the
+    // bisection the rest.
     constexpr int kGrowSteps = 12;
     constexpr double kGrowShare = 0.3;
     double lo = probe.policy.totalTime, hi = lo;

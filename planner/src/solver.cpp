@@ -206,6 +206,8 @@ detail::Hooks Planner::hooks()
         if (m_stage == PlanStage::FirstSolve)
             local =
                 m_windowed || m_newton ? m_sweepShare : std::min(1.0, m_stageEvaluations / budget);
+        else if (m_newton) // the shortest time's later centres (newton.cpp)
+            local = m_sweepShare;
         else
             local = m_stageEvaluations / (m_stageEvaluations + budget);
         m_progress.report(m_stage, local, objective, worst, [this] { return currentIterate(); });
@@ -445,25 +447,49 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
     const auto x0 = initialVariables(kind, moving);
     const bool windowed = static_cast<int>(x0.size()) > std::max(m_in.solver.windowThreshold, 2);
     std::optional<Candidate> best;
-    // A probe of the shortest-time search that Newton's method answered "no" is not asked again
-    // of the windows: on the scripts measured they never found a plan it did not (1000 via
-    // points: the same 442.53 s, in 24 s instead of 9 s).
+    // A probe of the shortest-time search (where time scaling does not apply: pins, interval
+    // bounds, moving ends) that Newton's method answered "no" is not asked again of the
+    // windows: on the scripts measured they never found a plan it did not, at 3 times the cost.
     bool answered = false;
-    if (windowed && newtonApplies(kind, x0.size())) {
-        // The whole problem's optimum in O(n) per step; when it does not converge, the windows
-        // (with its best plan that keeps the limits, if it had one, as a rival).
+    // The whole problem's optimum in O(n) per step; when it does not converge, the windows
+    // (with its best plan that keeps the limits, if it had one, as a rival).
+    auto runNewton = [&](std::vector<double> start, NewtonRun run) {
         m_newton = true;
         bool settled = false;
-        auto newton = solveNewton(kind, total, travelProportional(kind, x0), settled);
+        auto plan = solveNewton(kind, total, std::move(start), settled, run);
         m_newton = false;
         m_sweepShare = 0.0;
         if (m_cancelled)
-            return best;
-        if (newton && newton->verification.ok)
-            best = std::move(newton);
+            return;
+        if (plan && plan->verification.ok && better(*plan, best))
+            best = std::move(plan);
         // Settled and verified, or a probe's answer either way.
         answered = m_probing || (settled && best);
-    }
+    };
+    const bool newton = windowed && newtonApplies(kind, x0.size());
+    if (newton)
+        runNewton(travelProportional(kind, x0), NewtonRun::Plain);
+    if (m_cancelled)
+        return best;
+    // Where scaling time keeps the limits and no plan was found, the shortest-time shape
+    // (shortestShape()) scaled to T keeps them for any T from its own time on: the objective
+    // from there, so that every time the search reports plans.
+    auto fromShortest = [&] {
+        if (m_probing || !timeScalingApplies(kind) || (best && best->verification.ok))
+            return;
+        double shortestTotal = 0.0;
+        const auto shape = shortestShape(shortestTotal);
+        if (!shape || total < shortestTotal)
+            return;
+        std::vector<double> start = *shape;
+        for (double &v : start)
+            v *= moving;
+        runNewton(std::move(start), NewtonRun::FromFeasible);
+    };
+    if (newton)
+        fromShortest();
+    if (m_cancelled)
+        return best;
     if (!answered) {
         auto other = windowed ? solveWindowed(kind, total, x0) : solveFull(kind, x0);
         if (m_cancelled)
@@ -489,6 +515,12 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
             if (full && better(*full, best))
                 best = std::move(full);
         }
+    }
+    // The whole problem at once, for a short script, found no plan either.
+    if (!windowed && !answered) {
+        fromShortest();
+        if (m_cancelled)
+            return best;
     }
     // The start itself is a candidate: the result is never worse than where it began
     // (for Fixed that is the equal-interval baseline).

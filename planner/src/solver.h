@@ -165,6 +165,12 @@ public:
     //! cubic spline.
     std::vector<double> equalIntervals(double moving) const;
     const KnotLayout &layout() const { return m_layout; }
+    //! The shortest-time shape of the fixed policy (at one second of moving time) where time
+    //! scaling applies: min T subject to every limit, by a logarithmic barrier from
+    //! limitShape(). `shortestTotal`: its total time, from which on it keeps every limit
+    //! kLimitMargin inside; NaN and nullopt where it does not apply or no shape keeps the
+    //! stroke. Independent of the total time asked for.
+    std::optional<std::vector<double>> shortestShape(double &shortestTotal);
 
 private:
     double weightOfTime(PolicyKind kind) const
@@ -224,11 +230,36 @@ private:
     //! `settled`: whether it converged (for a probe of the search: found a plan that keeps
     //! every limit); when it did not, the plan returned, if any, is the best one it met that
     //! keeps them.
+    //! `run`: Plain from x; FromFeasible from an x that keeps every limit and is near most of
+    //! them (the shortest-time shape scaled), holding those near from the start instead of
+    //! first solving the problem without them; ShortestTime: the shortest total time that keeps
+    //! the limits, from a feasible x, by a logarithmic barrier, its intervals in `shortest`.
+    enum class NewtonRun
+    {
+        Plain,
+        FromFeasible,
+        ShortestTime
+    };
     std::optional<Candidate> solveNewton(PolicyKind kind, double total, std::vector<double> x,
-                                         bool &settled);
+                                         bool &settled, NewtonRun run = NewtonRun::Plain,
+                                         std::vector<double> *shortest = nullptr);
     //! Whether solveNewton() applies: the fixed and weighted policies, no interval bounds, not
     //! too many stretches (at most 500, and 4e6 for their number times the variables').
     bool newtonApplies(PolicyKind kind, std::size_t variables) const;
+
+    // time_scaling.cpp
+    //! Whether scaling the moving time keeps a plan's path and scales its limits: the fixed
+    //! policy, ends at rest, no pins and no interval bounds.
+    bool timeScalingApplies(PolicyKind kind) const;
+    //! For m_sys: per variable, the factor its time must grow by for the limits of its own
+    //! pieces (velocity |v| / VC, acceleration sqrt(|M| / AC)); returns the largest.
+    //! `strokeKept`: whether every stroke limit holds kLimitMargin inside (it does not scale).
+    double timeScalingRatios(std::vector<double> &perVariable, bool &strokeKept) const;
+    //! A shape of the variables (at one second of moving time) with every piece at a limit, by
+    //! local time scaling, and in `shortestMoving` the least moving time at which it keeps every
+    //! limit kLimitMargin inside. Independent of the total time asked for; nullopt where no
+    //! shape keeps the stroke.
+    std::optional<std::vector<double>> limitShape(double &shortestMoving);
 
     // windowed.cpp
     //! Windowed optimisation for long scripts: alternately (1) scale whole blocks of intervals

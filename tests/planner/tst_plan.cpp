@@ -38,6 +38,8 @@ private slots:
     void fixedBelowTMinIsAnInputError();
     void infeasibleFixedReportsSmallestFeasibleTime();
     void aLongScriptPlansAtItsShortestFeasibleTime();
+    void theShortestTimeIsNoLongerThanTheBisections_data();
+    void theShortestTimeIsNoLongerThanTheBisections();
     void inputErrors_data();
     void inputErrors();
     void cancelStopsPromptly();
@@ -184,6 +186,51 @@ void TestPlan::aLongScriptPlansAtItsShortestFeasibleTime()
     QVERIFY(verify(again.spline, in.viaPoints, in.limits, in.boundary).ok);
     qInfo("shortest feasible time %.4f s, planned by %s", r.minFeasibleTime,
           again.algorithm.c_str());
+}
+
+void TestPlan::theShortestTimeIsNoLongerThanTheBisections_data()
+{
+    QTest::addColumn<int>("viaPoints");
+    QTest::addColumn<bool>("holds");
+    QTest::addRow("paper") << 6 << false;
+    QTest::addRow("30 via points") << 30 << false;
+    QTest::addRow("120 via points") << 120 << false;
+    QTest::addRow("120 via points with holds") << 120 << true;
+}
+
+void TestPlan::theShortestTimeIsNoLongerThanTheBisections()
+{
+    // Where time scaling applies, the search solves min T subject to the limits by a barrier
+    // (planner/src/time_scaling.cpp); the bisection of probes, with SLSQP and the windows
+    // (solver.newton off), is the independent method. The barrier's time is never longer,
+    // to the bisection's resolution, and it plans, as does every time after it.
+    QFETCH(int, viaPoints);
+    QFETCH(bool, holds);
+    PlanInput in = viaPoints == 6 ? paper::table3Input() : randomInput(viaPoints, 11, 0.35);
+    if (holds) {
+        in.timing.assign(in.viaPoints.size(), ViaPointTiming{});
+        for (std::size_t v = 20; v + 1 < in.viaPoints.size(); v += 20)
+            in.timing[v].hold = 1.5;
+    }
+    in.policy.totalTime = minimumTotalTime(in.viaPoints, in.limits) + totalHold(in.timing);
+    const ShortestTime direct = shortestFeasibleTime(in);
+    PlanInput probed = in;
+    probed.solver.newton = false;
+    const ShortestTime bisected = shortestFeasibleTime(probed);
+    QCOMPARE(direct.status, PlanStatus::Ok);
+    QCOMPARE(bisected.status, PlanStatus::Ok);
+    qInfo("barrier %.6f s (%d evaluations), bisection %.6f s (%d evaluations): %+.2e",
+          direct.totalTime, direct.evaluations, bisected.totalTime, bisected.evaluations,
+          direct.totalTime / bisected.totalTime - 1.0);
+    QCOMPARE_LE(direct.totalTime, bisected.totalTime * (1.0 + kShortestTimeTolerance));
+    for (const double later : {1.0, 1.02}) {
+        PlanInput at = in;
+        at.policy.totalTime = direct.totalTime * later;
+        at.solver.searchMinFeasibleTime = false;
+        const PlanResult r = plan(at);
+        QVERIFY2(r.status == PlanStatus::Ok, r.message.c_str());
+        QVERIFY(verify(r.spline, at).ok);
+    }
 }
 
 void TestPlan::inputErrors_data()

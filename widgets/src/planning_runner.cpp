@@ -184,13 +184,16 @@ void PlanningRunner::launch(quint64 generation, bool search,
         QElapsedTimer sinceReport;
         sinceReport.start();
         bool reported = false;
+        planner::PlanStage lastStage = planner::PlanStage::FirstSolve;
         auto onProgress = [&](const planner::Progress &p) {
-            // Throttled here, in the worker: building the iterate costs a spline solve.
-            if (reported && sinceReport.elapsed() < kProgressIntervalMs)
+            // Throttled here, in the worker: building the iterate costs a spline solve. A new
+            // stage is always reported (the shortest-time search may take only milliseconds).
+            if (reported && p.stage == lastStage && sinceReport.elapsed() < kProgressIntervalMs)
                 return;
             if (run->cancel)
                 return;
             reported = true;
+            lastStage = p.stage;
             sinceReport.restart();
             PlanProgress report;
             report.generation = run->generation;

@@ -157,11 +157,14 @@ struct ShortestTime
 //! The smallest total time with a feasible plan, for the Fixed or Equal policy of `input` (other
 //! policies are searched as Fixed). The search starts at `input.policy.totalTime`, taken to be
 //! infeasible (plan() passes a T it found infeasible; the window passes T_min of eq. (23), below
-//! which nothing is feasible; a start below what the pins and holds allow is raised to that):
-//! T grows by 1.5 until a probe plans feasibly, up to 12 times, then bisects to 0.1 % of T
-//! (kShortestTimeTolerance), keeping the pins and holds. Probes run SLSQP alone, as the first
-//! attempt of plan() does, so a time found feasible here is feasible for plan() too. Reports
-//! progress in the ShortestTimeSearch stage; never throws.
+//! which nothing is feasible; a start below what the pins and holds allow is raised to that).
+//! Fixed, with the ends at rest and no pins or interval bounds: min T subject to the limits,
+//! solved directly (a logarithmic barrier, to 0.05 % of T), and plan() of any T from there on
+//! starts from that plan's shape if it finds none itself. Otherwise T grows by 1.5 until a
+//! probe plans feasibly, up to 12 times, then bisects to 0.1 % of T (kShortestTimeTolerance),
+//! keeping the pins and holds; a probe takes plan()'s own first steps, so a time found
+//! feasible here is feasible for plan() too. Reports progress in the ShortestTimeSearch stage;
+//! never throws.
 ShortestTime shortestFeasibleTime(const PlanInput &input, const ProgressCallback &progress = {},
                                   const std::atomic<bool> *cancel = nullptr);
 

@@ -64,7 +64,8 @@ class PlanningRunner : public QObject
     Q_OBJECT
 
 public:
-    //! At most one progress signal per this many milliseconds (25 per second).
+    //! At most one progress signal per this many milliseconds (25 per second), and one for
+    //! each new stage.
     static constexpr int kProgressIntervalMs = 40;
 
     explicit PlanningRunner(QObject *parent = nullptr);
