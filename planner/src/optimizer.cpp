@@ -452,6 +452,16 @@ double positionValue(const PieceState &p, const Limits &limits, double margin, d
     return u * u - 1.0;
 }
 
+double positionBound(const PieceState &p, const Limits &limits, double margin)
+{
+    const double mid = 0.5 * (limits.strokeMax + limits.strokeMin);
+    const double half = 0.5 * (limits.strokeMax - limits.strokeMin) * (1.0 - margin);
+    const double reach = std::max(std::abs(p.q0 - mid), std::abs(p.q1 - mid)) +
+                         0.125 * p.h * p.h * std::max(std::abs(p.m0), std::abs(p.m1));
+    const double u = reach / half;
+    return u * u - 1.0;
+}
+
 std::vector<LimitConstraint> limitConstraints(std::size_t first, std::size_t last, std::size_t n)
 {
     std::vector<LimitConstraint> list;

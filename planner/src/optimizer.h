@@ -86,6 +86,9 @@ double limitValue(const SplineSystem &system, const LimitConstraint &c, const Li
 //! The stroke constraint of one piece: ((Q - mid) / half)^2 - 1 for the position Q on the piece
 //! farthest from the middle of the stroke, with its partials over (q0, q1, m0, m1, h).
 double positionValue(const PieceState &piece, const Limits &limits, double margin, double d[5]);
+//! An upper bound of positionValue() without its extremum: the chord's farther end, plus
+//! h^2 max(|M0|, |M1|) / 8, the most a piece whose acceleration is linear strays from its chord.
+double positionBound(const PieceState &piece, const Limits &limits, double margin);
 
 //! All limit constraints of knots/pieces inside [first, last].
 std::vector<LimitConstraint> limitConstraints(std::size_t first, std::size_t last, std::size_t n);

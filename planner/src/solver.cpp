@@ -400,10 +400,14 @@ double Planner::pieceWorst(std::size_t i) const
 {
     double d[5], g = -1.0;
     for (int j = 0; j < kCylinders; ++j) {
-        for (auto k : {LimitConstraint::Velocity, LimitConstraint::Position})
-            g = std::max(g, detail::limitValue(m_sys, {k, j, i}, m_in.limits, 0.0, d));
+        g = std::max(
+            g, detail::limitValue(m_sys, {LimitConstraint::Velocity, j, i}, m_in.limits, 0.0, d));
         if (i >= 1)
             g = std::max(g, detail::limitValue(m_sys, {LimitConstraint::Acceleration, j, i},
+                                               m_in.limits, 0.0, d));
+        // The stroke's extremum (a quadratic's roots) only where its bound could be the largest.
+        if (detail::positionBound(m_sys.piece(j, i), m_in.limits, 0.0) > g)
+            g = std::max(g, detail::limitValue(m_sys, {LimitConstraint::Position, j, i},
                                                m_in.limits, 0.0, d));
     }
     return g;

@@ -58,8 +58,9 @@ double Planner::timeScalingRatios(std::vector<double> &perVariable, bool &stroke
                     limitValue(m_sys, {LimitConstraint::Acceleration, j, k}, m_in.limits, 0.0, d);
                 perPiece[i] = std::max(perPiece[i], std::sqrt(std::sqrt(std::max(ga + 1.0, 0.0))));
             }
-            if (limitValue(m_sys, {LimitConstraint::Position, j, i}, m_in.limits, 0.0, d) >
-                -kStrokeRoom)
+            if (positionBound(m_sys.piece(j, i), m_in.limits, 0.0) > -kStrokeRoom &&
+                limitValue(m_sys, {LimitConstraint::Position, j, i}, m_in.limits, 0.0, d) >
+                    -kStrokeRoom)
                 strokeKept = false;
         }
     double largest = 0.0;

@@ -17,6 +17,7 @@ private slots:
     void matchesFiniteDifferences();
     void localSolveMatchesWholeSolve_data();
     void localSolveMatchesWholeSolve();
+    void strokeBoundIsAnUpperBound();
 };
 
 void TestGradient::matchesFiniteDifferences_data()
@@ -112,6 +113,55 @@ void TestGradient::localSolveMatchesWholeSolve()
                  qPrintable(QString("cylinder %1: %2 of %3").arg(j).arg(worst).arg(scale)));
         QCOMPARE(change, 0.0); // positions of real knots are given, virtual ones far away
     }
+}
+
+void TestGradient::strokeBoundIsAnUpperBound()
+{
+    // positionBound() lets the planner skip the stroke's exact extremum where it cannot be the
+    // worst limit: it must never be below the stroke value of the piece, which is checked here
+    // on the cubic of eq. (8) sampled densely (an independent evaluation), and against
+    // positionValue().
+    using namespace bs::planner;
+    using namespace bs::planner::detail;
+    const Limits limits;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> stroke(limits.strokeMin, limits.strokeMax),
+        acceleration(-2000.0, 2000.0), decades(-2.0, 0.5);
+    int tight = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        PieceState p{stroke(rng), stroke(rng), acceleration(rng), acceleration(rng),
+                     std::pow(10.0, decades(rng))};
+        const double mid = 0.5 * (limits.strokeMax + limits.strokeMin);
+        const double half = 0.5 * (limits.strokeMax - limits.strokeMin);
+        double sampled = -1.0;
+        for (int k = 0; k <= 1000; ++k) {
+            const double s = p.h * k / 1000.0, t = p.h - s;
+            // Q(s) = M0 t^3 / 6h + M1 s^3 / 6h + (q0 / h - M0 h / 6) t + (q1 / h - M1 h / 6) s
+            const double q = p.m0 * t * t * t / (6.0 * p.h) + p.m1 * s * s * s / (6.0 * p.h) +
+                             (p.q0 / p.h - p.m0 * p.h / 6.0) * t +
+                             (p.q1 / p.h - p.m1 * p.h / 6.0) * s;
+            const double u = (q - mid) / half;
+            sampled = std::max(sampled, u * u - 1.0);
+        }
+        double d[5];
+        const double exact = positionValue(p, limits, 0.0, d);
+        const double bound = positionBound(p, limits, 0.0);
+        QVERIFY2(bound >= sampled - 1e-12 * (1.0 + std::abs(exact)) &&
+                     bound >= exact - 1e-12 * (1.0 + std::abs(exact)),
+                 qPrintable(QString("piece %1: bound %2, sampled %3, exact %4")
+                                .arg(trial)
+                                .arg(bound)
+                                .arg(sampled)
+                                .arg(exact)));
+        // The sampled cubic is the piece positionValue() sees (to the sampling's resolution).
+        QVERIFY2(exact >= sampled - 1e-9 * (1.0 + std::abs(exact)) &&
+                     exact - sampled < 1e-4 * (1.0 + std::abs(exact)),
+                 qPrintable(
+                     QString("piece %1: exact %2, sampled %3").arg(trial).arg(exact).arg(sampled)));
+        tight += bound - exact < 0.01;
+    }
+    // And it is not vacuous: often within 0.01 of the exact value.
+    QCOMPARE_GT(tight, 1000);
 }
 
 QTEST_APPLESS_MAIN(TestGradient)
