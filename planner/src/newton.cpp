@@ -181,10 +181,10 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     std::vector<double> trial(nv), gt(nv);
     std::vector<double> factors, schur;
     auto solveH = [&](double *rhs, std::size_t columns) {
-        return LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
-                              static_cast<lapack_int>(band), static_cast<lapack_int>(columns),
-                              factors.data(), static_cast<lapack_int>(ldab), rhs,
-                              static_cast<lapack_int>(nv)) == 0;
+        return LAPACKE_dpbtrs_work(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
+                                   static_cast<lapack_int>(band), static_cast<lapack_int>(columns),
+                                   factors.data(), static_cast<lapack_int>(ldab), rhs,
+                                   static_cast<lapack_int>(nv)) == 0;
     };
     auto measureWorst = [&] {
         worst = -1.0;
@@ -254,9 +254,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             factors = hess;
             for (std::size_t v = 0; v < nv; ++v)
                 factors[v * ldab] += shift;
-            factored = LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
-                                      static_cast<lapack_int>(band), factors.data(),
-                                      static_cast<lapack_int>(ldab)) == 0;
+            factored = LAPACKE_dpbtrf_work(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
+                                           static_cast<lapack_int>(band), factors.data(),
+                                           static_cast<lapack_int>(ldab)) == 0;
             shift = shift == 0.0 ? 1e-10 * diagonal : 10.0 * shift;
         }
         if (!factored)

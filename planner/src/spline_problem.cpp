@@ -90,8 +90,10 @@ bool SplineSystem::factorize(std::size_t a, std::size_t b, Factors &f) const
         if (i + 1 < b && !isFixed(i + 1))
             f.du[row] = hi + cNext * beta(i + 1);
     }
-    return LAPACKE_dgttrf(static_cast<lapack_int>(r), f.dl.data(), f.d.data(), f.du.data(),
-                          f.du2.data(), f.ipiv.data()) == 0;
+    // The _work entry points: LAPACKE's own NaN scans of every argument cost 2-3 % of a long
+    // plan, and every h is checked finite above and every M after the solve.
+    return LAPACKE_dgttrf_work(static_cast<lapack_int>(r), f.dl.data(), f.d.data(), f.du.data(),
+                               f.du2.data(), f.ipiv.data()) == 0;
 }
 
 bool SplineSystem::factorize(std::size_t a, std::size_t b)
@@ -139,10 +141,10 @@ bool SplineSystem::solve(std::size_t a, std::size_t b)
                 value -= hi * m_m[j][i + 1];
         }
     }
-    const auto info = LAPACKE_dgttrs(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(r), kCylinders,
-                                     m_factors.dl.data(), m_factors.d.data(), m_factors.du.data(),
-                                     m_factors.du2.data(), m_factors.ipiv.data(), rhs.data(),
-                                     static_cast<lapack_int>(r));
+    const auto info = LAPACKE_dgttrs_work(
+        LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(r), kCylinders, m_factors.dl.data(),
+        m_factors.d.data(), m_factors.du.data(), m_factors.du2.data(), m_factors.ipiv.data(),
+        rhs.data(), static_cast<lapack_int>(r));
     if (info != 0)
         return false;
     for (int j = 0; j < kCylinders; ++j) {
@@ -239,9 +241,10 @@ void SplineSystem::solveSensitivities(std::size_t a, std::size_t b, const Factor
             residualDerivative(a, b, directions[which[d]], j, [&](std::size_t i, double value) {
                 rhs[(d * kCylinders + static_cast<std::size_t>(j)) * r + (i - a - 1)] += value;
             });
-    LAPACKE_dgttrs(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(r),
-                   static_cast<lapack_int>(kCylinders * nd), f.dl.data(), f.d.data(), f.du.data(),
-                   f.du2.data(), f.ipiv.data(), rhs.data(), static_cast<lapack_int>(r));
+    LAPACKE_dgttrs_work(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(r),
+                        static_cast<lapack_int>(kCylinders * nd), f.dl.data(), f.d.data(),
+                        f.du.data(), f.du2.data(), f.ipiv.data(), rhs.data(),
+                        static_cast<lapack_int>(r));
     for (std::size_t d = 0; d < nd; ++d) {
         const std::size_t dir = which[d];
         for (int j = 0; j < kCylinders; ++j) {
@@ -324,10 +327,10 @@ bool SplineSystem::adjointGradient(const Partials &f, const std::vector<Directio
             }
             lambda[static_cast<std::size_t>(j) * r + (i - a - 1)] = g;
         }
-    if (LAPACKE_dgttrs(LAPACK_COL_MAJOR, 'T', static_cast<lapack_int>(r), kCylinders,
-                       m_factors.dl.data(), m_factors.d.data(), m_factors.du.data(),
-                       m_factors.du2.data(), m_factors.ipiv.data(), lambda.data(),
-                       static_cast<lapack_int>(r)) != 0)
+    if (LAPACKE_dgttrs_work(LAPACK_COL_MAJOR, 'T', static_cast<lapack_int>(r), kCylinders,
+                            m_factors.dl.data(), m_factors.d.data(), m_factors.du.data(),
+                            m_factors.du2.data(), m_factors.ipiv.data(), lambda.data(),
+                            static_cast<lapack_int>(r)) != 0)
         return false;
     for (std::size_t v = 0; v < columns.size(); ++v) {
         double g = 0.0;
