@@ -205,8 +205,10 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     };
     // The Hessian's Cholesky factors and, for the stretches, W = H^-1 A^T and the Cholesky factors
     // of S = A W, kept from one iteration to the next (and from one inner problem of the
-    // augmented Lagrangian to the next while its penalty and terms stay): a stale Hessian costs
-    // one gradient a step instead of 2 band + 2 (Shamanskii's modification of Newton's method).
+    // augmented Lagrangian to the next while its penalty and terms stay; new multipliers may
+    // change which terms are active, which the contraction test below catches): a stale Hessian
+    // costs one gradient a step instead of 2 band + 2 (Shamanskii's modification of Newton's
+    // method).
     bool haveFactors = false;
     double factorsRho = 0.0;
     std::size_t factorsTerms = 0;
@@ -445,13 +447,15 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             const double refining = std::max(centres - 1.0, 1.0);
             shareFrom = centre == 0 ? 0.0 : std::min(1.0, (centre - 1.0) / refining);
             shareTo = centre == 0 ? 1.0 : std::min(1.0, centre / refining);
-            if (minimize() == NewtonOutcome::Failed)
+            const NewtonOutcome centred = minimize();
+            if (centred == NewtonOutcome::Failed)
                 return std::nullopt;
+            // The gap bounds the distance from the optimum only at a centre.
+            settled = last && centred == NewtonOutcome::Converged;
             barrierT = std::min(10.0 * barrierT, std::max(enough, barrierT));
             if (!last && !evaluate(x, g, value))
                 return std::nullopt;
         }
-        settled = true;
         if (shortest)
             *shortest = x;
         return std::nullopt;
@@ -476,7 +480,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     double rhoFirst = 0.0, rhoUsed = 0.0;
     // An inner problem left unfinished (out of steps, or stalled) still moved the iterate and the
     // multipliers' estimates on, so the outer iterations go on; only a finished one settles.
-    bool innerConverged = true;
+    // From a feasible plan nothing has been minimised yet.
+    bool innerConverged = !fromFeasible;
     for (int outer = 0; outer < kMaxOuter; ++outer) {
         if (m_cancelled)
             return std::nullopt;
@@ -489,9 +494,10 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         // iterate that keeps every limit kLimitMargin inside answers it. A whole run with the
         // same time takes the same steps up to there and keeps that iterate as its best
         // feasible one, so the time a probe found feasible plans.
-        settled = terms.empty() || probeAnswered ||
-                  (innerConverged && violation <= kAimTolerance &&
-                   std::abs(previous - value) <= 1e-10 * std::abs(value));
+        settled = probeAnswered ||
+                  (innerConverged &&
+                   (terms.empty() || (violation <= kAimTolerance &&
+                                      std::abs(previous - value) <= 1e-10 * std::abs(value))));
         if (settled)
             break;
         if (outer == 0)
@@ -502,7 +508,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         // keeps them, as far as this method finds.
         if (rho > kRhoGrowth * rhoFirst)
             return unsettled();
-        lastViolation = violation;
+        // (A start that keeps every limit has none to compare the next with.)
+        lastViolation = violation > 0.0 ? violation : std::numeric_limits<double>::infinity();
         // The multipliers from the inner problem just solved (the first one had no penalty).
         if (outer > 0)
             for (Term &t : terms) {

@@ -206,14 +206,15 @@ ShortestTime searchShortestTime(const PlanInput &input, ProgressTracker &progres
     // shortest feasible time"). (Below the time asked for it would contradict that time's
     // plan: then the probes decide.)
     if (probe.policy.kind == PolicyKind::Fixed) {
-        double shortestTotal = 0.0;
+        // (Its progress is the whole search's; in the rare run where the probes follow, the
+        // progress waits at where it got until they pass it.)
         progress.beginProbe(0.0, 1.0);
         detail::Planner shaper(probe, progress, cancel, true);
-        const bool direct = shaper.shortestShape(shortestTotal).has_value();
+        const double shortestTotal = shaper.searchedShortestTime();
         out.evaluations += shaper.evaluations();
         if (shaper.isCancelled())
             return cancelled();
-        if (direct && shortestTotal >= probe.policy.totalTime) {
+        if (shortestTotal >= probe.policy.totalTime) {
             out.status = PlanStatus::Ok;
             out.totalTime = shortestTotal;
             return out;

@@ -475,9 +475,10 @@ std::optional<Candidate> Planner::solve(PolicyKind kind, double total)
         runNewton(travelProportional(kind, x0), NewtonRun::Plain);
     if (m_cancelled)
         return best;
-    // Where scaling time keeps the limits and no plan was found, the shortest-time shape
-    // (shortestShape()) scaled to T keeps them for any T from its own time on: the objective
-    // from there, so that every time the search reports plans.
+    // Where scaling time keeps the limits (fixed, not a probe) and no plan was found, the
+    // shortest-time shape (shortestShape()) scaled to T keeps them for any T from its own time
+    // on: the objective from there, so that every time the search reports plans. For a long
+    // script right after Newton's method, for a short one after SLSQP and its fallbacks.
     auto fromShortest = [&] {
         if (m_probing || !timeScalingApplies(kind) || (best && best->verification.ok))
             return;

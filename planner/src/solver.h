@@ -169,8 +169,13 @@ public:
     //! scaling applies: min T subject to every limit, by a logarithmic barrier from
     //! limitShape(). `shortestTotal`: its total time, from which on it keeps every limit
     //! kLimitMargin inside; NaN and nullopt where it does not apply or no shape keeps the
-    //! stroke. Independent of the total time asked for.
-    std::optional<std::vector<double>> shortestShape(double &shortestTotal);
+    //! stroke. Independent of the total time asked for. `converged`: whether the barrier's last
+    //! centre converged (its time is then within the gap of the shortest).
+    std::optional<std::vector<double>> shortestShape(double &shortestTotal,
+                                                     bool *converged = nullptr);
+    //! For the search: shortestShape()'s time where its barrier converged and the plan of that
+    //! time from its shape passes verify(); NaN otherwise (the probes then decide).
+    double searchedShortestTime();
 
 private:
     double weightOfTime(PolicyKind kind) const

@@ -34,9 +34,13 @@ bool Planner::timeScalingApplies(PolicyKind kind) const
 {
     // A pin fixes when a via point is reached and an interval bound a length: neither scales.
     // Non-zero boundary velocities or accelerations would not scale with the motion either.
+    // (The first via point's arrival is the start, 0, whether or not it is pinned there.)
+    const auto &timing = m_in.timing;
     return kind == PolicyKind::Fixed && m_in.boundary == Boundary{} &&
-           std::none_of(m_in.timing.begin(), m_in.timing.end(),
-                        [](const ViaPointTiming &t) { return t.pinned() || t.bounded(); });
+           std::none_of(timing.begin(), timing.end(),
+                        [](const ViaPointTiming &t) { return t.bounded(); }) &&
+           std::none_of(timing.begin() + std::min<std::ptrdiff_t>(1, std::ssize(timing)),
+                        timing.end(), [](const ViaPointTiming &t) { return t.pinned(); });
 }
 
 double Planner::timeScalingRatios(std::vector<double> &perVariable, bool &strokeKept) const
@@ -93,7 +97,6 @@ std::optional<std::vector<double>> Planner::limitShape(double &shortestMoving)
     for (double &r : real)
         r = 0.5 * r + 0.5 * mean;
     std::vector<double> x = m_base.variables(real), ratios, best;
-    const double floor = 1e-4 * mean;
     std::vector<double> history;
     // Each variable's time grows or shrinks by the square root of what its own pieces ask
     // (a factor between 1/2 and 2 a step): the pieces that break a limit get time, those with
@@ -121,20 +124,26 @@ std::optional<std::vector<double>> Planner::limitShape(double &shortestMoving)
         if (it >= kSettleWindow &&
             history[it - kSettleWindow] - shortestMoving <= kSettleGain * shortestMoving)
             break;
+        // Never below twice the shortest interval Newton's method allows (minimumInterval()),
+        // which scales with the moving time as the shape does: the barrier starts inside it.
+        const double hMin = 2.0 * minimumInterval(totalHold(m_in.timing) + moving);
         for (std::size_t v = 0; v < x.size(); ++v)
             if (ratios[v] > 0.0)
-                x[v] = std::max(floor, x[v] * std::clamp(std::sqrt(ratios[v]), 0.5, 2.0));
+                x[v] = std::max(m_base.lowerBound(v, hMin),
+                                x[v] * std::clamp(std::sqrt(ratios[v]), 0.5, 2.0));
     }
     if (best.empty())
         return std::nullopt;
-    // kLimitMargin further, so that every limit is kept that far inside (eq. (18): the
-    // velocities scale as 1/c, the accelerations as 1/c^2).
-    shortestMoving *= 1.0 + kLimitMargin;
+    // 2 kLimitMargin further, so that every limit is kept kLimitMargin inside (eq. (18): the
+    // velocities scale as 1/c, the accelerations as 1/c^2; 1 / (1 + 2e) < 1 - e).
+    shortestMoving *= 1.0 + 2.0 * kLimitMargin;
     return best;
 }
 
-std::optional<std::vector<double>> Planner::shortestShape(double &shortestTotal)
+std::optional<std::vector<double>> Planner::shortestShape(double &shortestTotal, bool *converged)
 {
+    if (converged)
+        *converged = false;
     shortestTotal = std::numeric_limits<double>::quiet_NaN();
     if (!timeScalingApplies(PolicyKind::Fixed) ||
         !newtonApplies(PolicyKind::Fixed, m_base.columns.size()))
@@ -156,10 +165,12 @@ std::optional<std::vector<double>> Planner::shortestShape(double &shortestTotal)
     m_newton = false;
     if (m_cancelled)
         return std::nullopt;
-    if (!settled) { // the shape itself, then
+    if (shortest.empty()) { // the shape itself, then
         shortestTotal = holds + shapeMoving;
         return shape;
     }
+    if (converged)
+        *converged = settled;
     double moving = 0.0;
     for (std::size_t v = 0; v < shortest.size(); ++v)
         moving += m_base.columnSum(v) * shortest[v];
@@ -167,6 +178,24 @@ std::optional<std::vector<double>> Planner::shortestShape(double &shortestTotal)
         v /= moving;
     shortestTotal = holds + moving;
     return shortest;
+}
+
+double Planner::searchedShortestTime()
+{
+    double shortestTotal = 0.0;
+    bool converged = false;
+    const auto shape = shortestShape(shortestTotal, &converged);
+    if (!shape || !converged)
+        return std::numeric_limits<double>::quiet_NaN();
+    // Not taken on trust: the plan of that time from the shape, through the independent check.
+    std::vector<double> x = *shape;
+    for (double &v : x)
+        v *= shortestTotal - totalHold(m_in.timing);
+    const auto spline =
+        buildSpline(m_in.viaPoints, m_base.intervals(x, m_n), m_in.boundary, m_layout);
+    if (!spline || !verify(*spline, m_in.viaPoints, m_in.limits, m_in.boundary).ok)
+        return std::numeric_limits<double>::quiet_NaN();
+    return shortestTotal;
 }
 
 } // namespace bs::planner::detail
