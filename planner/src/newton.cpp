@@ -49,6 +49,8 @@ constexpr double kBarrierGap = 5e-4;
 //! time, near the start (at t = m / T it lies far beyond, and the way there and back cost 30 %
 //! more).
 constexpr double kBarrierStart = 10.0;
+//! At most this many held limits for a Gauss-Newton Hessian (each costs an adjoint solve).
+constexpr std::size_t kGaussNewtonTerms = 32;
 //! A stale Hessian is kept while each step shrinks the decrement at least this much.
 constexpr double kContraction = 0.5;
 
@@ -212,43 +214,12 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     bool haveFactors = false;
     double factorsRho = 0.0;
     std::size_t factorsTerms = 0;
-    // Computes the banded Hessian at x (whose gradient is g) and its factors.
-    auto refresh = [&]() -> bool {
-        haveFactors = false;
-        // (1) The banded Hessian by differences of the gradient, 2 band + 1 gradients at once
-        // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
-        std::fill(hess.begin(), hess.end(), 0.0);
-        std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
-        for (std::size_t c = 0; c < std::min(groups, nv); ++c) {
-            // Forwards, or where that leaves the barrier's domain (a limit reached), backwards.
-            bool evaluated = false;
-            for (const double sign : {1.0, -1.0}) {
-                xp = x;
-                for (std::size_t v = c; v < nv; v += groups)
-                    xp[v] += sign * kStep * std::max(std::abs(x[v]), hMin);
-                double vp = 0.0;
-                if ((evaluated = evaluate(xp, gp, vp)) || !barrier || m_cancelled)
-                    break;
-            }
-            if (!evaluated)
-                return false;
-            for (std::size_t v = c; v < nv; v += groups) {
-                const double step = xp[v] - x[v];
-                const std::size_t u0 = v >= band ? v - band : 0, u1 = std::min(nv, v + band + 1);
-                for (std::size_t u = u0; u < u1; ++u)
-                    full[u * groups + (v + band - u)] = (gp[u] - g[u]) / step;
-            }
-        }
-        // Symmetrised into LAPACK's lower band storage: AB(1 + u - v, v) = H(u, v), u >= v.
+    std::vector<double> hessObjective; // the last Hessian made without terms held
+    // The factors of hess.
+    auto factorize = [&]() -> bool {
         double diagonal = 0.0;
         for (std::size_t v = 0; v < nv; ++v)
-            for (std::size_t u = v; u < std::min(nv, v + band + 1); ++u) {
-                const double huv =
-                    0.5 * (full[u * groups + (v + band - u)] + full[v * groups + (u + band - v)]);
-                hess[v * ldab + (u - v)] = huv;
-                if (u == v)
-                    diagonal = std::max(diagonal, std::abs(huv));
-            }
+            diagonal = std::max(diagonal, std::abs(hess[v * ldab]));
         // (2) Its Cholesky factors, shifted by a multiple of the identity until they exist.
         double shift = 0.0;
         bool factored = false;
@@ -284,6 +255,73 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         factorsRho = rho;
         factorsTerms = terms.size();
         return true;
+    };
+    // Computes the banded Hessian at x (whose gradient is g) and its factors.
+    auto refresh = [&]() -> bool {
+        haveFactors = false;
+        // (1) The banded Hessian by differences of the gradient, 2 band + 1 gradients at once
+        // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
+        std::fill(hess.begin(), hess.end(), 0.0);
+        std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
+        for (std::size_t c = 0; c < std::min(groups, nv); ++c) {
+            // Forwards, or where that leaves the barrier's domain (a limit reached), backwards.
+            bool evaluated = false;
+            for (const double sign : {1.0, -1.0}) {
+                xp = x;
+                for (std::size_t v = c; v < nv; v += groups)
+                    xp[v] += sign * kStep * std::max(std::abs(x[v]), hMin);
+                double vp = 0.0;
+                if ((evaluated = evaluate(xp, gp, vp)) || !barrier || m_cancelled)
+                    break;
+            }
+            if (!evaluated)
+                return false;
+            for (std::size_t v = c; v < nv; v += groups) {
+                const double step = xp[v] - x[v];
+                const std::size_t u0 = v >= band ? v - band : 0, u1 = std::min(nv, v + band + 1);
+                for (std::size_t u = u0; u < u1; ++u)
+                    full[u * groups + (v + band - u)] = (gp[u] - g[u]) / step;
+            }
+        }
+        // Symmetrised into LAPACK's lower band storage: AB(1 + u - v, v) = H(u, v), u >= v.
+        for (std::size_t v = 0; v < nv; ++v)
+            for (std::size_t u = v; u < std::min(nv, v + band + 1); ++u)
+                hess[v * ldab + (u - v)] =
+                    0.5 * (full[u * groups + (v + band - u)] + full[v * groups + (u + band - v)]);
+        if (terms.empty() && !barrier)
+            hessObjective = hess; // the objective's own, for gaussNewton()
+        return factorize();
+    };
+    // A Hessian without differences for a problem whose held limits are few: the objective's
+    // last one plus, for each term of the augmented Lagrangian that is active, rho grad g grad g^T
+    // (Gauss-Newton; the term's rho s_k times the curvature of g_k is left out), each grad g_k by
+    // one adjoint solve. It stands in for the first new Hessian of an inner problem; when its
+    // steps do not contract, the next one is made by differences.
+    auto gaussNewton = [&]() -> bool {
+        if (barrier || hessObjective.empty() || terms.empty() || terms.size() > kGaussNewtonTerms)
+            return false;
+        m_sys.h() = m_base.intervals(x, m_n);
+        if (!m_sys.solveAll())
+            return false;
+        hess = hessObjective;
+        double dk[5];
+        for (const Term &t : terms) {
+            const double gk = limitValue(m_sys, t.c, m_in.limits, kAim, dk);
+            if (!(gk + t.lambda / rho > 0.0))
+                continue;
+            for (int j = 0; j < kCylinders; ++j) {
+                std::fill(f.q[j].begin(), f.q[j].end(), 0.0);
+                std::fill(f.m[j].begin(), f.m[j].end(), 0.0);
+            }
+            std::fill(f.h.begin(), f.h.end(), 0.0);
+            addPartials(t.c, 1.0, dk);
+            if (!m_sys.adjointGradient(f, m_base.columns, gp))
+                return false;
+            for (std::size_t v = 0; v < nv; ++v)
+                for (std::size_t u = v; u < std::min(nv, v + band + 1); ++u)
+                    hess[v * ldab + (u - v)] += rho * gp[u] * gp[v];
+        }
+        return factorize();
     };
     // The Newton step d at x: H d + A^T y = -g with A d = b - A x, by the Schur complement.
     auto direction = [&]() -> bool {
@@ -338,7 +376,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             if (!stale) {
                 if (++hessians > kMaxHessians)
                     return NewtonOutcome::Unfinished;
-                if (!refresh())
+                // The first of an inner problem by Gauss-Newton where that applies.
+                const bool model = hessians == 1 && !forceFresh && gaussNewton();
+                if (!model && !refresh())
                     return NewtonOutcome::Failed;
             }
             if (!direction())
