@@ -81,8 +81,8 @@ std::optional<std::vector<double>> Planner::limitShape(double &shortestMoving)
 {
     shortestMoving = std::numeric_limits<double>::infinity();
     // From intervals in proportion to the busiest cylinder's travel at full speed, half-way to
-    // equal, over the velocity bound of eq. (23) (nothing here depends on the T asked for, so a
-    // probe of the search and a plan of the time it found start from the same shape).
+    // equal, over the velocity bound of eq. (23) (nothing here depends on the T asked for, so the
+    // search and a plan of the time it found compute the same shape, bit for bit).
     std::vector<double> real(m_realCount, 0.0);
     double sum = 0.0;
     for (std::size_t k = 0; k < m_realCount; ++k) {
