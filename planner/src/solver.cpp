@@ -364,14 +364,8 @@ std::vector<double> Planner::travelProportional(PolicyKind kind,
 {
     if (kind == PolicyKind::MinSpeed)
         return x0;
-    std::vector<double> real(m_realCount, 0.0);
-    double sum = 0.0;
-    for (std::size_t k = 0; k < m_realCount; ++k) {
-        for (int j = 0; j < kCylinders; ++j)
-            real[k] = std::max(real[k], std::abs(m_in.viaPoints[k + 1][j] - m_in.viaPoints[k][j]) /
-                                            m_in.limits.velocity[j]);
-        sum += real[k];
-    }
+    std::vector<double> real = travelAtFullSpeed();
+    const double sum = std::accumulate(real.begin(), real.end(), 0.0);
     if (!(sum > 0.0))
         return x0;
     // The start's own moving time, shared out the same way.
@@ -383,6 +377,16 @@ std::vector<double> Planner::travelProportional(PolicyKind kind,
         r = 0.5 * (r * moving / sum) + 0.5 * mean; // half-way to equal: no interval collapses
     fitTiming(real);
     return m_base.variables(real);
+}
+
+std::vector<double> Planner::travelAtFullSpeed() const
+{
+    std::vector<double> real(m_realCount, 0.0);
+    for (std::size_t k = 0; k < m_realCount; ++k)
+        for (int j = 0; j < kCylinders; ++j)
+            real[k] = std::max(real[k], std::abs(m_in.viaPoints[k + 1][j] - m_in.viaPoints[k][j]) /
+                                            m_in.limits.velocity[j]);
+    return real;
 }
 
 std::vector<double> Planner::baseFromIntervals(const std::vector<double> &h) const

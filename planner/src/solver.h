@@ -220,6 +220,8 @@ private:
     std::optional<Candidate> solveFull(PolicyKind kind, const std::vector<double> &x0);
     //! Real intervals in proportion to max_j |dL_j| / VC_j, scaled to the start's total.
     std::vector<double> travelProportional(PolicyKind kind, const std::vector<double> &x0) const;
+    //! Per real interval, max_j |dL_j| / VC_j: the time its busiest cylinder needs at full speed.
+    std::vector<double> travelAtFullSpeed() const;
     std::vector<double> baseFromIntervals(const std::vector<double> &h) const;
 
     //! The largest normalised limit value g (<= 0 within) of piece i of m_sys: its velocity and

@@ -83,14 +83,8 @@ std::optional<std::vector<double>> Planner::limitShape(double &shortestMoving)
     // From intervals in proportion to the busiest cylinder's travel at full speed, half-way to
     // equal, over the velocity bound of eq. (23) (nothing here depends on the T asked for, so the
     // search and a plan of the time it found compute the same shape, bit for bit).
-    std::vector<double> real(m_realCount, 0.0);
-    double sum = 0.0;
-    for (std::size_t k = 0; k < m_realCount; ++k) {
-        for (int j = 0; j < kCylinders; ++j)
-            real[k] = std::max(real[k], std::abs(m_in.viaPoints[k + 1][j] - m_in.viaPoints[k][j]) /
-                                            m_in.limits.velocity[j]);
-        sum += real[k];
-    }
+    std::vector<double> real = travelAtFullSpeed();
+    const double sum = std::accumulate(real.begin(), real.end(), 0.0);
     if (!(sum > 0.0))
         return std::nullopt;
     const double mean = sum / static_cast<double>(m_realCount);
