@@ -173,8 +173,9 @@ void TestPlan::infeasibleFixedReportsSmallestFeasibleTime()
 
 void TestPlan::aLongScriptPlansAtItsShortestFeasibleTime()
 {
-    // The search's probes of a long script are Newton's (planner/src/newton.cpp): the time it
-    // reports must plan, as the window's Fix and --find-shortest-time then ask it to.
+    // The search of a long script (the barrier of planner/src/time_scaling.cpp; Newton's probes
+    // where time scaling does not apply): the time it reports must plan, as the window's Fix and
+    // --find-shortest-time then ask it to.
     PlanInput in = randomInput(100, 42, 0.35);
     const PlanResult r = plan(in);
     QCOMPARE(r.status, PlanStatus::Infeasible);
