@@ -160,11 +160,14 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             }
             value = objective;
         }
-        // The augmented Lagrangian's terms (rho / 2) max(0, g_k + lambda_k / rho)^2 for the
-        // limits it holds (none in the first solve).
+        // The augmented Lagrangian's terms (rho / 2) (max(0, g_k + lambda_k / rho)^2 -
+        // (lambda_k / rho)^2) for the limits it holds (none in the first solve): Powell, Hestenes
+        // and Rockafellar's form, whose value at a solution is the objective's (lambda_k g_k = 0
+        // there) whatever rho, so that the outer iterations can compare values across a new rho.
         for (const Term &t : terms) {
             const double gk = limitValue(m_sys, t.c, m_in.limits, kAim, d);
-            const double sk = gk + t.lambda / rho;
+            const double shift = t.lambda / rho, sk = gk + shift;
+            value -= 0.5 * rho * shift * shift;
             if (!(sk > 0.0))
                 continue;
             value += 0.5 * rho * sk * sk;
@@ -542,8 +545,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             break;
         if (outer == 0)
             rho = rhoFirst = kRho * std::max(std::abs(value), 1e-300);
-        else if (violation > 0.25 * lastViolation)
-            rho *= 10.0;
+        else if (violation > kAimTolerance && violation > 0.25 * lastViolation)
+            rho *= 10.0; // (a violation within the tolerance needs no larger penalty)
         // A penalty 10^4 times its first that still leaves a limit broken: no plan of this time
         // keeps them, as far as this method finds.
         if (rho > kRhoGrowth * rhoFirst)
