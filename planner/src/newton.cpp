@@ -14,11 +14,21 @@ namespace bs::planner::detail {
 
 namespace {
 
-//! Half-bandwidth of the Hessian kept. Its entries fall by about 2 - sqrt(3) = 0.27 per knot
-//! (the decay of the inverse of eq. (13)), so those left out are below 0.27^9 = 8e-6 of the
-//! diagonal: they slow Newton's convergence to that linear rate, never its answer, which is
-//! where the exact gradient vanishes.
+//! Half-bandwidth of the Hessian kept while limits are held (and of its storage). Its entries fall
+//! by about 2 - sqrt(3) = 0.27 per knot (the decay of the inverse of eq. (13)), so those left out
+//! are below 0.27^9 = 8e-6 of the diagonal: they slow Newton's convergence to that linear rate,
+//! never its answer, which is where the exact gradient vanishes.
 constexpr std::size_t kBand = 8;
+//! The half-bandwidth of the Hessians made by differences while no limit is held: 7 gradients
+//! each instead of 17. Far from the optimum, where most Hessians are made, the entries left out
+//! matter less than how far the quadratic model is off anyway; near it they slow the stale steps'
+//! linear convergence (the decrement falls by about 0.4 a step, against about 0.14 with the full
+//! band), which costs a few gradients. Over the runs measured (1000 to 5000 via
+//! points, six scripts each, both policies) the gradients halved. A band of 2 took a little fewer
+//! but is next to a cliff: with a band of 1, half of those runs did not converge. The terms of the
+//! augmented Lagrangian need the full band: their curvature is concentrated on one piece, and
+//! with a band of 3 or 5 its inner problems converged slowly or not at all.
+constexpr std::size_t kObjectiveBand = 3;
 //! The barrier's (the shortest time's) half-bandwidth: near a limit its term's curvature,
 //! 1 / g^2, is many orders of magnitude above its neighbours', and reaches that much further
 //! before 0.27 per knot makes it small (band 8 converged linearly there, at 0.9 a step).
@@ -179,15 +189,15 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         return true;
     };
 
-    const std::size_t band = std::min(barrier ? kBarrierBand : kBand, nv - 1),
-                      groups = 2 * band + 1;
+    const std::size_t band = std::min(barrier ? kBarrierBand : kBand, nv - 1);
     const std::size_t ldab = band + 1;
+    std::size_t kd = band; // the half-bandwidth of hess and its factors
     std::vector<double> g(nv), gp(nv), xp(nv), hess(ldab * nv), d(nv), z(nv), w(nv * ns);
     std::vector<double> trial(nv), gt(nv);
     std::vector<double> factors, schur;
     auto solveH = [&](double *rhs, std::size_t columns) {
         return LAPACKE_dpbtrs_work(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
-                                   static_cast<lapack_int>(band), static_cast<lapack_int>(columns),
+                                   static_cast<lapack_int>(kd), static_cast<lapack_int>(columns),
                                    factors.data(), static_cast<lapack_int>(ldab), rhs,
                                    static_cast<lapack_int>(nv)) == 0;
     };
@@ -231,7 +241,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             for (std::size_t v = 0; v < nv; ++v)
                 factors[v * ldab] += shift;
             factored = LAPACKE_dpbtrf_work(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
-                                           static_cast<lapack_int>(band), factors.data(),
+                                           static_cast<lapack_int>(kd), factors.data(),
                                            static_cast<lapack_int>(ldab)) == 0;
             shift = shift == 0.0 ? 1e-10 * diagonal : 10.0 * shift;
         }
@@ -262,7 +272,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     // Computes the banded Hessian at x (whose gradient is g) and its factors.
     auto refresh = [&]() -> bool {
         haveFactors = false;
-        // (1) The banded Hessian by differences of the gradient, 2 band + 1 gradients at once
+        kd = terms.empty() && !barrier ? std::min(kObjectiveBand, band) : band;
+        const std::size_t groups = 2 * kd + 1;
+        // (1) The banded Hessian by differences of the gradient, 2 kd + 1 gradients at once
         // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
         std::fill(hess.begin(), hess.end(), 0.0);
         std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
@@ -281,16 +293,16 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 return false;
             for (std::size_t v = c; v < nv; v += groups) {
                 const double step = xp[v] - x[v];
-                const std::size_t u0 = v >= band ? v - band : 0, u1 = std::min(nv, v + band + 1);
+                const std::size_t u0 = v >= kd ? v - kd : 0, u1 = std::min(nv, v + kd + 1);
                 for (std::size_t u = u0; u < u1; ++u)
-                    full[u * groups + (v + band - u)] = (gp[u] - g[u]) / step;
+                    full[u * groups + (v + kd - u)] = (gp[u] - g[u]) / step;
             }
         }
         // Symmetrised into LAPACK's lower band storage: AB(1 + u - v, v) = H(u, v), u >= v.
         for (std::size_t v = 0; v < nv; ++v)
-            for (std::size_t u = v; u < std::min(nv, v + band + 1); ++u)
+            for (std::size_t u = v; u < std::min(nv, v + kd + 1); ++u)
                 hess[v * ldab + (u - v)] =
-                    0.5 * (full[u * groups + (v + band - u)] + full[v * groups + (u + band - v)]);
+                    0.5 * (full[u * groups + (v + kd - u)] + full[v * groups + (u + kd - v)]);
         if (terms.empty() && !barrier)
             hessObjective = hess; // the objective's own, for gaussNewton()
         return factorize();
@@ -307,6 +319,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         if (!m_sys.solveAll())
             return false;
         hess = hessObjective;
+        kd = band;
         double dk[5];
         for (const Term &t : terms) {
             const double gk = limitValue(m_sys, t.c, m_in.limits, kAim, dk);

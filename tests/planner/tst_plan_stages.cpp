@@ -72,24 +72,30 @@ void TestPlanStages::progressIsMonotoneAcrossStages()
 
 void TestPlanStages::iteratesSpanTheFixedTime()
 {
-    // Windowed (beyond windowThreshold): its block-scaling steps leave sum h != T until they
-    // converge; the iterate is scaled onto T.
-    PlanInput in;
-    in.viaPoints = testing_support::randomScript(200, 5);
-    in.policy.totalTime = 0.6 * 199;
-    in.solver.searchMinFeasibleTime = false;
-    int drawn = 0, wrongSpan = 0, firstSolveIterates = 0;
-    plan(in, [&](const Progress &p) {
-        if (!p.iterate || p.evaluation % 25 != 1)
-            return;
-        const JointSpline s = p.iterate();
-        ++drawn;
-        firstSolveIterates += p.stage == PlanStage::FirstSolve;
-        wrongSpan += std::abs(s.totalTime() - in.policy.totalTime) > 1e-6 * in.policy.totalTime;
-    });
-    QVERIFY(drawn > 2);
-    QVERIFY(firstSolveIterates > 0);
-    QCOMPARE(wrongSpan, 0);
+    // Beyond windowThreshold, by Newton's method and by the windows, whose block-scaling steps
+    // leave sum h != T until they converge (the iterate is scaled onto T). Every fifth evaluation
+    // is drawn: Newton's method takes about 60 on this script.
+    for (const bool newton : {true, false}) {
+        PlanInput in;
+        in.viaPoints = testing_support::randomScript(200, 5);
+        in.policy.totalTime = 0.6 * 199;
+        in.solver.searchMinFeasibleTime = false;
+        in.solver.newton = newton;
+        int drawn = 0, wrongSpan = 0, firstSolveIterates = 0;
+        const PlanResult r = plan(in, [&](const Progress &p) {
+            if (!p.iterate || p.evaluation % 5 != 1)
+                return;
+            const JointSpline s = p.iterate();
+            ++drawn;
+            firstSolveIterates += p.stage == PlanStage::FirstSolve;
+            wrongSpan += std::abs(s.totalTime() - in.policy.totalTime) > 1e-6 * in.policy.totalTime;
+        });
+        QCOMPARE(r.status, PlanStatus::Ok);
+        QCOMPARE(r.windowed, !newton);
+        QVERIFY(drawn > 2);
+        QVERIFY(firstSolveIterates > 0);
+        QCOMPARE(wrongSpan, 0);
+    }
 }
 
 void TestPlanStages::shortestFeasibleTimeIsWhatPlanOffers()
