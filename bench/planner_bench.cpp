@@ -1,6 +1,6 @@
-// planner_bench: solve time, evaluations and jerk for 6 to 5000 via points under the
-// fixed and weighted policies, without and with pins and holds. Run: build/bin/planner_bench
-// [--benchmark_repetitions=5]
+// planner_bench: solve time, evaluations and jerk for 6 to 5000 via points under the fixed and
+// weighted policies, without and with pins and holds, and summed over six scripts per size.
+// Run: build/bin/planner_bench [--benchmark_repetitions=5]
 #include "paper_data.h"
 #include "planner/plan.h"
 #include "random_script.h"
@@ -89,8 +89,42 @@ void shortestTime(benchmark::State &state)
     state.counters["total_time_s"] = r.totalTime;
 }
 
+//! Six random scripts of one size (seeds 42 and 1 to 5, 0.6 s per interval): the evaluations,
+//! which do not depend on the machine, summed over them. One script per size (the plan rows)
+//! says little about how the number of Newton steps grows with the size: it moves by 2x from one
+//! script to the next.
+void scripts(benchmark::State &state)
+{
+    const int viaPoints = static_cast<int>(state.range(0));
+    std::vector<PlanInput> inputs;
+    for (unsigned seed : {42u, 1u, 2u, 3u, 4u, 5u}) {
+        PlanInput in =
+            input(viaPoints, static_cast<PolicyKind>(state.range(1)), VirtualKnots::Midpoint);
+        in.viaPoints = testing_support::randomScript(viaPoints, seed);
+        inputs.push_back(std::move(in));
+    }
+    int evaluations = 0, windowed = 0;
+    for (auto _ : state) {
+        evaluations = windowed = 0;
+        for (const PlanInput &in : inputs) {
+            const PlanResult r = bs::planner::plan(in);
+            if (r.status != PlanStatus::Ok)
+                state.SkipWithError(r.message.c_str());
+            evaluations += r.evaluations;
+            windowed += r.windowed ? 1 : 0;
+            benchmark::DoNotOptimize(r.spline.knots().data());
+        }
+    }
+    state.counters["evaluations"] = evaluations;
+    state.counters["windowed"] = windowed;
+}
+
 } // namespace
 
 BENCHMARK(plan)->Apply(arguments);
+BENCHMARK(scripts)
+    ->ArgsProduct({{1000, 2000, 5000}, {int(PolicyKind::Fixed), int(PolicyKind::Weighted)}})
+    ->ArgNames({"via", "policy"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(shortestTime)->Arg(100)->Arg(1000)->ArgName("via")->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
