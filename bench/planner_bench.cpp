@@ -7,6 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 using namespace bs::planner;
 
 namespace {
@@ -104,17 +106,20 @@ void scripts(benchmark::State &state)
         inputs.push_back(std::move(in));
     }
     int evaluations = 0, windowed = 0;
+    std::string failure;
     for (auto _ : state) {
         evaluations = windowed = 0;
         for (const PlanInput &in : inputs) {
             const PlanResult r = bs::planner::plan(in);
-            if (r.status != PlanStatus::Ok)
-                state.SkipWithError(r.message.c_str());
+            if (r.status != PlanStatus::Ok && failure.empty())
+                failure = r.message;
             evaluations += r.evaluations;
             windowed += r.windowed ? 1 : 0;
             benchmark::DoNotOptimize(r.spline.knots().data());
         }
     }
+    if (!failure.empty())
+        state.SkipWithError(failure.c_str());
     state.counters["evaluations"] = evaluations;
     state.counters["windowed"] = windowed;
 }

@@ -29,6 +29,10 @@ constexpr std::size_t kBand = 8;
 //! augmented Lagrangian need the full band: their curvature is concentrated on one piece, and
 //! with a band of 3 or 5 its inner problems converged slowly or not at all.
 constexpr std::size_t kObjectiveBand = 3;
+//! After this many of them in one run, the full band: a script whose stale steps contract just
+//! above kContraction with the narrow band would otherwise make one every step until
+//! kMaxHessians (measured runs made 4 to 8).
+constexpr int kMaxNarrowHessians = 12;
 //! The barrier's (the shortest time's) half-bandwidth: near a limit its term's curvature,
 //! 1 / g^2, is many orders of magnitude above its neighbours', and reaches that much further
 //! before 0.27 per knot makes it small (band 8 converged linearly there, at 0.9 a step).
@@ -101,6 +105,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         double lambda = 0.0;
     };
     std::vector<Term> terms;
+    // Which terms are active (g_k + lambda_k / rho > 0) at the last point evaluated, and at x.
+    std::vector<char> activeNow, activeAtX;
     double rho = 1.0;
     // The shortest-time problem's barrier parameter t (rho holds it too, so that a new t means
     // a new Hessian), and every limit with its logarithmic barrier.
@@ -174,12 +180,15 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         // (lambda_k / rho)^2) for the limits it holds (none in the first solve): Powell, Hestenes
         // and Rockafellar's form, whose value at a solution is the objective's (lambda_k g_k = 0
         // there) whatever rho, so that the outer iterations can compare values across a new rho.
-        for (const Term &t : terms) {
+        activeNow.assign(terms.size(), 0);
+        for (std::size_t k = 0; k < terms.size(); ++k) {
+            const Term &t = terms[k];
             const double gk = limitValue(m_sys, t.c, m_in.limits, kAim, d);
             const double shift = t.lambda / rho, sk = gk + shift;
             value -= 0.5 * rho * shift * shift;
             if (!(sk > 0.0))
                 continue;
+            activeNow[k] = 1;
             value += 0.5 * rho * sk * sk;
             addPartials(t.c, rho * sk, d);
         }
@@ -191,14 +200,17 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
 
     const std::size_t band = std::min(barrier ? kBarrierBand : kBand, nv - 1);
     const std::size_t ldab = band + 1;
-    std::size_t kd = band; // the half-bandwidth of hess and its factors
+    std::size_t kd = band;        // the half-bandwidth of hess
+    std::size_t factorsKd = band; // and of its factors
+    int narrowHessians = 0;       // made with kObjectiveBand
     std::vector<double> g(nv), gp(nv), xp(nv), hess(ldab * nv), d(nv), z(nv), w(nv * ns);
     std::vector<double> trial(nv), gt(nv);
     std::vector<double> factors, schur;
     auto solveH = [&](double *rhs, std::size_t columns) {
         return LAPACKE_dpbtrs_work(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
-                                   static_cast<lapack_int>(kd), static_cast<lapack_int>(columns),
-                                   factors.data(), static_cast<lapack_int>(ldab), rhs,
+                                   static_cast<lapack_int>(factorsKd),
+                                   static_cast<lapack_int>(columns), factors.data(),
+                                   static_cast<lapack_int>(ldab), rhs,
                                    static_cast<lapack_int>(nv)) == 0;
     };
     auto measureWorst = [&] {
@@ -220,13 +232,15 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     };
     // The Hessian's Cholesky factors and, for the stretches, W = H^-1 A^T and the Cholesky factors
     // of S = A W, kept from one iteration to the next (and from one inner problem of the
-    // augmented Lagrangian to the next while its penalty and terms stay; new multipliers may
-    // change which terms are active, which the contraction test below catches): a stale Hessian
-    // costs one gradient a step instead of 2 band + 2 (Shamanskii's modification of Newton's
-    // method).
+    // augmented Lagrangian to the next while its penalty and terms stay and no term they hold as
+    // active is off: new multipliers may switch one off, and factors with its rho grad g grad g^T
+    // would make the decrement much too small along grad g, so that a first step could claim
+    // convergence): a stale Hessian costs one gradient a step instead of 2 kd + 2 (Shamanskii's
+    // modification of Newton's method).
     bool haveFactors = false;
     double factorsRho = 0.0;
     std::size_t factorsTerms = 0;
+    std::vector<char> factorsActive;
     std::vector<double> hessObjective; // the last Hessian made without terms held
     // The factors of hess.
     auto factorize = [&]() -> bool {
@@ -247,6 +261,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         }
         if (!factored)
             return false;
+        factorsKd = kd;
         // (3) For the stretches: W = H^-1 A^T and the factors of S = A W (one row per stretch).
         if (ns > 0) {
             std::fill(w.begin(), w.end(), 0.0);
@@ -267,17 +282,20 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         haveFactors = true;
         factorsRho = rho;
         factorsTerms = terms.size();
+        factorsActive = activeAtX;
         return true;
     };
     // Computes the banded Hessian at x (whose gradient is g) and its factors.
     auto refresh = [&]() -> bool {
         haveFactors = false;
-        kd = terms.empty() && !barrier ? std::min(kObjectiveBand, band) : band;
+        const bool narrow = terms.empty() && !barrier && narrowHessians < kMaxNarrowHessians;
+        narrowHessians += narrow ? 1 : 0;
+        kd = narrow ? std::min(kObjectiveBand, band) : band;
         const std::size_t groups = 2 * kd + 1;
         // (1) The banded Hessian by differences of the gradient, 2 kd + 1 gradients at once
         // (Curtis, Powell and Reid): variables that far apart do not share a row of the band.
         std::fill(hess.begin(), hess.end(), 0.0);
-        std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= band, by (u, v-u)
+        std::vector<double> full(nv * groups, 0.0); // H(u, v) for |u - v| <= kd, by (u, v-u)
         for (std::size_t c = 0; c < std::min(groups, nv); ++c) {
             // Forwards, or where that leaves the barrier's domain (a limit reached), backwards.
             bool evaluated = false;
@@ -375,9 +393,18 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         Unfinished,
         Failed
     };
+    // Whether a term the factors hold as active is inactive at x. (One that became active only
+    // makes the decrement too large, which costs steps and the contraction test catches.)
+    auto switchedOff = [&] {
+        for (std::size_t k = 0; k < factorsActive.size() && k < activeAtX.size(); ++k)
+            if (factorsActive[k] && !activeAtX[k])
+                return true;
+        return false;
+    };
     auto minimize = [&]() -> NewtonOutcome {
         if (!evaluate(x, g, value))
             return NewtonOutcome::Failed;
+        activeAtX = activeNow;
         measureWorst();
         if (noteIterate())
             return NewtonOutcome::Converged;
@@ -387,8 +414,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         bool forceFresh = false;
         for (int it = 0, hessians = 0; it < kMaxSteps;) {
             m_sweepShare = shareFrom + (shareTo - shareFrom) * std::min(1.0, (it + 1.0) / 12.0);
-            const bool stale =
-                haveFactors && !forceFresh && factorsRho == rho && factorsTerms == terms.size();
+            const bool stale = haveFactors && !forceFresh && factorsRho == rho &&
+                               factorsTerms == terms.size() && !switchedOff();
             if (!stale) {
                 if (++hessians > kMaxHessians)
                     return NewtonOutcome::Unfinished;
@@ -451,7 +478,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             x = trial;
             g = gt;
             value = trialValue;
-            measureWorst(); // of the trial, the last spline solved
+            activeAtX = activeNow; // (the trial was the last point evaluated)
+            measureWorst();        // of the trial, the last spline solved
             if (noteIterate())
                 return NewtonOutcome::Converged;
         }
