@@ -384,7 +384,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 d[v] -= w[k * nv + v] * y[k];
         return true;
     };
-    // The share of the run's stage each minimize() reports, about 12 steps for the whole.
+    // The share of the run's stage each minimize() reports, about 12 steps for the whole. (A run
+    // without the barrier: the first solve half of it, each inner problem of the augmented
+    // Lagrangian half of what is left, so that the bar moves on through a long one.)
     double shareFrom = 0.0, shareTo = 1.0;
     // Newton's method from x on the current objective.
     enum class NewtonOutcome
@@ -552,8 +554,10 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             return unsettled();
         measureWorst();
         noteIterate();
-    } else if (minimize() != NewtonOutcome::Converged) {
-        return unsettled();
+    } else {
+        shareTo = 0.5;
+        if (minimize() != NewtonOutcome::Converged)
+            return unsettled();
     }
     // Where a limit is broken: the augmented Lagrangian (Nocedal and Wright, Numerical
     // Optimization, 17.4) over the limits found broken so far, each aimed kAim inside, with
@@ -602,6 +606,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             }
         rhoUsed = rho;
         previous = value;
+        shareFrom = 1.0 - std::pow(0.5, outer + 1.0);
+        shareTo = 1.0 - std::pow(0.5, outer + 2.0);
         const NewtonOutcome inner = minimize();
         if (inner == NewtonOutcome::Failed)
             return unsettled();
