@@ -21,13 +21,14 @@ namespace {
 constexpr std::size_t kBand = 8;
 //! The half-bandwidth of the Hessians made by differences while no limit is held: 7 gradients
 //! each instead of 17. Far from the optimum, where most Hessians are made, the entries left out
-//! matter less than how far the quadratic model is off anyway; near it they slow the stale steps'
-//! linear convergence (the decrement falls by about 0.4 a step, against about 0.14 with the full
-//! band), which costs a few gradients. Over the runs measured (1000 to 5000 via
-//! points, six scripts each, both policies) the gradients halved. A band of 2 took a little fewer
-//! but is next to a cliff: with a band of 1, half of those runs did not converge. The terms of the
-//! augmented Lagrangian need the full band: their curvature is concentrated on one piece, and
-//! with a band of 3 or 5 its inner problems converged slowly or not at all.
+//! matter less than how far the quadratic model is off anyway; near it they slow the stale
+//! steps' linear convergence (the decrement falls by about 0.4 a step, against about 0.14 with
+//! the full band), which costs a few gradients. Over the runs measured (1000 to 5000 via points,
+//! six scripts each, both policies) the gradients halved. A band of 2 took a little fewer but is
+//! next to a cliff: with a band of 1, half of those runs did not converge. The terms of the
+//! augmented Lagrangian need the full band (gaussNewton() adds theirs over it): their curvature
+//! is concentrated on one piece, and with a band of 3 or 5 its inner problems converged slowly
+//! or not at all.
 constexpr std::size_t kObjectiveBand = 3;
 //! After this many of them in one run, the full band: a script whose stale steps contract just
 //! above kContraction with the narrow band would otherwise make one every step until
