@@ -68,6 +68,16 @@ constexpr double kBarrierStart = 10.0;
 constexpr std::size_t kGaussNewtonTerms = 32;
 //! A stale Hessian is kept while each step shrinks the decrement at least this much.
 constexpr double kContraction = 0.5;
+//! The secant pairs kept on top of the banded factors (limited-memory BFGS), and the decrement,
+//! relative to the objective, below which steps give them: nearer the optimum the model is
+//! close to quadratic, and pairs from farther out describe curvature the iterate has left.
+//! Only while no limit is held: the augmented Lagrangian's terms switch on and off from one
+//! step to the next, and pairs across such a kink mislead (on scripts where hundreds of limits
+//! bind they took up to 50 % more gradients). Over 32 scripts each of 1000 and 5000 via points
+//! under both policies the pairs took the gradients down by 9-14 %; with 2 or 6 pairs, or from
+//! 1e-2 or 1e-4, within a few percent of that.
+constexpr std::size_t kSecantPairs = 4;
+constexpr double kSecantBelow = 1e-3;
 
 } // namespace
 
@@ -204,9 +214,13 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     std::size_t kd = band;        // the half-bandwidth of hess
     std::size_t factorsKd = band; // and of its factors
     int narrowHessians = 0;       // made with kObjectiveBand
-    std::vector<double> g(nv), gp(nv), xp(nv), hess(ldab * nv), d(nv), z(nv), w(nv * ns);
+    std::vector<double> g(nv), gp(nv), xp(nv), hess(ldab * nv), d(nv), w(nv * ns);
     std::vector<double> trial(nv), gt(nv);
     std::vector<double> factors, schur;
+    // Secant pairs (s, y) of the steps taken since the factors were made (newest last), and 1 /
+    // s.y.
+    std::vector<std::vector<double>> pairS, pairY;
+    std::vector<double> pairRho;
     auto solveH = [&](double *rhs, std::size_t columns) {
         return LAPACKE_dpbtrs_work(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
                                    static_cast<lapack_int>(factorsKd),
@@ -281,6 +295,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 return false;
         }
         haveFactors = true;
+        pairS.clear();
+        pairY.clear();
+        pairRho.clear();
         factorsRho = rho;
         factorsTerms = terms.size();
         factorsActive = activeAtX;
@@ -358,32 +375,55 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         }
         return factorize();
     };
-    // The Newton step d at x: H d + A^T y = -g with A d = b - A x, by the Schur complement.
-    auto direction = [&]() -> bool {
-        for (std::size_t v = 0; v < nv; ++v)
-            z[v] = -g[v];
-        if (!solveH(z.data(), 1))
-            return false;
-        d = z;
+    // The stretches' residual correction: v -= W S^-1 (A v - r), r = b - A x (with v = H^-1 rhs,
+    // the step that keeps the equalities; with r = 0, the projection P = H^-1 - W S^-1 W^T).
+    auto project = [&](std::vector<double> &v, bool residual) -> bool {
         if (ns == 0)
             return true;
         std::vector<double> y(ns, 0.0);
         for (std::size_t k = 0; k < ns; ++k) {
             const auto &eq = sp.equalities[k];
-            double az = 0.0, ax = 0.0;
-            for (const auto &[v, coef] : eq.terms) {
-                az += coef * z[v];
-                ax += coef * x[v];
+            double av = 0.0, ax = 0.0;
+            for (const auto &[u, coef] : eq.terms) {
+                av += coef * v[u];
+                ax += coef * x[u];
             }
-            y[k] = az - (eq.bound - ax);
+            y[k] = av - (residual ? eq.bound - ax : 0.0);
         }
         if (LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(ns), 1, schur.data(),
                            static_cast<lapack_int>(ns), y.data(), static_cast<lapack_int>(ns)) != 0)
             return false;
         for (std::size_t k = 0; k < ns; ++k)
-            for (std::size_t v = 0; v < nv; ++v)
-                d[v] -= w[k * nv + v] * y[k];
+            for (std::size_t u = 0; u < nv; ++u)
+                v[u] -= w[k * nv + u] * y[k];
         return true;
+    };
+    // The step d at x: H d + A^T y = -g with A d = b - A x, by the Schur complement, with H^-1
+    // corrected by the secant pairs of the steps since H was made (the limited-memory BFGS update
+    // of H^-1 by the two-loop recursion, Nocedal and Wright, Numerical Optimization, algorithm
+    // 7.4, with the banded factors' projected inverse as its start).
+    std::vector<double> alphas;
+    auto direction = [&]() -> bool {
+        const std::size_t np = pairS.size();
+        d = g;
+        alphas.assign(np, 0.0);
+        for (std::size_t i = np; i-- > 0;) {
+            alphas[i] =
+                pairRho[i] * std::inner_product(pairS[i].begin(), pairS[i].end(), d.begin(), 0.0);
+            for (std::size_t v = 0; v < nv; ++v)
+                d[v] -= alphas[i] * pairY[i][v];
+        }
+        if (!solveH(d.data(), 1) || !project(d, false))
+            return false;
+        for (std::size_t i = 0; i < np; ++i) {
+            const double beta =
+                pairRho[i] * std::inner_product(pairY[i].begin(), pairY[i].end(), d.begin(), 0.0);
+            for (std::size_t v = 0; v < nv; ++v)
+                d[v] += (alphas[i] - beta) * pairS[i][v];
+        }
+        for (double &dv : d)
+            dv = -dv;
+        return project(d, true);
     };
     // The share of the run's stage each minimize() reports, about 12 steps for the whole. (A run
     // without the barrier: the first solve half of it, each inner problem of the augmented
@@ -405,6 +445,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         return false;
     };
     auto minimize = [&]() -> NewtonOutcome {
+        pairS.clear();
+        pairY.clear();
+        pairRho.clear();
         if (!evaluate(x, g, value))
             return NewtonOutcome::Failed;
         activeAtX = activeNow;
@@ -478,6 +521,24 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             // A step the stale Hessian had to shorten: its model is off, a new one next step.
             forceFresh = stale && alpha < firstAlpha;
             lastDecrement = decrement;
+            if (terms.empty() && decrement <= kSecantBelow * std::abs(value)) {
+                std::vector<double> sv(nv), yv(nv);
+                for (std::size_t v = 0; v < nv; ++v) {
+                    sv[v] = trial[v] - x[v];
+                    yv[v] = gt[v] - g[v];
+                }
+                const double sy = std::inner_product(sv.begin(), sv.end(), yv.begin(), 0.0);
+                if (sy > 0.0) {
+                    if (pairS.size() == kSecantPairs) {
+                        pairS.erase(pairS.begin());
+                        pairY.erase(pairY.begin());
+                        pairRho.erase(pairRho.begin());
+                    }
+                    pairS.push_back(std::move(sv));
+                    pairY.push_back(std::move(yv));
+                    pairRho.push_back(1.0 / sy);
+                }
+            }
             x = trial;
             g = gt;
             value = trialValue;
