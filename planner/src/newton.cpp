@@ -58,6 +58,17 @@ constexpr int kMaxOuter = 30;
 constexpr double kNearLimit = 0.05;
 //! Newton's decrement, relative to the objective, at which a problem counts as solved.
 constexpr double kTolerance = 1e-12;
+//! An inner problem of the augmented Lagrangian that runs out of Hessians or steps with its
+//! decrement below this has stalled at its terms' kinks rather than stopped short: where
+//! hundreds of limits bind, some term switches at nearly every step, each step needs a new
+//! Hessian, and the decrement hovers at 1e-11 to 1e-10. The outer iterations may settle on it
+//! (below). Before, such runs never settled: 30 outer iterations and then the windows, 168 000
+//! gradients for a 5000-point script at 0.45 s per interval, against 6400 now.
+constexpr double kStalled = 1e-9;
+//! How little the augmented Lagrangian's value may move over an inner problem for the outer
+//! iterations to settle, relative: a stalled inner problem still creeps on by about 5e-10 of
+//! the objective. Both are three orders below the 1e-6 the plans are asked to be within.
+constexpr double kSettled = 1e-9;
 //! How far above the shortest time the barrier's last point may be, relative: m / t.
 constexpr double kBarrierGap = 5e-4;
 //! The barrier's first t, times m / T: its first centre lies about 1 / 10 of T from the shortest
@@ -444,7 +455,10 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 return true;
         return false;
     };
+    // Newton's decrement at the last new Hessian of minimize(), relative to the objective.
+    double endDecrement = 0.0;
     auto minimize = [&]() -> NewtonOutcome {
+        endDecrement = std::numeric_limits<double>::infinity();
         pairS.clear();
         pairY.clear();
         pairRho.clear();
@@ -485,6 +499,8 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             // of the eigenvalues of H~^-1 H.
             const double slope = std::inner_product(g.begin(), g.end(), d.begin(), 0.0);
             const double decrement = -0.5 * slope;
+            if (!stale)
+                endDecrement = decrement / std::abs(value);
             if (stale &&
                 !(decrement <= kContraction * lastDecrement && slope < 0.0 && alpha > 0.0)) {
                 forceFresh = true; // the stale Hessian no longer contracts: a new one, same x
@@ -647,7 +663,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         settled = probeAnswered ||
                   (innerConverged &&
                    (terms.empty() || (violation <= kAimTolerance &&
-                                      std::abs(previous - value) <= 1e-10 * std::abs(value))));
+                                      std::abs(previous - value) <= kSettled * std::abs(value))));
         if (settled)
             break;
         if (outer == 0)
@@ -673,7 +689,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         const NewtonOutcome inner = minimize();
         if (inner == NewtonOutcome::Failed)
             return unsettled();
-        innerConverged = inner == NewtonOutcome::Converged;
+        innerConverged = inner == NewtonOutcome::Converged || endDecrement <= kStalled;
     }
     if (!settled)
         return unsettled();
