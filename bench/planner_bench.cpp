@@ -91,18 +91,20 @@ void shortestTime(benchmark::State &state)
     state.counters["total_time_s"] = r.totalTime;
 }
 
-//! Six random scripts of one size (seeds 42 and 1 to 5, 0.6 s per interval): the evaluations,
-//! which do not depend on the machine, summed over them. One script per size (the plan rows)
-//! says little about how the number of Newton steps grows with the size: it moves by 2x from one
-//! script to the next.
+//! Six random scripts of one size (seeds 42 and 1 to 5, 0.6 s per interval, or under `fixed`
+//! 0.45 s, where hundreds of limits bind): the evaluations, which do not depend on the
+//! machine, summed over them. One script per size (the plan rows) says little about how the
+//! number of Newton steps grows with the size: it moves by 2x from one script to the next.
 void scripts(benchmark::State &state)
 {
     const int viaPoints = static_cast<int>(state.range(0));
+    const double perInterval = 1e-3 * static_cast<double>(state.range(2));
     std::vector<PlanInput> inputs;
     for (unsigned seed : {42u, 1u, 2u, 3u, 4u, 5u}) {
         PlanInput in =
             input(viaPoints, static_cast<PolicyKind>(state.range(1)), VirtualKnots::Midpoint);
         in.viaPoints = testing_support::randomScript(viaPoints, seed);
+        in.policy.totalTime = perInterval * (viaPoints - 1);
         inputs.push_back(std::move(in));
     }
     int evaluations = 0, windowed = 0;
@@ -128,8 +130,14 @@ void scripts(benchmark::State &state)
 
 BENCHMARK(plan)->Apply(arguments);
 BENCHMARK(scripts)
-    ->ArgsProduct({{1000, 2000, 5000}, {int(PolicyKind::Fixed), int(PolicyKind::Weighted)}})
-    ->ArgNames({"via", "policy"})
+    ->Apply([](benchmark::internal::Benchmark *b) {
+        for (int via : {1000, 2000, 5000})
+            for (PolicyKind kind : {PolicyKind::Fixed, PolicyKind::Weighted})
+                b->Args({via, int(kind), 600});
+        for (int via : {1000, 2000})
+            b->Args({via, int(PolicyKind::Fixed), 450});
+    })
+    ->ArgNames({"via", "policy", "ms_per_interval"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(shortestTime)->Arg(100)->Arg(1000)->ArgName("via")->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
