@@ -59,11 +59,11 @@ constexpr double kNearLimit = 0.05;
 //! Newton's decrement, relative to the objective, at which a problem counts as solved.
 constexpr double kTolerance = 1e-12;
 //! An inner problem of the augmented Lagrangian that runs out of Hessians or steps with its
-//! decrement below this has stalled at its terms' kinks rather than stopped short: where
-//! hundreds of limits bind, some term switches at nearly every step, each step needs a new
-//! Hessian, and the decrement hovers at 1e-11 to 1e-10. The outer iterations may settle on it
-//! (below). Before, such runs never settled: 30 outer iterations and then the windows, 168 000
-//! gradients for a 5000-point script at 0.45 s per interval, against 6400 now.
+//! decrement (at its last Hessian by differences) below this has stalled at its terms' kinks rather
+//! than stopped short: where hundreds of limits bind, some term switches at nearly every step, each
+//! step needs a new Hessian, and the decrement hovers at 1e-11 to 1e-10. The outer iterations may
+//! settle on it (below). Before, such runs never settled: 30 outer iterations and then the windows,
+//! 168 000 gradients for a 5000-point script at 0.45 s per interval, against 6400 now.
 constexpr double kStalled = 1e-9;
 //! How little the augmented Lagrangian's value may move over an inner problem for the outer
 //! iterations to settle, relative: a stalled inner problem still creeps on by about 5e-10 of
@@ -414,6 +414,17 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     // of H^-1 by the two-loop recursion, Nocedal and Wright, Numerical Optimization, algorithm
     // 7.4, with the banded factors' projected inverse as its start).
     std::vector<double> alphas;
+    // Whether x keeps the stretches' equalities to rounding (1e-12 of each budget).
+    auto onStretches = [&] {
+        for (const auto &eq : sp.equalities) {
+            double ax = 0.0;
+            for (const auto &[v, coef] : eq.terms)
+                ax += coef * x[v];
+            if (std::abs(eq.bound - ax) > 1e-12 * std::max(std::abs(eq.bound), 1.0))
+                return false;
+        }
+        return true;
+    };
     auto direction = [&]() -> bool {
         const std::size_t np = pairS.size();
         d = g;
@@ -424,7 +435,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             for (std::size_t v = 0; v < nv; ++v)
                 d[v] -= alphas[i] * pairY[i][v];
         }
-        if (!solveH(d.data(), 1) || !project(d, false))
+        if (!solveH(d.data(), 1) || (np > 0 && !project(d, false)))
             return false;
         for (std::size_t i = 0; i < np; ++i) {
             const double beta =
@@ -444,6 +455,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     enum class NewtonOutcome
     {
         Converged,
+        Stalled, //!< out of Hessians or steps with the decrement below kStalled
         Unfinished,
         Failed
     };
@@ -455,8 +467,12 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 return true;
         return false;
     };
-    // Newton's decrement at the last new Hessian of minimize(), relative to the objective.
+    // Newton's decrement at the last Hessian by differences of minimize(), relative to the
+    // objective, and what running out of Hessians or steps with it means.
     double endDecrement = 0.0;
+    auto outOfBudget = [&] {
+        return endDecrement <= kStalled ? NewtonOutcome::Stalled : NewtonOutcome::Unfinished;
+    };
     auto minimize = [&]() -> NewtonOutcome {
         endDecrement = std::numeric_limits<double>::infinity();
         pairS.clear();
@@ -472,15 +488,17 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         // by kContraction, a rate at which one gradient a step beats a new Hessian.
         double lastDecrement = std::numeric_limits<double>::infinity();
         bool forceFresh = false;
-        for (int it = 0, hessians = 0; it < kMaxSteps;) {
+        int it = 0;
+        for (int hessians = 0; it < kMaxSteps;) {
             m_sweepShare = shareFrom + (shareTo - shareFrom) * std::min(1.0, (it + 1.0) / 12.0);
             const bool stale = haveFactors && !forceFresh && factorsRho == rho &&
                                factorsTerms == terms.size() && !switchedOff();
+            bool model = false;
             if (!stale) {
                 if (++hessians > kMaxHessians)
-                    return NewtonOutcome::Unfinished;
+                    return outOfBudget();
                 // The first of an inner problem by Gauss-Newton where that applies.
-                const bool model = hessians == 1 && !forceFresh && gaussNewton();
+                model = hessians == 1 && !forceFresh && gaussNewton();
                 if (!model && !refresh())
                     return NewtonOutcome::Failed;
             }
@@ -495,11 +513,12 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                     alpha = std::min(alpha, 0.5 * (x[v] - lower[v]) / -d[v]);
             // Newton's decrement -g.d / 2 estimates how far the objective is above the optimum
             // (Boyd and Vandenberghe, Convex Optimization, 9.5.1): done when that is kTolerance
-            // of it. With a stale Hessian H~ it is g.H~^-1 g / 2, an estimate within the spread
-            // of the eigenvalues of H~^-1 H.
+            // of it. With a stale Hessian H~ it is g.H~^-1 g / 2 (with the secant pairs, g.Hk g / 2
+            // for their corrected inverse Hk), an estimate within the spread of the eigenvalues
+            // of H~^-1 H.
             const double slope = std::inner_product(g.begin(), g.end(), d.begin(), 0.0);
             const double decrement = -0.5 * slope;
-            if (!stale)
+            if (!stale && !model) // (Gauss-Newton leaves the terms' own curvature out)
                 endDecrement = decrement / std::abs(value);
             if (stale &&
                 !(decrement <= kContraction * lastDecrement && slope < 0.0 && alpha > 0.0)) {
@@ -537,14 +556,17 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             // A step the stale Hessian had to shorten: its model is off, a new one next step.
             forceFresh = stale && alpha < firstAlpha;
             lastDecrement = decrement;
-            if (terms.empty() && decrement <= kSecantBelow * std::abs(value)) {
+            // (A pair needs a step within the equalities, A s = 0: x keeps them up to rounding.)
+            if (terms.empty() && decrement <= kSecantBelow * std::abs(value) && onStretches()) {
                 std::vector<double> sv(nv), yv(nv);
                 for (std::size_t v = 0; v < nv; ++v) {
                     sv[v] = trial[v] - x[v];
                     yv[v] = gt[v] - g[v];
                 }
                 const double sy = std::inner_product(sv.begin(), sv.end(), yv.begin(), 0.0);
-                if (sy > 0.0) {
+                const double ss = std::inner_product(sv.begin(), sv.end(), sv.begin(), 0.0);
+                const double yy = std::inner_product(yv.begin(), yv.end(), yv.begin(), 0.0);
+                if (sy > 1e-10 * std::sqrt(ss * yy)) { // curvature above rounding
                     if (pairS.size() == kSecantPairs) {
                         pairS.erase(pairS.begin());
                         pairY.erase(pairY.begin());
@@ -563,7 +585,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
             if (noteIterate())
                 return NewtonOutcome::Converged;
         }
-        return NewtonOutcome::Unfinished;
+        return it >= kMaxSteps ? outOfBudget() : NewtonOutcome::Unfinished;
     };
     // Not converged: the best plan met that keeps every limit, if there was one.
     auto unsettled = [&]() -> std::optional<Candidate> {
@@ -644,8 +666,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     double previous = fromFeasible ? std::numeric_limits<double>::infinity() : value;
     double lastViolation = std::numeric_limits<double>::infinity();
     double rhoFirst = 0.0, rhoUsed = 0.0;
-    // An inner problem left unfinished (out of steps, or stalled) still moved the iterate and the
-    // multipliers' estimates on, so the outer iterations go on; only a finished one settles.
+    // An inner problem left unfinished (out of steps, or a step that cannot be taken) still moved
+    // the iterate and the multipliers' estimates on, so the outer iterations go on; only a
+    // finished one (converged, or stalled at its terms' kinks) settles.
     // From a feasible plan nothing has been minimised yet.
     bool innerConverged = !fromFeasible;
     for (int outer = 0; outer < kMaxOuter; ++outer) {
@@ -689,7 +712,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         const NewtonOutcome inner = minimize();
         if (inner == NewtonOutcome::Failed)
             return unsettled();
-        innerConverged = inner == NewtonOutcome::Converged || endDecrement <= kStalled;
+        innerConverged = inner == NewtonOutcome::Converged || inner == NewtonOutcome::Stalled;
     }
     if (!settled)
         return unsettled();
