@@ -80,13 +80,13 @@ constexpr std::size_t kGaussNewtonTerms = 32;
 //! A stale Hessian is kept while each step shrinks the decrement at least this much.
 constexpr double kContraction = 0.5;
 //! The secant pairs kept on top of the banded factors (limited-memory BFGS), and the decrement,
-//! relative to the objective, below which steps give them: nearer the optimum the model is
+//! relative to the value minimised, below which steps give them: nearer the optimum the model is
 //! close to quadratic, and pairs from farther out describe curvature the iterate has left.
-//! Only while no limit is held: the augmented Lagrangian's terms switch on and off from one
+//! Not in the augmented Lagrangian's inner problems: their terms switch on and off from one
 //! step to the next, and pairs across such a kink mislead (on scripts where hundreds of limits
-//! bind they took up to 50 % more gradients). Over 32 scripts each of 1000 and 5000 via points
-//! under both policies the pairs took the gradients down by 9-14 %; with 2 or 6 pairs, or from
-//! 1e-2 or 1e-4, within a few percent of that.
+//! bind they took up to 50 % more gradients). The shortest time's barrier, smooth, takes them. Over
+//! 32 scripts each of 1000 and 5000 via points under both policies the pairs took the gradients
+//! down by 9-14 %; with 2 or 6 pairs, or from 1e-2 or 1e-4, within a few percent of that.
 constexpr std::size_t kSecantPairs = 4;
 constexpr double kSecantBelow = 1e-3;
 
@@ -409,11 +409,6 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 v[u] -= w[k * nv + u] * y[k];
         return true;
     };
-    // The step d at x: H d + A^T y = -g with A d = b - A x, by the Schur complement, with H^-1
-    // corrected by the secant pairs of the steps since H was made (the limited-memory BFGS update
-    // of H^-1 by the two-loop recursion, Nocedal and Wright, Numerical Optimization, algorithm
-    // 7.4, with the banded factors' projected inverse as its start).
-    std::vector<double> alphas;
     // Whether x keeps the stretches' equalities to rounding (1e-12 of each budget).
     auto onStretches = [&] {
         for (const auto &eq : sp.equalities) {
@@ -425,6 +420,11 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         }
         return true;
     };
+    // The step d at x: H d + A^T y = -g with A d = b - A x, by the Schur complement, with H^-1
+    // corrected by the secant pairs of the steps since H was made (the limited-memory BFGS update
+    // of H^-1 by the two-loop recursion, Nocedal and Wright, Numerical Optimization, algorithm
+    // 7.4, with the banded factors' projected inverse as its start).
+    std::vector<double> alphas;
     auto direction = [&]() -> bool {
         const std::size_t np = pairS.size();
         d = g;
@@ -666,9 +666,10 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     double previous = fromFeasible ? std::numeric_limits<double>::infinity() : value;
     double lastViolation = std::numeric_limits<double>::infinity();
     double rhoFirst = 0.0, rhoUsed = 0.0;
-    // An inner problem left unfinished (out of steps, or a step that cannot be taken) still moved
-    // the iterate and the multipliers' estimates on, so the outer iterations go on; only a
-    // finished one (converged, or stalled at its terms' kinks) settles.
+    // An inner problem left unfinished (out of Hessians or steps short of a solution, or a step
+    // that cannot be taken) still moved the iterate and the multipliers' estimates on, so the
+    // outer iterations go on; only a finished one (converged, or stalled at its terms' kinks)
+    // settles.
     // From a feasible plan nothing has been minimised yet.
     bool innerConverged = !fromFeasible;
     for (int outer = 0; outer < kMaxOuter; ++outer) {
