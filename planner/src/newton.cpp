@@ -228,10 +228,14 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     std::vector<double> g(nv), gp(nv), xp(nv), hess(ldab * nv), d(nv), w(nv * ns);
     std::vector<double> trial(nv), gt(nv);
     std::vector<double> factors, schur;
-    // Secant pairs (s, y) of the steps taken since the factors were made (newest last), and 1 /
-    // s.y.
-    std::vector<std::vector<double>> pairS, pairY;
-    std::vector<double> pairRho;
+    // Secant pairs (s, y) of the steps taken since the factors were made (newest last), with
+    // 1 / s.y.
+    struct SecantPair
+    {
+        std::vector<double> s, y;
+        double rho = 0.0;
+    };
+    std::vector<SecantPair> pairs;
     auto solveH = [&](double *rhs, std::size_t columns) {
         return LAPACKE_dpbtrs_work(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(nv),
                                    static_cast<lapack_int>(factorsKd),
@@ -306,9 +310,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 return false;
         }
         haveFactors = true;
-        pairS.clear();
-        pairY.clear();
-        pairRho.clear();
+        pairs.clear();
         factorsRho = rho;
         factorsTerms = terms.size();
         factorsActive = activeAtX;
@@ -386,20 +388,25 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
         }
         return factorize();
     };
+    // b - A x for one stretch's equality.
+    auto residual = [&](const LinearConstraint &eq) {
+        double ax = 0.0;
+        for (const auto &[v, coef] : eq.terms)
+            ax += coef * x[v];
+        return eq.bound - ax;
+    };
     // The stretches' residual correction: v -= W S^-1 (A v - r), r = b - A x (with v = H^-1 rhs,
     // the step that keeps the equalities; with r = 0, the projection P = H^-1 - W S^-1 W^T).
-    auto project = [&](std::vector<double> &v, bool residual) -> bool {
+    auto project = [&](std::vector<double> &v, bool withResidual) -> bool {
         if (ns == 0)
             return true;
         std::vector<double> y(ns, 0.0);
         for (std::size_t k = 0; k < ns; ++k) {
             const auto &eq = sp.equalities[k];
-            double av = 0.0, ax = 0.0;
-            for (const auto &[u, coef] : eq.terms) {
+            double av = 0.0;
+            for (const auto &[u, coef] : eq.terms)
                 av += coef * v[u];
-                ax += coef * x[u];
-            }
-            y[k] = av - (residual ? eq.bound - ax : 0.0);
+            y[k] = av - (withResidual ? residual(eq) : 0.0);
         }
         if (LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', static_cast<lapack_int>(ns), 1, schur.data(),
                            static_cast<lapack_int>(ns), y.data(), static_cast<lapack_int>(ns)) != 0)
@@ -411,13 +418,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     };
     // Whether x keeps the stretches' equalities to rounding (1e-12 of each budget).
     auto onStretches = [&] {
-        for (const auto &eq : sp.equalities) {
-            double ax = 0.0;
-            for (const auto &[v, coef] : eq.terms)
-                ax += coef * x[v];
-            if (std::abs(eq.bound - ax) > 1e-12 * std::max(std::abs(eq.bound), 1.0))
+        for (const auto &eq : sp.equalities)
+            if (std::abs(residual(eq)) > 1e-12 * std::max(std::abs(eq.bound), 1.0))
                 return false;
-        }
         return true;
     };
     // The step d at x: H d + A^T y = -g with A d = b - A x, by the Schur complement, with H^-1
@@ -426,22 +429,22 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     // 7.4, with the banded factors' projected inverse as its start).
     std::vector<double> alphas;
     auto direction = [&]() -> bool {
-        const std::size_t np = pairS.size();
+        const std::size_t np = pairs.size();
         d = g;
         alphas.assign(np, 0.0);
         for (std::size_t i = np; i-- > 0;) {
-            alphas[i] =
-                pairRho[i] * std::inner_product(pairS[i].begin(), pairS[i].end(), d.begin(), 0.0);
+            const SecantPair &p = pairs[i];
+            alphas[i] = p.rho * std::inner_product(p.s.begin(), p.s.end(), d.begin(), 0.0);
             for (std::size_t v = 0; v < nv; ++v)
-                d[v] -= alphas[i] * pairY[i][v];
+                d[v] -= alphas[i] * p.y[v];
         }
         if (!solveH(d.data(), 1) || (np > 0 && !project(d, false)))
             return false;
         for (std::size_t i = 0; i < np; ++i) {
-            const double beta =
-                pairRho[i] * std::inner_product(pairY[i].begin(), pairY[i].end(), d.begin(), 0.0);
+            const SecantPair &p = pairs[i];
+            const double beta = p.rho * std::inner_product(p.y.begin(), p.y.end(), d.begin(), 0.0);
             for (std::size_t v = 0; v < nv; ++v)
-                d[v] += (alphas[i] - beta) * pairS[i][v];
+                d[v] += (alphas[i] - beta) * p.s[v];
         }
         for (double &dv : d)
             dv = -dv;
@@ -475,9 +478,7 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
     };
     auto minimize = [&]() -> NewtonOutcome {
         endDecrement = std::numeric_limits<double>::infinity();
-        pairS.clear();
-        pairY.clear();
-        pairRho.clear();
+        pairs.clear();
         if (!evaluate(x, g, value))
             return NewtonOutcome::Failed;
         activeAtX = activeNow;
@@ -567,14 +568,9 @@ std::optional<Candidate> Planner::solveNewton(PolicyKind kind, double total, std
                 const double ss = std::inner_product(sv.begin(), sv.end(), sv.begin(), 0.0);
                 const double yy = std::inner_product(yv.begin(), yv.end(), yv.begin(), 0.0);
                 if (sy > 1e-10 * std::sqrt(ss * yy)) { // curvature above rounding
-                    if (pairS.size() == kSecantPairs) {
-                        pairS.erase(pairS.begin());
-                        pairY.erase(pairY.begin());
-                        pairRho.erase(pairRho.begin());
-                    }
-                    pairS.push_back(std::move(sv));
-                    pairY.push_back(std::move(yv));
-                    pairRho.push_back(1.0 / sy);
+                    if (pairs.size() == kSecantPairs)
+                        pairs.erase(pairs.begin());
+                    pairs.push_back({std::move(sv), std::move(yv), 1.0 / sy});
                 }
             }
             x = trial;
